@@ -1,0 +1,96 @@
+cmake_minimum_required(VERSION 3.16)
+project(edenet_localization)
+
+# Release unless the user chooses: the forward pass and the simulator are hot loops.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+set(CATKIN_DEPS
+  roscpp nodelet pluginlib rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
+  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_eigen tf2_geometry_msgs
+  message_generation)
+find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(flann REQUIRED)
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+
+add_message_files(FILES GprScan.msg LocalizationCandidate.msg Localization.msg)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES edenet_core edenet_ros
+  CATKIN_DEPENDS roscpp nodelet rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
+                 diagnostic_msgs diagnostic_updater tf2 tf2_ros message_runtime
+  DEPENDS EIGEN3)
+
+# ---- ROS-free core: STL, Eigen, OpenCV only -------------------------------------------
+add_library(edenet_core
+  src/core/sweep.cpp
+  src/core/preprocess.cpp
+  src/core/rolling_window.cpp
+  src/core/scan_pipeline.cpp)
+target_include_directories(edenet_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
+
+# ---- ROS wrapper library -------------------------------------------------------------
+add_library(edenet_ros
+  src/ros/conversions.cpp
+  src/ros/param_reader.cpp
+  src/ros/localizer_ros.cpp)
+target_include_directories(edenet_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(edenet_ros edenet_core ${catkin_LIBRARIES})
+add_dependencies(edenet_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+# ---- Thin shells: node and nodelet ---------------------------------------------------
+add_executable(localizer_node src/nodes/localizer_node.cpp)
+target_link_libraries(localizer_node edenet_ros)
+
+add_library(edenet_localization_nodelet src/nodelets/localizer_nodelet.cpp)
+target_link_libraries(edenet_localization_nodelet edenet_ros)
+
+install(TARGETS edenet_core edenet_ros edenet_localization_nodelet
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS localizer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---- Benchmarks (make bench) ---------------------------------------------------------
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_scan_core EXCLUDE_FROM_ALL bench/bench_scan_core.cpp)
+  target_link_libraries(bench_scan_core edenet_core benchmark::benchmark)
+endif()
+
+# ---- Tests (make test) ---------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  catkin_add_gtest(test_scan_core
+    test/core/test_sweep.cpp
+    test/core/test_preprocess.cpp
+    test/core/test_rolling_window.cpp
+    test/core/test_scan_pipeline.cpp)
+  target_link_libraries(test_scan_core edenet_core ${GTEST_MAIN_LIBRARIES})
+
+  catkin_add_gtest(test_bag_roundtrip test/ros/test_bag_roundtrip.cpp)
+  target_link_libraries(test_bag_roundtrip edenet_ros ${GTEST_MAIN_LIBRARIES})
+
+  # Parameter reading needs a master: a rostest that also loads every shipped yaml.
+  add_rostest_gtest(test_params test/rostest/params.test test/rostest/test_params.cpp)
+  target_link_libraries(test_params edenet_ros ${GTEST_LIBRARIES})
+
+  # The same checker drives the nodelet (in a manager, from the shipped launch file)
+  # and the standalone node.
+  add_rostest_gtest(localizer_input_checker test/rostest/localizer_nodelet.test
+                    test/rostest/localizer_input_checker.cpp)
+  target_link_libraries(localizer_input_checker edenet_ros ${GTEST_LIBRARIES})
+  add_dependencies(localizer_input_checker edenet_localization_nodelet localizer_node)
+  add_rostest(test/rostest/localizer_node.test DEPENDENCIES localizer_input_checker)
+endif()

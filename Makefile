@@ -1,0 +1,39 @@
+# edenet_localization: the two commands of the README are `make demo` and `make test`.
+#   make deps   install system packages (apt-get; idempotent)
+#   make build  configure + build into build/ (devel space build/devel)
+#   make test   deps + build + every test (gtest, rostest, Python); ends "N passed, N failed"
+#   make demo   deps + build + the package's main job on generated data
+#   make bench  benchmarks (numbers and ratios against a baseline)
+SHELL := /bin/bash
+BUILD_DIR ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?=
+PY := /usr/bin/python3
+
+.PHONY: deps build build-tests test demo bench clean
+
+deps:
+	@scripts/install_deps.sh
+
+$(BUILD_DIR)/Makefile: CMakeLists.txt package.xml
+	cmake -S . -B $(BUILD_DIR) -DPYTHON_EXECUTABLE=$(PY) -DPython3_EXECUTABLE=$(PY) \
+	  -DCATKIN_ENABLE_TESTING=ON $(CMAKE_FLAGS)
+
+build: deps $(BUILD_DIR)/Makefile
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+build-tests: build
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target tests
+
+test: build-tests
+	@scripts/run_tests.sh $(BUILD_DIR)
+
+demo: build
+	@scripts/demo.sh $(BUILD_DIR)
+
+bench: build
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target bench_scan_core
+	$(BUILD_DIR)/devel/env.sh $(BUILD_DIR)/bench_scan_core --benchmark_counters_tabular=true
+
+clean:
+	rm -rf $(BUILD_DIR)

@@ -1,0 +1,107 @@
+// Per-sweep preprocessing: raw C x D traces -> C x D' model input columns.
+//
+// Every path that turns sweeps into model input (map builder, localizer, training export,
+// evaluation) goes through this one implementation, so a map entry and a live query of
+// the same ground are computed identically. The physics each step corrects:
+//
+//  1. DC removal      - the receiver's offset (e.g. 16-bit offset binary, ADC bias) is a
+//                       constant per trace; subtract the trace mean.
+//  2. Dewow           - the "wow": a slowly decaying low-frequency swell caused by
+//                       inductive coupling and receiver saturation after the direct wave.
+//                       A centred running mean over `dewow_window_ns` is subtracted
+//                       (a high-pass with cut-off ~ 1 / window).
+//  3. Time zero       - cable length, temperature drift and antenna height move the
+//                       instant the pulse leaves the antenna within the record. Either a
+//                       fixed time zero from the unit's calibration, or the first break:
+//                       the first sample whose |amplitude| reaches a fraction of the
+//                       trace maximum, minus an offset that keeps the wavelet onset.
+//                       `first_break` picks per channel (cable delays differ);
+//                       `first_break_common` uses the median pick of all channels,
+//                       robust to a channel whose pick an interference spike corrupted.
+//  4. Crop + resample - keep [crop_start_ns, crop_end_ns) after time zero (the depth
+//                       range that holds ground, not air or noise floor) and average it
+//                       into `depth_bins` equal bins (area resampling: anti-aliased when
+//                       shrinking, so D' no longer depends on the unit's sampling rate).
+//                       Time beyond the end of the record reads as 0.
+//  5. Depth gain      - echoes from depth are weaker by geometric spreading (~1/r for a
+//                       point target) and by attenuation (exp(-alpha r)). Each bin is
+//                       multiplied by g(t) = (1 + a t) * 10^(b t / 20), capped at
+//                       gain_max, with t the bin-centre time after time zero, a =
+//                       gain_linear_per_ns and b = gain_exp_db_per_ns.
+//  6. Normalisation   - per window, not per sweep (see RollingWindow): z-score over the
+//                       whole C x D' x L window removes the overall amplitude change that
+//                       soil moisture and antenna height cause.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "edenet_localization/core/sweep.hpp"
+
+namespace edenet {
+
+enum class TimeZeroMode { kFixed, kFirstBreak, kFirstBreakCommon };
+enum class Normalization { kNone, kZScore };
+
+const char* timeZeroModeName(TimeZeroMode mode);
+/// Parses "fixed" | "first_break" | "first_break_common"; false if unknown.
+bool parseTimeZeroMode(const std::string& text, TimeZeroMode* mode);
+const char* normalizationName(Normalization mode);
+/// Parses "none" | "zscore"; false if unknown.
+bool parseNormalization(const std::string& text, Normalization* mode);
+
+/// Preprocessing parameters. Names match the yaml keys (config/*.yaml).
+struct PreprocessConfig {
+  bool remove_dc = true;
+  double dewow_window_ns = 0.0;  ///< 0 disables dewow
+  TimeZeroMode time_zero_mode = TimeZeroMode::kFixed;
+  double time_zero_ns = 0.0;            ///< kFixed: time zero in the unit's time base
+  double first_break_threshold = 0.5;   ///< (0, 1]: fraction of the trace's max |a|
+  double first_break_offset_ns = 0.0;   ///< time zero = first break - offset
+  double crop_start_ns = 0.0;           ///< after time zero, >= 0
+  double crop_end_ns = 40.0;            ///< after time zero, > crop_start_ns
+  int depth_bins = 64;                  ///< D'
+  double gain_linear_per_ns = 0.0;      ///< a >= 0
+  double gain_exp_db_per_ns = 0.0;      ///< b >= 0
+  double gain_max = 1000.0;             ///< >= 1
+  Normalization normalization = Normalization::kZScore;
+
+  /// Empty when valid, otherwise "name = value: what is allowed".
+  std::string validate() const;
+  /// Canonical "key=value;..." text: identical configs give identical strings. Used in
+  /// the fingerprints that tie weights and maps to the preprocessing they were made with.
+  std::string canonical() const;
+};
+
+/// Applies PreprocessConfig to sweeps. Holds scratch buffers: one instance per thread.
+class Preprocessor {
+ public:
+  /// Throws std::invalid_argument with PreprocessConfig::validate()'s message.
+  explicit Preprocessor(const PreprocessConfig& config);
+
+  const PreprocessConfig& config() const { return config_; }
+  int depthBins() const { return config_.depth_bins; }
+
+  /// Writes sweep.channels * depth_bins floats, channel-major, into `out`.
+  /// The sweep must have passed validateSweep(). Returns the time zero (ns in the unit's
+  /// time base) used for each channel in `time_zero_ns` if non-null.
+  void apply(const Sweep& sweep, float* out, std::vector<double>* time_zero_ns = nullptr);
+
+  /// Gain at time t (ns after time zero): exposed for tests and documentation plots.
+  double gainAt(double t_ns) const;
+
+ private:
+  double pickFirstBreak(const float* trace, int samples, double dt_ns) const;
+  void resampleTrace(const float* trace, int samples, double dt_ns, double t0_ns,
+                     float* out) const;
+
+  PreprocessConfig config_;
+  std::vector<float> gain_table_;  // per output bin
+  std::vector<float> trace_;       // scratch: one conditioned trace
+  std::vector<float> traces_;      // scratch: all conditioned traces (C x D)
+  std::vector<double> prefix_;     // scratch: prefix sums for dewow
+  std::vector<double> picks_;      // scratch: time zero per channel
+  std::vector<double> sorted_;     // scratch: picks for the median
+};
+
+}  // namespace edenet

@@ -1,0 +1,15 @@
+<!-- The localizer loaded as a nodelet into an existing manager. -->
+<launch>
+  <arg name="manager"/>
+  <arg name="name" default="localizer"/>
+  <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
+  <arg name="scan_topic" default="gpr/scan"/>
+  <arg name="bond" default="true"/>  <!-- false: load with no bond (tests; avoids a teardown race) -->
+  <arg     if="$(arg bond)" name="bond_flag" value=""/>
+  <arg unless="$(arg bond)" name="bond_flag" value="--no-bond"/>
+  <node pkg="nodelet" type="nodelet" name="$(arg name)" output="screen" required="true"
+        args="load edenet_localization/LocalizerNodelet $(arg manager) $(arg bond_flag)">
+    <rosparam command="load" file="$(arg config)"/>
+    <remap from="gpr/scan" to="$(arg scan_topic)"/>
+  </node>
+</launch>

@@ -1,0 +1,32 @@
+<!-- GPR localizer: as a nodelet (default, in its own or an existing manager) or standalone.
+     roslaunch edenet_localization localizer.launch [standalone:=true] [manager:=name start_manager:=false]
+-->
+<launch>
+  <arg name="standalone" default="false"/>
+  <arg name="manager" default="gpr_manager"/>
+  <arg name="start_manager" default="true"/>
+  <arg name="name" default="localizer"/>
+  <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
+  <arg name="scan_topic" default="gpr/scan"/>
+  <arg name="bond" default="true"/>
+
+  <group if="$(arg standalone)">
+    <include file="$(find edenet_localization)/launch/include/localizer_node.launch.xml">
+      <arg name="name" value="$(arg name)"/>
+      <arg name="config" value="$(arg config)"/>
+      <arg name="scan_topic" value="$(arg scan_topic)"/>
+    </include>
+  </group>
+  <group unless="$(arg standalone)">
+    <include if="$(arg start_manager)" file="$(find edenet_localization)/launch/include/manager.launch.xml">
+      <arg name="manager" value="$(arg manager)"/>
+    </include>
+    <include file="$(find edenet_localization)/launch/include/localizer_nodelet.launch.xml">
+      <arg name="manager" value="$(arg manager)"/>
+      <arg name="name" value="$(arg name)"/>
+      <arg name="config" value="$(arg config)"/>
+      <arg name="scan_topic" value="$(arg scan_topic)"/>
+      <arg name="bond" value="$(arg bond)"/>
+    </include>
+  </group>
+</launch>

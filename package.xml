@@ -1,0 +1,50 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>edenet_localization</name>
+  <version>0.1.0</version>
+  <description>
+    Vehicle localization from ground-penetrating radar (GPR): EDENet place recognition
+    over a rolling window of GPR sweeps, matched against a prior descriptor map with UTM
+    poses. Nodelet and node, map builder, simulator, importers and evaluation tools.
+  </description>
+  <maintainer email="dev@edenet-localization.invalid">edenet_localization developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <depend>roscpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>rosbag</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>diagnostic_msgs</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
+  <depend>tf2_geometry_msgs</depend>
+  <depend>eigen</depend>
+  <depend>libopencv-dev</depend>
+  <depend>flann</depend>
+  <depend>geographiclib</depend>
+  <depend>hdf5</depend>
+
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-h5py</exec_depend>
+  <exec_depend>python3-torch</exec_depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>python3-pytest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
+</package>

@@ -1,0 +1,203 @@
+// Each preprocessing step on hand-made sweeps whose answers are known.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "edenet_localization/core/preprocess.hpp"
+#include "sweep_fixtures.hpp"
+
+using edenet::PreprocessConfig;
+using edenet::Preprocessor;
+using edenet::TimeZeroMode;
+using edenet::testing::makeSweep;
+
+namespace {
+
+// Everything off: no DC, no dewow, fixed time zero, no gain.
+PreprocessConfig plain(int bins, double crop_end_ns, double time_zero_ns) {
+  PreprocessConfig c;
+  c.remove_dc = false;
+  c.dewow_window_ns = 0.0;
+  c.time_zero_mode = TimeZeroMode::kFixed;
+  c.time_zero_ns = time_zero_ns;
+  c.crop_start_ns = 0.0;
+  c.crop_end_ns = crop_end_ns;
+  c.depth_bins = bins;
+  return c;
+}
+
+std::vector<float> run(const PreprocessConfig& config, const edenet::Sweep& sweep,
+                       std::vector<double>* t0 = nullptr) {
+  Preprocessor p(config);
+  std::vector<float> out(static_cast<size_t>(sweep.channels) * config.depth_bins);
+  p.apply(sweep, out.data(), t0);
+  return out;
+}
+
+}  // namespace
+
+// Sample k stands for [k - 1/2, k + 1/2) * dt: with time zero at dt / 2 and one bin per
+// sample, bin j covers exactly sample j + 1.
+TEST(Preprocess, ResampleAtSampleRateSelectsSamples) {
+  const double dt = 0.1;
+  const edenet::Sweep s = makeSweep(2, 10, dt, 0.0, [](int c, int d) { return 100.0f * c + d; });
+  const std::vector<float> out = run(plain(9, 9 * dt, dt / 2), s);
+  for (int c = 0; c < 2; ++c)
+    for (int j = 0; j < 9; ++j) EXPECT_NEAR(out[c * 9 + j], 100.0f * c + j + 1, 1e-4) << c << "," << j;
+}
+
+TEST(Preprocess, ResampleAveragesWhenShrinking) {
+  const double dt = 0.1;
+  const edenet::Sweep s = makeSweep(1, 9, dt, 0.0, [](int, int d) { return d * d; });
+  // 4 bins of 2 samples each, starting at sample 1: bin j = mean(x[2j+1], x[2j+2]).
+  const std::vector<float> out = run(plain(4, 8 * dt, dt / 2), s);
+  for (int j = 0; j < 4; ++j) {
+    const float a = (2 * j + 1) * (2 * j + 1), b = (2 * j + 2) * (2 * j + 2);
+    EXPECT_NEAR(out[j], 0.5f * (a + b), 1e-3) << j;
+  }
+}
+
+TEST(Preprocess, TimeBeyondTheRecordReadsZero) {
+  const edenet::Sweep s = makeSweep(1, 10, 1.0, 0.0, [](int, int) { return 3.0f; });
+  // Record covers [-0.5, 9.5) ns; bins of 2 ns from 0.5 ns: the last ones fall outside.
+  const std::vector<float> out = run(plain(8, 16.0, 0.5), s);
+  EXPECT_NEAR(out[0], 3.0f, 1e-5);
+  EXPECT_NEAR(out[3], 3.0f, 1e-5);   // [6.5, 8.5): inside
+  EXPECT_NEAR(out[4], 1.5f, 1e-5);   // [8.5, 10.5): half inside
+  EXPECT_NEAR(out[5], 0.0f, 1e-5);
+  EXPECT_NEAR(out[7], 0.0f, 1e-5);
+}
+
+TEST(Preprocess, DcRemovalSubtractsTraceMean) {
+  const double dt = 0.1;
+  const edenet::Sweep s = makeSweep(1, 10, dt, 0.0, [](int, int d) { return 32768.0f + (d % 2 ? 1.0f : -1.0f); });
+  PreprocessConfig c = plain(9, 9 * dt, dt / 2);
+  c.remove_dc = true;
+  const std::vector<float> out = run(c, s);
+  for (int j = 0; j < 9; ++j) EXPECT_NEAR(out[j], (j + 1) % 2 ? 1.0f : -1.0f, 1e-4) << j;
+}
+
+// A linear ramp is its own centred running mean: dewow leaves zero away from the ends,
+// while an oscillation at the record's own frequency survives.
+TEST(Preprocess, DewowRemovesRampKeepsOscillation) {
+  const double dt = 0.1;
+  const int D = 60;
+  PreprocessConfig c = plain(D - 1, (D - 1) * dt, dt / 2);
+  c.dewow_window_ns = 1.0;  // 10 samples: half width 5
+  const edenet::Sweep ramp = makeSweep(1, D, dt, 0.0, [](int, int d) { return 2.0f * d - 7.0f; });
+  const std::vector<float> flat = run(c, ramp);
+  for (int j = 5; j < D - 7; ++j) EXPECT_NEAR(flat[j], 0.0f, 1e-3) << j;
+  EXPECT_LT(flat[0], -1.0f);  // at the start the clipped window sits above the ramp
+
+  const edenet::Sweep wave = makeSweep(1, D, dt, 0.0, [](int, int d) { return d % 2 ? 1.0f : -1.0f; });
+  const std::vector<float> kept = run(c, wave);
+  for (int j = 5; j < D - 7; ++j) EXPECT_NEAR(std::fabs(kept[j]), 1.0f, 0.1f) << j;
+}
+
+TEST(Preprocess, FirstBreakPicksOnsetMinusOffset) {
+  const double dt = 0.5;
+  // A weak precursor at 10, the direct wave at 20 (amplitude 10).
+  const edenet::Sweep s = makeSweep(1, 100, dt, 0.0, [](int, int d) {
+    return d == 10 ? 3.0f : (d == 20 ? 10.0f : (d == 21 ? -8.0f : 0.0f));
+  });
+  PreprocessConfig c = plain(10, 10.0, 0.0);
+  c.time_zero_mode = TimeZeroMode::kFirstBreak;
+  c.first_break_threshold = 0.5;
+  c.first_break_offset_ns = 1.0;
+  std::vector<double> t0;
+  run(c, s, &t0);
+  ASSERT_EQ(t0.size(), 1u);
+  EXPECT_DOUBLE_EQ(t0[0], 20 * dt - 1.0);
+  c.first_break_threshold = 0.25;  // now the precursor counts
+  run(c, s, &t0);
+  EXPECT_DOUBLE_EQ(t0[0], 10 * dt - 1.0);
+}
+
+// Channels whose pulses arrive at different samples line up after per-channel picking.
+TEST(Preprocess, FirstBreakPerChannelAligns) {
+  const double dt = 0.5;
+  const edenet::Sweep s = makeSweep(3, 100, dt, 0.0, [](int c, int d) { return d == 20 + 4 * c ? 5.0f : 0.0f; });
+  PreprocessConfig c = plain(20, 10.0, 0.0);
+  c.time_zero_mode = TimeZeroMode::kFirstBreak;
+  c.first_break_offset_ns = 2.0;
+  std::vector<double> t0;
+  const std::vector<float> out = run(c, s, &t0);
+  for (int ch = 0; ch < 3; ++ch) {
+    EXPECT_DOUBLE_EQ(t0[ch], (20 + 4 * ch) * dt - 2.0);
+    // Pulse cell spans [t0 + 1.75, t0 + 2.25) ns: bins of 0.5 ns put it across bins 3 and 4.
+    EXPECT_NEAR(out[ch * 20 + 3], 2.5f, 1e-4) << ch;
+    EXPECT_NEAR(out[ch * 20 + 4], 2.5f, 1e-4) << ch;
+  }
+}
+
+TEST(Preprocess, FirstBreakCommonUsesMedianPick) {
+  const double dt = 0.5;
+  // Channel 2 carries an interference spike at sample 3 that fools its own pick.
+  const edenet::Sweep s = makeSweep(3, 100, dt, 0.0, [](int c, int d) {
+    if (c == 2 && d == 3) return 50.0f;
+    return d == 20 ? 10.0f : 0.0f;
+  });
+  PreprocessConfig c = plain(10, 10.0, 0.0);
+  c.time_zero_mode = TimeZeroMode::kFirstBreak;
+  std::vector<double> t0;
+  run(c, s, &t0);
+  EXPECT_DOUBLE_EQ(t0[2], 3 * dt);
+  c.time_zero_mode = TimeZeroMode::kFirstBreakCommon;
+  run(c, s, &t0);
+  for (double t : t0) EXPECT_DOUBLE_EQ(t, 20 * dt);
+}
+
+TEST(Preprocess, GainFollowsFormulaAndCap) {
+  PreprocessConfig c = plain(4, 40.0, 0.0);
+  c.gain_linear_per_ns = 0.1;
+  Preprocessor linear(c);
+  EXPECT_NEAR(linear.gainAt(10.0), 2.0, 1e-12);
+  EXPECT_NEAR(linear.gainAt(0.0), 1.0, 1e-12);
+
+  c.gain_linear_per_ns = 0.0;
+  c.gain_exp_db_per_ns = 20.0 * std::log10(2.0);  // doubles every ns
+  c.gain_max = 5.0;
+  Preprocessor exponential(c);
+  EXPECT_NEAR(exponential.gainAt(1.0), 2.0, 1e-9);
+  EXPECT_NEAR(exponential.gainAt(2.0), 4.0, 1e-9);
+  EXPECT_NEAR(exponential.gainAt(3.0), 5.0, 1e-9);  // capped
+
+  // Applied at the bin centres: a constant trace comes out as the gain curve.
+  c = plain(4, 40.0, 0.0);
+  c.gain_linear_per_ns = 0.1;
+  const edenet::Sweep s = makeSweep(1, 500, 0.1, 0.0, [](int, int) { return 1.0f; });
+  const std::vector<float> out = run(c, s);
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(out[j], 1.0 + 0.1 * (5.0 + 10.0 * j), 1e-4) << j;
+}
+
+TEST(PreprocessConfig, ValidateNamesTheParameter) {
+  PreprocessConfig c;
+  EXPECT_EQ(c.validate(), "");
+  c.depth_bins = 1;
+  EXPECT_NE(c.validate().find("depth_bins = 1"), std::string::npos);
+  c = PreprocessConfig();
+  c.crop_end_ns = c.crop_start_ns;
+  EXPECT_NE(c.validate().find("crop_end_ns"), std::string::npos);
+  c = PreprocessConfig();
+  c.first_break_threshold = 1.5;
+  EXPECT_NE(c.validate().find("first_break_threshold"), std::string::npos);
+  c = PreprocessConfig();
+  c.gain_max = 0.5;
+  EXPECT_THROW({ Preprocessor p(c); }, std::invalid_argument);
+}
+
+TEST(PreprocessConfig, CanonicalTextTellsConfigsApart) {
+  PreprocessConfig a, b;
+  EXPECT_EQ(a.canonical(), b.canonical());
+  b.crop_end_ns += 1e-9;
+  EXPECT_NE(a.canonical(), b.canonical());
+  b = a;
+  b.time_zero_mode = TimeZeroMode::kFirstBreak;
+  EXPECT_NE(a.canonical(), b.canonical());
+  TimeZeroMode mode;
+  EXPECT_TRUE(edenet::parseTimeZeroMode("first_break_common", &mode));
+  EXPECT_EQ(mode, TimeZeroMode::kFirstBreakCommon);
+  EXPECT_FALSE(edenet::parseTimeZeroMode("sometimes", &mode));
+}

@@ -62,11 +62,18 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-# ---- Benchmarks (make bench) ---------------------------------------------------------
+# ---- Modules, one cmake file each (libraries, tools, their tests and benchmarks) ------
 find_package(benchmark QUIET)
+add_custom_target(benchmarks)  # `make bench` builds this and runs every bench_* it made
+foreach(module simulator importers)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${module}.cmake OPTIONAL)
+endforeach()
+
+# ---- Benchmarks (make bench) ---------------------------------------------------------
 if(benchmark_FOUND)
   add_executable(bench_scan_core EXCLUDE_FROM_ALL bench/bench_scan_core.cpp)
   target_link_libraries(bench_scan_core edenet_core benchmark::benchmark)
+  add_dependencies(benchmarks bench_scan_core)
 endif()
 
 # ---- Tests (make test) ---------------------------------------------------------------

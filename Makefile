@@ -15,7 +15,7 @@ PY := /usr/bin/python3
 deps:
 	@scripts/install_deps.sh
 
-$(BUILD_DIR)/Makefile: CMakeLists.txt package.xml
+$(BUILD_DIR)/Makefile: CMakeLists.txt package.xml | deps
 	cmake -S . -B $(BUILD_DIR) -DPYTHON_EXECUTABLE=$(PY) -DPython3_EXECUTABLE=$(PY) \
 	  -DCATKIN_ENABLE_TESTING=ON $(CMAKE_FLAGS)
 
@@ -32,8 +32,9 @@ demo: build
 	@scripts/demo.sh $(BUILD_DIR)
 
 bench: build
-	cmake --build $(BUILD_DIR) -j$(JOBS) --target bench_scan_core
-	$(BUILD_DIR)/devel/env.sh $(BUILD_DIR)/bench_scan_core --benchmark_counters_tabular=true
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target benchmarks
+	@set -e; for b in $(BUILD_DIR)/devel/lib/edenet_localization/bench_*; do \
+	  echo "== $$b"; $(BUILD_DIR)/devel/env.sh $$b; done
 
 clean:
 	rm -rf $(BUILD_DIR)

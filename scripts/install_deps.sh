@@ -19,7 +19,7 @@ PACKAGES=(
   libdiagnostic-msgs-dev libdiagnostic-updater-dev
   # ROS 1 tools: launch, test, bags, introspection
   python3-roslaunch python3-rostest librostest-dev rosbash python3-rosbag
-  python3-rostopic python3-rosnode python3-rosmsg python3-rosparam
+  python3-rospy python3-rostopic python3-rosnode python3-rosmsg python3-rosparam
   # core libraries
   libopencv-dev libeigen3-dev libflann-dev libgeographiclib-dev libhdf5-dev
   # tests and benchmarks

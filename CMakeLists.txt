@@ -65,7 +65,7 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 # ---- Modules, one cmake file each (libraries, tools, their tests and benchmarks) ------
 find_package(benchmark QUIET)
 add_custom_target(benchmarks)  # `make bench` builds this and runs every bench_* it made
-foreach(module simulator importers)
+foreach(module simulator importers edenet)
   include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${module}.cmake OPTIONAL)
 endforeach()
 

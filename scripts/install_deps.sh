@@ -33,12 +33,17 @@ if [[ "${1:-}" != "" && "${1:-}" != "--check" ]]; then
   exit 2
 fi
 
-missing=()
-for pkg in "${PACKAGES[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$pkg")
-  fi
-done
+# Packages not installed (one dpkg-query for all: fast when everything is present).
+not_installed() {
+  local installed
+  installed=$(dpkg-query -W -f='${Package} ${db:Status-Status}\n' "$@" 2>/dev/null |
+              awk '$2 == "installed" {print $1}' || true)
+  for pkg in "$@"; do
+    grep -qxF "$pkg" <<<"$installed" || echo "$pkg"
+  done
+}
+
+mapfile -t missing < <(not_installed "${PACKAGES[@]}")
 
 if [[ ${#missing[@]} -eq 0 ]]; then
   echo "install_deps: all ${#PACKAGES[@]} packages present"
@@ -64,12 +69,7 @@ if ! "${SUDO[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
   echo "install_deps: apt-get install failed" >&2
 fi
 
-still=()
-for pkg in "${missing[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
-    still+=("$pkg")
-  fi
-done
+mapfile -t still < <(not_installed "${missing[@]}")
 if [[ ${#still[@]} -gt 0 ]]; then
   echo "install_deps: FAILED to install: ${still[*]}" >&2
   exit 1

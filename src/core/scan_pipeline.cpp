@@ -56,6 +56,15 @@ void ScanPipeline::reset() {
 ResetReason ScanPipeline::checkContinuity(const Sweep& s, double distance_m,
                                           std::string* why) const {
   if (!have_previous_) return ResetReason::kNone;
+  const bool shape_changed = s.channels != channels_ || s.samples != samples_ ||
+                             s.sample_interval_ns != sample_interval_ns_ ||
+                             s.channel_spacing_m != channel_spacing_m_;
+  const double dt = s.stamp - previous_stamp_;
+  const double ds = distance_m - previous_distance_;
+  if (!shape_changed && dt > 0 && dt <= config_.max_gap_s &&
+      (!distanceMode() || (ds >= 0 && ds <= config_.max_distance_jump_m))) {
+    return ResetReason::kNone;  // the common case: no message to build
+  }
   std::ostringstream msg;
   ResetReason reason = ResetReason::kNone;
   if (s.channels != channels_ || s.samples != samples_ ||

@@ -22,46 +22,65 @@ const char* faultName(SweepFault fault) {
 }
 
 namespace {
-SweepCheck fail(SweepFault fault, const std::string& message) { return {fault, message}; }
-}  // namespace
 
-SweepCheck validateSweep(const Sweep& s) {
+// Builds the message for a fault found by validateSweep (failures only: no stream is
+// constructed for the sweeps that pass).
+std::string describe(SweepFault fault, const Sweep& s, size_t bad_index) {
   std::ostringstream msg;
-  if (!std::isfinite(s.stamp)) {
-    return fail(SweepFault::kBadStamp, "stamp is not finite");
+  switch (fault) {
+    case SweepFault::kBadStamp: msg << "stamp is not finite"; break;
+    case SweepFault::kNoChannels: msg << "channels = " << s.channels << ", need at least 1"; break;
+    case SweepFault::kTooFewSamples: msg << "samples = " << s.samples << ", need at least 2"; break;
+    case SweepFault::kSizeMismatch:
+      msg << "data has " << s.data.size() << " values but channels x samples = " << s.channels
+          << " x " << s.samples << " = " << static_cast<size_t>(s.channels) * s.samples;
+      break;
+    case SweepFault::kBadSampleInterval:
+      msg << "sample_interval_ns = " << s.sample_interval_ns << ", must be finite and > 0";
+      break;
+    case SweepFault::kBadChannelSpacing:
+      msg << "channel_spacing_m = " << s.channel_spacing_m << " with " << s.channels
+          << " channels: must be finite, >= 0, and > 0 when there is more than one channel";
+      break;
+    case SweepFault::kNonFinite:
+      msg << "data[" << bad_index << "] (channel " << bad_index / s.samples << ", sample "
+          << bad_index % s.samples << ") is " << s.data[bad_index];
+      break;
+    default: msg << faultName(fault);
   }
-  if (s.channels < 1) {
-    msg << "channels = " << s.channels << ", need at least 1";
-    return fail(SweepFault::kNoChannels, msg.str());
-  }
-  if (s.samples < 2) {
-    msg << "samples = " << s.samples << ", need at least 2";
-    return fail(SweepFault::kTooFewSamples, msg.str());
-  }
-  const size_t expected = static_cast<size_t>(s.channels) * static_cast<size_t>(s.samples);
-  if (s.data.size() != expected) {
-    msg << "data has " << s.data.size() << " values but channels x samples = " << s.channels
-        << " x " << s.samples << " = " << expected;
-    return fail(SweepFault::kSizeMismatch, msg.str());
+  return msg.str();
+}
+
+SweepFault findFault(const Sweep& s, size_t* bad_index) {
+  if (!std::isfinite(s.stamp)) return SweepFault::kBadStamp;
+  if (s.channels < 1) return SweepFault::kNoChannels;
+  if (s.samples < 2) return SweepFault::kTooFewSamples;
+  if (s.data.size() != static_cast<size_t>(s.channels) * static_cast<size_t>(s.samples)) {
+    return SweepFault::kSizeMismatch;
   }
   if (!std::isfinite(s.sample_interval_ns) || s.sample_interval_ns <= 0.0) {
-    msg << "sample_interval_ns = " << s.sample_interval_ns << ", must be finite and > 0";
-    return fail(SweepFault::kBadSampleInterval, msg.str());
+    return SweepFault::kBadSampleInterval;
   }
   if (!std::isfinite(s.channel_spacing_m) || s.channel_spacing_m < 0.0 ||
       (s.channels > 1 && s.channel_spacing_m == 0.0)) {
-    msg << "channel_spacing_m = " << s.channel_spacing_m << " with " << s.channels
-        << " channels: must be finite, >= 0, and > 0 when there is more than one channel";
-    return fail(SweepFault::kBadChannelSpacing, msg.str());
+    return SweepFault::kBadChannelSpacing;
   }
   for (size_t i = 0; i < s.data.size(); ++i) {
     if (!std::isfinite(s.data[i])) {
-      msg << "data[" << i << "] (channel " << i / s.samples << ", sample " << i % s.samples
-          << ") is " << s.data[i];
-      return fail(SweepFault::kNonFinite, msg.str());
+      *bad_index = i;
+      return SweepFault::kNonFinite;
     }
   }
-  return {};
+  return SweepFault::kNone;
+}
+
+}  // namespace
+
+SweepCheck validateSweep(const Sweep& s) {
+  size_t bad_index = 0;
+  const SweepFault fault = findFault(s, &bad_index);
+  if (fault == SweepFault::kNone) return {};
+  return {fault, describe(fault, s, bad_index)};
 }
 
 }  // namespace edenet

@@ -35,7 +35,8 @@ add_library(edenet_core
   src/core/sweep.cpp
   src/core/preprocess.cpp
   src/core/rolling_window.cpp
-  src/core/scan_pipeline.cpp)
+  src/core/scan_pipeline.cpp
+  src/core/travelled_distance.cpp)
 target_include_directories(edenet_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
 
 # ---- ROS wrapper library -------------------------------------------------------------
@@ -65,7 +66,8 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 # ---- Modules, one cmake file each (libraries, tools, their tests and benchmarks) ------
 find_package(benchmark QUIET)
 add_custom_target(benchmarks)  # `make bench` builds this and runs every bench_* it made
-foreach(module simulator importers edenet)
+set(EDENET_MODULES "simulator;importers;edenet" CACHE STRING "Optional modules to build (cmake/<name>.cmake)")
+foreach(module ${EDENET_MODULES})
   include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${module}.cmake OPTIONAL)
 endforeach()
 
@@ -83,7 +85,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_sweep.cpp
     test/core/test_preprocess.cpp
     test/core/test_rolling_window.cpp
-    test/core/test_scan_pipeline.cpp)
+    test/core/test_scan_pipeline.cpp
+    test/core/test_travelled_distance.cpp)
   target_link_libraries(test_scan_core edenet_core ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_bag_roundtrip test/ros/test_bag_roundtrip.cpp)
@@ -100,4 +103,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(localizer_input_checker edenet_ros ${GTEST_LIBRARIES})
   add_dependencies(localizer_input_checker edenet_localization_nodelet localizer_node)
   add_rostest(test/rostest/localizer_node.test DEPENDENCIES localizer_input_checker)
+  add_rostest_gtest(localizer_odometry_checker test/rostest/localizer_distance.test
+                    test/rostest/localizer_odometry_checker.cpp)
+  target_link_libraries(localizer_odometry_checker edenet_ros ${GTEST_LIBRARIES})
+  add_dependencies(localizer_odometry_checker edenet_localization_nodelet)
 endif()

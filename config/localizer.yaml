@@ -20,8 +20,8 @@ normalization: zscore        # per-window: none | zscore
 
 # --- Rolling window (src/core/scan_pipeline.cpp) ---------------------------------------
 window_length: 100           # L: columns per window (the paper's 100-sweep sequence)
-window_spacing_m: 0.0        # > 0: a column every window_spacing_m of travel (needs odometry;
-                             #   not yet wired in this release); 0: one column per sweep
+window_spacing_m: 0.0        # > 0: a column every window_spacing_m of travelled distance,
+                             #   from nav_msgs/Odometry on `odom`; 0: one column per sweep
 window_sweep_stride: 1       # time mode: keep every n-th sweep
 window_max_gap_s: 0.5        # longer silence between sweeps empties the window
 window_max_distance_jump_m: 2.0  # larger travelled-distance step empties the window
@@ -31,3 +31,5 @@ expected_rate_hz: 126.0      # input rate the array should deliver
 rate_tolerance: 0.5          # warn when the rate is off by more than this fraction
 input_timeout_s: 1.0         # no sweep for this long is an error
 diagnostics_period_s: 1.0    # how often /diagnostics is published
+odom_max_extrapolation_s: 0.1  # distance mode: a sweep may be this much newer than the
+                             #   newest odometry (extrapolated at the last speed)

@@ -8,6 +8,7 @@
   <arg name="name" default="localizer"/>
   <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
   <arg name="scan_topic" default="gpr/scan"/>
+  <arg name="odom_topic" default="odom"/>  <!-- used when window_spacing_m > 0 -->
   <arg name="bond" default="true"/>
 
   <group if="$(arg standalone)">
@@ -15,6 +16,7 @@
       <arg name="name" value="$(arg name)"/>
       <arg name="config" value="$(arg config)"/>
       <arg name="scan_topic" value="$(arg scan_topic)"/>
+      <arg name="odom_topic" value="$(arg odom_topic)"/>
     </include>
   </group>
   <group unless="$(arg standalone)">
@@ -26,6 +28,7 @@
       <arg name="name" value="$(arg name)"/>
       <arg name="config" value="$(arg config)"/>
       <arg name="scan_topic" value="$(arg scan_topic)"/>
+      <arg name="odom_topic" value="$(arg odom_topic)"/>
       <arg name="bond" value="$(arg bond)"/>
     </include>
   </group>

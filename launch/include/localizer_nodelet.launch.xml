@@ -4,6 +4,7 @@
   <arg name="name" default="localizer"/>
   <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
   <arg name="scan_topic" default="gpr/scan"/>
+  <arg name="odom_topic" default="odom"/>
   <arg name="bond" default="true"/>  <!-- false: load with no bond (tests; avoids a teardown race) -->
   <arg     if="$(arg bond)" name="bond_flag" value=""/>
   <arg unless="$(arg bond)" name="bond_flag" value="--no-bond"/>
@@ -11,5 +12,6 @@
         args="load edenet_localization/LocalizerNodelet $(arg manager) $(arg bond_flag)">
     <rosparam command="load" file="$(arg config)"/>
     <remap from="gpr/scan" to="$(arg scan_topic)"/>
+    <remap from="odom" to="$(arg odom_topic)"/>
   </node>
 </launch>

@@ -17,6 +17,7 @@ LocalizerParams readLocalizerParams(const ros::NodeHandle& private_nh) {
   c.rate_tolerance = p.get("rate_tolerance", c.rate_tolerance);
   c.input_timeout_s = p.get("input_timeout_s", c.input_timeout_s);
   c.diagnostics_period_s = p.get("diagnostics_period_s", c.diagnostics_period_s);
+  c.odom_max_extrapolation_s = p.get("odom_max_extrapolation_s", c.odom_max_extrapolation_s);
   auto range = [&](const char* key, double value, double lo, double hi) {
     if (!(value >= lo && value <= hi)) {
       std::ostringstream s;
@@ -29,11 +30,7 @@ LocalizerParams readLocalizerParams(const ros::NodeHandle& private_nh) {
   range("rate_tolerance", c.rate_tolerance, 0.0, 1.0);
   range("input_timeout_s", c.input_timeout_s, 0.01, 3600.0);
   range("diagnostics_period_s", c.diagnostics_period_s, 0.01, 60.0);
-  if (c.window.spacing_m > 0.0) {
-    throw ConfigError("parameter " + p.ns() +
-                      "/window_spacing_m > 0 resamples by travelled distance from odometry, "
-                      "which this release's localizer does not subscribe to yet; use 0");
-  }
+  range("odom_max_extrapolation_s", c.odom_max_extrapolation_s, 0.0, 5.0);
   p.rejectUnknownKeys();
   return c;
 }
@@ -42,6 +39,7 @@ LocalizerRos::LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
     : name_(name),
       params_(readLocalizerParams(private_nh)),
       pipeline_(params_.preprocess, params_.window),
+      travelled_(5.0, params_.odom_max_extrapolation_s),
       updater_(nh, private_nh, name) {
   updater_.setHardwareID("gpr");
   updater_.add("GPR input", this, &LocalizerRos::diagnoseInput);
@@ -49,6 +47,9 @@ LocalizerRos::LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
   last_diag_wall_ = ros::WallTime::now().toSec();
 
   scan_sub_ = nh.subscribe("gpr/scan", 200, &LocalizerRos::scanCallback, this);
+  if (pipeline_.distanceMode()) {
+    odom_sub_ = nh.subscribe("odom", 200, &LocalizerRos::odomCallback, this);
+  }
   // The timer fires even when no scan arrives, so silence shows up as an error.
   diagnostics_timer_ = private_nh.createTimer(ros::Duration(params_.diagnostics_period_s),
                                               [this](const ros::TimerEvent&) { updater_.force_update(); });
@@ -61,7 +62,12 @@ void LocalizerRos::scanCallback(const edenet_localization::GprScanConstPtr& msg)
   ++received_;
   last_receipt_wall_ = ros::WallTime::now().toSec();
   fromMsg(*msg, &sweep_);
-  const edenet::PushResult result = pipeline_.push(sweep_);
+  double distance = edenet::ScanPipeline::kNoDistance;
+  if (pipeline_.distanceMode()) {
+    std::lock_guard<std::mutex> lock(odom_mutex_);
+    if (!travelled_.at(sweep_.stamp, &distance)) distance = edenet::ScanPipeline::kNoDistance;
+  }
+  const edenet::PushResult result = pipeline_.push(sweep_, distance);
   if (!result.accepted) {
     ++rejected_[static_cast<size_t>(result.fault)];
     ROS_WARN_STREAM_THROTTLE(2.0, name_ << ": rejected GprScan (" << edenet::faultName(result.fault)
@@ -80,6 +86,14 @@ void LocalizerRos::scanCallback(const edenet_localization::GprScanConstPtr& msg)
     last_reset_message_ = result.message;
   }
   window_fill_ = pipeline_.window().fill();
+}
+
+void LocalizerRos::odomCallback(const nav_msgs::OdometryConstPtr& msg) {
+  ++odom_received_;
+  std::lock_guard<std::mutex> lock(odom_mutex_);
+  if (!travelled_.add(msg->header.stamp.toSec(), msg->pose.pose.position.x, msg->pose.pose.position.y)) {
+    ROS_WARN_STREAM_THROTTLE(2.0, name_ << ": odometry stamp went backwards; travelled distance restarts");
+  }
 }
 
 void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -101,6 +115,7 @@ void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("rejected", rejected_total);
   status.add("input rate (Hz)", rate);
   status.add("expected rate (Hz)", params_.expected_rate_hz);
+  if (pipeline_.distanceMode()) status.add("odometry messages", static_cast<uint64_t>(odom_received_));
   const double silence = received > 0 ? now - last_receipt_wall_ : INFINITY;
   status.add("seconds since last sweep", silence);
   if (received > 0) status.add("last sweep age (s)", ros::Time::now().toSec() - last_stamp_);

@@ -1,104 +1,12 @@
 // Drives a running localizer (nodelet or node) over its real topics: good sweeps fill
 // the window, each kind of bad sweep is rejected and counted by name on /diagnostics,
 // a backwards stamp resets the window, filling resumes afterwards, silence is an error.
-#include <diagnostic_msgs/DiagnosticArray.h>
-#include <gtest/gtest.h>
-#include <ros/ros.h>
-
-#include <cmath>
-#include <functional>
-#include <map>
-#include <mutex>
-#include <string>
-
-#include "edenet_localization/GprScan.h"
+#include "localizer_fixture.hpp"
 
 namespace {
 
+using edenet_test::LocalizerInput;
 using Status = diagnostic_msgs::DiagnosticStatus;
-
-class LocalizerInput : public ::testing::Test {
- protected:
-  void SetUp() override {
-    pub_ = nh_.advertise<edenet_localization::GprScan>("gpr/scan", 500);
-    sub_ = nh_.subscribe("/diagnostics", 50, &LocalizerInput::onDiagnostics, this);
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
-    while (pub_.getNumSubscribers() == 0 && ros::WallTime::now() < deadline) {
-      ros::WallDuration(0.05).sleep();
-    }
-    ASSERT_GT(pub_.getNumSubscribers(), 0u) << "localizer never subscribed to gpr/scan";
-    stamp_ = ros::Time::now();
-  }
-
-  void onDiagnostics(const diagnostic_msgs::DiagnosticArrayConstPtr& msg) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (const Status& s : msg->status) {
-      const auto colon = s.name.find(": ");
-      latest_[colon == std::string::npos ? s.name : s.name.substr(colon + 2)] = s;
-    }
-  }
-
-  edenet_localization::GprScan goodScan() {
-    edenet_localization::GprScan m;
-    stamp_ += ros::Duration(1.0 / 126.0);
-    m.header.stamp = stamp_;
-    m.header.frame_id = "gpr_array";
-    m.channels = 11;
-    m.samples = 369;
-    m.sample_interval_ns = 0.1;
-    m.channel_spacing_m = 0.075;
-    m.data.resize(11 * 369);
-    for (int c = 0; c < 11; ++c)
-      for (int d = 0; d < 369; ++d)
-        m.data[c * 369 + d] = static_cast<float>((d == 30 ? 100.0 : 0.0) + std::sin(0.3 * d + c + count_));
-    ++count_;
-    return m;
-  }
-
-  void publishGood(int n) {
-    for (int i = 0; i < n; ++i) {
-      pub_.publish(goodScan());
-      ros::WallDuration(0.004).sleep();
-    }
-  }
-
-  // Waits until status `name` satisfies `ok`; returns the last status seen.
-  Status waitFor(const std::string& name, const std::function<bool(const Status&)>& ok, double timeout = 10.0) {
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
-    Status last;
-    while (ros::WallTime::now() < deadline) {
-      ros::spinOnce();
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        auto it = latest_.find(name);
-        if (it != latest_.end()) {
-          last = it->second;
-          if (ok(last)) return last;
-        }
-      }
-      ros::WallDuration(0.02).sleep();
-    }
-    ADD_FAILURE() << "timed out waiting on diagnostic '" << name << "'; last: " << last.message;
-    return last;
-  }
-
-  static double value(const Status& s, const std::string& key) {
-    for (const auto& kv : s.values)
-      if (kv.key == key) return std::stod(kv.value);
-    return NAN;
-  }
-  static std::function<bool(const Status&)> valueIs(const std::string& key, double v) {
-    return [key, v](const Status& s) { return value(s, key) == v; };
-  }
-
-  ros::NodeHandle nh_;
-  ros::Publisher pub_;
-  ros::Subscriber sub_;
-  ros::Time stamp_;
-  int count_ = 0;
-  std::mutex mutex_;
-  std::map<std::string, Status> latest_;
-};
 
 TEST_F(LocalizerInput, ValidatesFillsResetsAndReportsSilence) {
   // 1. Good sweeps fill the 100-column window.

@@ -70,10 +70,13 @@ TEST(LocalizerParams, WrongTypeAndBadEnumAreErrors) {
   EXPECT_NE(e.find("time_zero_mode = 'sometimes'"), std::string::npos) << e;
 }
 
-TEST(LocalizerParams, DistanceModeIsRefusedUntilOdometryIsWired) {
+TEST(LocalizerParams, DistanceModeNeedsAJumpLimitAboveTheSpacing) {
   copyShipped("/distance");
   ros::param::set("/distance/window_spacing_m", 0.05);
-  EXPECT_NE(errorOf("/distance").find("window_spacing_m"), std::string::npos);
+  EXPECT_EQ(errorOf("/distance"), "");
+  ros::param::set("/distance/window_max_distance_jump_m", 0.01);
+  EXPECT_NE(errorOf("/distance").find("window_max_distance_jump_m = 0.01"), std::string::npos)
+      << errorOf("/distance");
 }
 
 TEST(LocalizerParams, IntegersAreAcceptedForRealValues) {

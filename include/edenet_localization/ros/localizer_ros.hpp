@@ -2,8 +2,9 @@
 // every subscription, parameter and diagnostic; the algorithms live in the core library.
 //
 // This release runs the front end of the localizer: each GprScan is validated,
-// preprocessed and pushed into the rolling window, and window fill, resets and rejected
-// sweeps are reported on /diagnostics. EDENet retrieval, the pose filter and the pose
+// preprocessed and pushed into the rolling window (resampled by the travelled distance
+// from `odom` when window_spacing_m > 0), and window fill, resets and rejected sweeps are
+// reported on /diagnostics. EDENet retrieval, the pose filter and the pose
 // outputs are added by later releases (see README, "Status").
 #pragma once
 
@@ -16,8 +17,11 @@
 #include <memory>
 #include <string>
 
+#include <nav_msgs/Odometry.h>
+
 #include "edenet_localization/GprScan.h"
 #include "edenet_localization/core/scan_pipeline.hpp"
+#include "edenet_localization/core/travelled_distance.hpp"
 
 namespace edenet_ros {
 
@@ -29,6 +33,7 @@ struct LocalizerParams {
   double rate_tolerance = 0.5;      ///< accepted fraction below/above expected_rate_hz
   double input_timeout_s = 1.0;     ///< no sweep for this long is an error
   double diagnostics_period_s = 1.0;
+  double odom_max_extrapolation_s = 0.1;  ///< distance mode: lookups this far past the newest odometry
 };
 
 /// Reads and validates LocalizerParams; throws ConfigError naming the parameter.
@@ -41,6 +46,7 @@ class LocalizerRos {
 
  private:
   void scanCallback(const edenet_localization::GprScanConstPtr& msg);
+  void odomCallback(const nav_msgs::OdometryConstPtr& msg);
   void diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status);
   void diagnoseWindow(diagnostic_updater::DiagnosticStatusWrapper& status);
 
@@ -49,7 +55,10 @@ class LocalizerRos {
   edenet::ScanPipeline pipeline_;
   edenet::Sweep sweep_;  // reused per callback
 
-  ros::Subscriber scan_sub_;
+  ros::Subscriber scan_sub_, odom_sub_;
+  edenet::TravelledDistance travelled_;  // guarded by odom_mutex_
+  std::mutex odom_mutex_;
+  std::atomic<uint64_t> odom_received_{0};
   diagnostic_updater::Updater updater_;
   ros::Timer diagnostics_timer_;
 

@@ -25,7 +25,7 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES edenet_core edenet_ros
+  LIBRARIES edenet_core edenet_map edenet_ros
   CATKIN_DEPENDS roscpp nodelet rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
                  diagnostic_msgs diagnostic_updater tf2 tf2_ros message_runtime
   DEPENDS EIGEN3)
@@ -38,6 +38,10 @@ add_library(edenet_core
   src/core/scan_pipeline.cpp
   src/core/travelled_distance.cpp)
 target_include_directories(edenet_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
+
+# ---- ROS-free map layer: descriptor search (FLANN), map files ------------------------
+add_library(edenet_map src/map/descriptor_index.cpp)
+target_link_libraries(edenet_map edenet_core flann::flann_cpp)
 
 # ---- ROS wrapper library -------------------------------------------------------------
 add_library(edenet_ros
@@ -55,7 +59,7 @@ target_link_libraries(localizer_node edenet_ros)
 add_library(edenet_localization_nodelet src/nodelets/localizer_nodelet.cpp)
 target_link_libraries(edenet_localization_nodelet edenet_ros)
 
-install(TARGETS edenet_core edenet_ros edenet_localization_nodelet
+install(TARGETS edenet_core edenet_map edenet_ros edenet_localization_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS localizer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -88,6 +92,9 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_scan_pipeline.cpp
     test/core/test_travelled_distance.cpp)
   target_link_libraries(test_scan_core edenet_core ${GTEST_MAIN_LIBRARIES})
+
+  catkin_add_gtest(test_map test/map/test_descriptor_index.cpp)
+  target_link_libraries(test_map edenet_map ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_bag_roundtrip test/ros/test_bag_roundtrip.cpp)
   target_link_libraries(test_bag_roundtrip edenet_ros ${GTEST_MAIN_LIBRARIES})

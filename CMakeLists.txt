@@ -36,12 +36,18 @@ add_library(edenet_core
   src/core/preprocess.cpp
   src/core/rolling_window.cpp
   src/core/scan_pipeline.cpp
-  src/core/travelled_distance.cpp)
+  src/core/travelled_distance.cpp
+  src/core/sha256.cpp)
 target_include_directories(edenet_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
 
 # ---- ROS-free map layer: descriptor search (FLANN), map files ------------------------
-add_library(edenet_map src/map/descriptor_index.cpp)
-target_link_libraries(edenet_map edenet_core flann::flann_cpp)
+find_package(HDF5 REQUIRED COMPONENTS C)
+add_library(edenet_map
+  src/map/descriptor_index.cpp
+  src/map/descriptor_map.cpp
+  src/map/map_file.cpp)
+target_include_directories(edenet_map PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(edenet_map edenet_core flann::flann_cpp ${HDF5_C_LIBRARIES})
 
 # ---- ROS wrapper library -------------------------------------------------------------
 add_library(edenet_ros
@@ -93,7 +99,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_travelled_distance.cpp)
   target_link_libraries(test_scan_core edenet_core ${GTEST_MAIN_LIBRARIES})
 
-  catkin_add_gtest(test_map test/map/test_descriptor_index.cpp)
+  catkin_add_gtest(test_map test/map/test_descriptor_index.cpp test/map/test_map_file.cpp)
   target_link_libraries(test_map edenet_map ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_bag_roundtrip test/ros/test_bag_roundtrip.cpp)

@@ -1,0 +1,199 @@
+// The map file: exact round trip, atomic writes under SIGKILL, and every refusal.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "edenet_localization/map/map_file.hpp"
+
+using edenet::DescriptorMap;
+using edenet::MapExpectations;
+using edenet::MapFileError;
+
+namespace {
+
+DescriptorMap makeMap(size_t n, int dim, unsigned seed, bool with_index) {
+  DescriptorMap m;
+  m.dim = dim;
+  m.meta.utm_zone = 19;
+  m.meta.northern = true;
+  m.meta.weights_fingerprint = "weights-" + std::to_string(seed);
+  m.meta.preprocessing = "remove_dc=1;depth_bins=64";
+  m.meta.window_length = 100;
+  m.meta.window_spacing_m = 0.05;
+  m.meta.runs = {"sunny_a.bag", "sunny_b.bag"};
+  m.meta.sources = {"ab12 /data/sunny_a.bag", "cd34 /data/sunny_b.bag"};
+  m.meta.build_time = "2026-12-12T23:00:00Z";
+  m.meta.builder = "test_map_file";
+  m.meta.index.type = with_index ? "kdtree" : "linear";
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> g;
+  std::vector<float> d(dim);
+  for (size_t i = 0; i < n; ++i) {
+    for (float& v : d) v = g(rng);
+    m.add(d.data(), 330000.0 + 0.05 * i, 4690000.0 + 0.01 * i, i % 7 ? 0.1f * i : NAN, i % 2, 1e9 + i / 126.0);
+  }
+  if (with_index) {
+    edenet::DescriptorIndex index(m.descriptors.data(), n, dim, m.meta.index);
+    m.index_blob = index.serialize();
+  }
+  return m;
+}
+
+std::string tempPath(const std::string& name) {
+  return "/tmp/edenet_test_" + std::to_string(getpid()) + "_" + name + ".h5";
+}
+
+void expectSame(const DescriptorMap& a, const DescriptorMap& b) {
+  EXPECT_EQ(a.dim, b.dim);
+  EXPECT_EQ(a.descriptors, b.descriptors);
+  EXPECT_EQ(a.easting, b.easting);
+  EXPECT_EQ(a.northing, b.northing);
+  ASSERT_EQ(a.heading.size(), b.heading.size());
+  for (size_t i = 0; i < a.heading.size(); ++i) {
+    EXPECT_TRUE(a.heading[i] == b.heading[i] || (std::isnan(a.heading[i]) && std::isnan(b.heading[i])));
+  }
+  EXPECT_EQ(a.run, b.run);
+  EXPECT_EQ(a.stamp, b.stamp);
+  EXPECT_EQ(a.index_blob, b.index_blob);
+  EXPECT_EQ(a.meta.runs, b.meta.runs);
+  EXPECT_EQ(a.meta.sources, b.meta.sources);
+  EXPECT_EQ(a.meta.weights_fingerprint, b.meta.weights_fingerprint);
+  EXPECT_EQ(a.meta.preprocessing, b.meta.preprocessing);
+  EXPECT_EQ(a.meta.utm_zone, b.meta.utm_zone);
+  EXPECT_EQ(a.meta.index.type, b.meta.index.type);
+  EXPECT_EQ(a.meta.window_spacing_m, b.meta.window_spacing_m);
+}
+
+std::string errorOf(const std::string& path, const MapExpectations& expect = {}) {
+  try {
+    edenet::readMapFile(path, expect);
+  } catch (const MapFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(MapFile, RoundTripIsExactAndLoadsItsIndex) {
+  const DescriptorMap map = makeMap(3000, 32, 1, true);
+  const std::string path = tempPath("roundtrip");
+  edenet::writeMapFile(path, map);
+  const DescriptorMap back = edenet::readMapFile(path, {map.meta.weights_fingerprint, map.meta.preprocessing, 32});
+  expectSame(map, back);
+  // The stored index loads over the loaded descriptors and finds an entry itself.
+  edenet::DescriptorIndex index(back.descriptors.data(), back.size(), back.dim, back.meta.index, back.index_blob);
+  std::vector<edenet::Neighbor> nn;
+  index.knn(back.descriptor(1234), 1, &nn);
+  EXPECT_EQ(nn[0].index, 1234u);
+  EXPECT_FLOAT_EQ(nn[0].distance, 0.0f);
+  std::remove(path.c_str());
+}
+
+TEST(MapFile, RefusesMismatchedWeightsPreprocessingAndDimension) {
+  const DescriptorMap map = makeMap(50, 8, 2, false);
+  const std::string path = tempPath("mismatch");
+  edenet::writeMapFile(path, map);
+  std::string e = errorOf(path, {"weights-99", "", 0});
+  EXPECT_NE(e.find("weights-2"), std::string::npos) << e;
+  EXPECT_NE(e.find("weights-99"), std::string::npos) << e;
+  e = errorOf(path, {"", "remove_dc=0", 0});
+  EXPECT_NE(e.find("preprocessing"), std::string::npos) << e;
+  e = errorOf(path, {"", "", 16});
+  EXPECT_NE(e.find("dimension 8"), std::string::npos) << e;
+  EXPECT_EQ(errorOf(path, {"weights-2", map.meta.preprocessing, 8}), "");
+  std::remove(path.c_str());
+}
+
+TEST(MapFile, DetectsFlippedBytesTruncationAndWrongVersion) {
+  const DescriptorMap map = makeMap(500, 16, 3, false);
+  const std::string path = tempPath("corrupt");
+  edenet::writeMapFile(path, map);
+  haddr_t offset;
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t set = H5Dopen2(file, "descriptors", H5P_DEFAULT);
+    offset = H5Dget_offset(set);  // contiguous storage: raw floats start here
+    H5Dclose(set);
+    H5Fclose(file);
+  }
+  ASSERT_NE(offset, HADDR_UNDEF);
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+
+  std::string flipped = bytes;
+  flipped[offset + 4 * 777 + 2] ^= 0x10;  // one bit of descriptor 48
+  const std::string bad = tempPath("flipped");
+  std::ofstream(bad, std::ios::binary) << flipped;
+  EXPECT_NE(errorOf(bad).find("checksum mismatch"), std::string::npos) << errorOf(bad);
+
+  for (size_t cut : {size_t(0), size_t(100), size_t(2048), bytes.size() / 2, bytes.size() - 1}) {
+    std::ofstream(bad, std::ios::binary | std::ios::trunc) << bytes.substr(0, cut);
+    const std::string e = errorOf(bad);
+    EXPECT_NE(e.find("map file " + bad), std::string::npos) << "cut at " << cut << ": " << e;
+  }
+
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t attr = H5Aopen(file, "version", H5P_DEFAULT);
+  const double two = 2.0;
+  H5Awrite(attr, H5T_NATIVE_DOUBLE, &two);
+  H5Aclose(attr);
+  H5Fclose(file);
+  EXPECT_NE(errorOf(path).find("format version 2"), std::string::npos) << errorOf(path);
+  EXPECT_NE(errorOf("/nonexistent/map.h5").find("cannot be read"), std::string::npos);
+  std::remove(path.c_str());
+  std::remove(bad.c_str());
+}
+
+// A writer killed at a random moment leaves either the old map or the new one, complete,
+// and never a half-written file at the target path.
+TEST(MapFile, KilledWriterNeverLeavesAHalfWrittenTarget) {
+  const std::string path = tempPath("atomic");
+  const DescriptorMap old_map = makeMap(100, 8, 4, false);
+  edenet::writeMapFile(path, old_map);
+  const DescriptorMap new_map = makeMap(200000, 64, 5, false);  // ~50 MB: takes a while
+  std::mt19937 rng(11);
+  int saw_old = 0, saw_new = 0, interrupted = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      edenet::writeMapFile(path, trial % 2 ? new_map : old_map);
+      _exit(0);
+    }
+    usleep(std::uniform_int_distribution<int>(0, 300000)(rng));
+    kill(child, SIGKILL);
+    waitpid(child, nullptr, 0);
+    const std::string tmp = path + ".tmp." + std::to_string(child);
+    if (access(tmp.c_str(), F_OK) == 0) {  // killed mid-write: its temporary is left behind
+      ++interrupted;
+      std::remove(tmp.c_str());
+    }
+    const DescriptorMap now = edenet::readMapFile(path);  // must verify, whatever happened
+    (now.size() == old_map.size() ? saw_old : saw_new) += 1;
+    EXPECT_TRUE(now.size() == old_map.size() || now.size() == new_map.size());
+  }
+  EXPECT_EQ(saw_old + saw_new, 6);
+  EXPECT_GE(interrupted, 2) << "the kills should land inside writes for this test to mean something";
+  std::printf("killed writers: %d of 6 mid-write; target then held the old map %d times\n", interrupted, saw_old);
+  edenet::writeMapFile(path, new_map);  // an uninterrupted write replaces it
+  EXPECT_EQ(edenet::readMapFile(path).size(), new_map.size());
+  std::remove(path.c_str());
+}
+
+TEST(MapFile, RefusesInconsistentMapsBeforeWriting) {
+  DescriptorMap map = makeMap(10, 4, 6, false);
+  map.run[3] = 7;  // no such run
+  const std::string path = tempPath("inconsistent");
+  EXPECT_THROW(edenet::writeMapFile(path, map), MapFileError);
+  EXPECT_NE(access(path.c_str(), F_OK), 0) << "nothing may be left at the target";
+}

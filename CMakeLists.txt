@@ -25,7 +25,7 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES edenet_core edenet_map edenet_ros
+  LIBRARIES edenet_core edenet_map edenet_localize edenet_ros
   CATKIN_DEPENDS roscpp nodelet rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
                  diagnostic_msgs diagnostic_updater tf2 tf2_ros message_runtime
   DEPENDS EIGEN3)
@@ -49,6 +49,12 @@ add_library(edenet_map
 target_include_directories(edenet_map PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(edenet_map edenet_core flann::flann_cpp ${HDF5_C_LIBRARIES})
 
+# ---- ROS-free localization: map trajectories and the place filter ---------------------
+add_library(edenet_localize
+  src/localize/map_track.cpp
+  src/localize/place_filter.cpp)
+target_link_libraries(edenet_localize edenet_map)
+
 # ---- ROS wrapper library -------------------------------------------------------------
 add_library(edenet_ros
   src/ros/conversions.cpp
@@ -65,7 +71,7 @@ target_link_libraries(localizer_node edenet_ros)
 add_library(edenet_localization_nodelet src/nodelets/localizer_nodelet.cpp)
 target_link_libraries(edenet_localization_nodelet edenet_ros)
 
-install(TARGETS edenet_core edenet_map edenet_ros edenet_localization_nodelet
+install(TARGETS edenet_core edenet_map edenet_localize edenet_ros edenet_localization_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS localizer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -101,6 +107,9 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_map test/map/test_descriptor_index.cpp test/map/test_map_file.cpp)
   target_link_libraries(test_map edenet_map ${GTEST_MAIN_LIBRARIES})
+
+  catkin_add_gtest(test_localize test/localize/test_place_filter.cpp)
+  target_link_libraries(test_localize edenet_localize ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_bag_roundtrip test/ros/test_bag_roundtrip.cpp)
   target_link_libraries(test_bag_roundtrip edenet_ros ${GTEST_MAIN_LIBRARIES})

@@ -1,0 +1,94 @@
+// Temporal consistency over single-window retrievals: a particle filter whose particles
+// live ON the map's trajectories (a run and an arc length along it), moved by the
+// travelled distance and weighed by how well the query descriptor matches the map entry
+// under each particle.
+//
+// Why this shape: the vehicle can only be where the map was recorded, so a hypothesis
+// is one number along a known road, not a free 2-D pose; motion is then exact up to the
+// odometry's scale error. Retrievals are noisy and consecutive windows overlap almost
+// completely, so (1) the likelihood has a floor (a match worse than outlier_distance is
+// "no information", which caps what one wrong window can do) and (2) a few particles are
+// re-seeded every update at the global retrievals, so a kidnapped vehicle is found again
+// as soon as consistent evidence accumulates somewhere else.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "edenet_localization/localize/map_track.hpp"
+#include "edenet_localization/map/descriptor_index.hpp"
+
+namespace edenet {
+
+struct FilterConfig {
+  int particles = 400;
+  double likelihood_sigma = 0.25;     ///< descriptor-distance scale of a match
+  double outlier_distance = 0.75;     ///< matches worse than this all count the same
+  double motion_noise = 0.05;         ///< 1-sigma odometry scale error (fraction of distance)
+  double motion_noise_floor_m = 0.02; ///< 1-sigma diffusion per prediction
+  double injection_fraction = 0.05;   ///< particles re-seeded at the retrievals per update
+  double injection_weight = 0.1;      ///< their weight, relative to the mean weight
+  double cluster_radius_m = 3.0;      ///< particles this close form one place
+  double confidence_radius_m = 2.0;   ///< confidence = posterior mass this close to the estimate
+  double tracking_confidence = 0.5;   ///< at or above: TRACKING
+  double lost_confidence = 0.2;       ///< below: LOST (between: RELOCALIZING)
+  unsigned seed = 1;
+
+  /// Empty when valid, otherwise "name = value: what is allowed".
+  std::string validate() const;
+};
+
+enum class FilterStatus { kInitializing, kLost, kRelocalizing, kTracking };
+const char* filterStatusName(FilterStatus status);
+
+struct FilterEstimate {
+  FilterStatus status = FilterStatus::kInitializing;
+  double easting = 0.0, northing = 0.0;
+  double heading = 0.0;           ///< ENU yaw of the map trajectory there (rad)
+  bool heading_valid = false;
+  double stddev_m = 0.0;          ///< spread of the winning cluster
+  double confidence = 0.0;        ///< posterior mass within confidence_radius_m
+  uint32_t entry = 0;             ///< map entry nearest the estimate
+};
+
+class PlaceFilter {
+ public:
+  /// Borrows `track` (and its map). Throws std::invalid_argument on a bad config.
+  PlaceFilter(const MapTrack& track, const FilterConfig& config);
+
+  /// Forgets everything: the next update starts from the retrievals alone.
+  void reset();
+  /// Moves every hypothesis `distance_m` along its run (>= 0; odometry or a prior).
+  void predict(double distance_m);
+  /// Weighs the hypotheses by `query` (the window's descriptor) and re-seeds some at
+  /// `retrieved` (k-NN results for the same query, best first).
+  void update(const float* query, const std::vector<Neighbor>& retrieved);
+  /// The current answer (computed on demand: O(particles^2)).
+  FilterEstimate estimate() const;
+  /// Map entries within `radius_m` of the particles' places (for a prior-bounded search).
+  void entriesNear(double radius_m, std::vector<uint32_t>* out) const;
+
+  bool initialized() const { return !particles_.empty(); }
+  const FilterConfig& config() const { return config_; }
+
+ private:
+  struct Particle {
+    int run;
+    double arc;
+    double weight;
+  };
+  double likelihood(const float* query, const Particle& p) const;
+  void inject(const std::vector<Neighbor>& retrieved, double weight, size_t count);
+  void normalize();
+  void resampleIfDegenerate();
+
+  const MapTrack& track_;
+  FilterConfig config_;
+  std::vector<Particle> particles_;
+  mutable std::vector<double> x_, y_;  // scratch for estimate()
+  std::mt19937 rng_;
+};
+
+}  // namespace edenet

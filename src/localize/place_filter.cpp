@@ -1,0 +1,197 @@
+#include "edenet_localization/localize/place_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace edenet {
+
+std::string FilterConfig::validate() const {
+  std::ostringstream s;
+  auto bad = [&s](const char* name, double v, const char* allowed) {
+    s << name << " = " << v << ": " << allowed;
+    return s.str();
+  };
+  if (particles < 10 || particles > 100000) return bad("filter_particles", particles, "must be in [10, 100000]");
+  if (!(likelihood_sigma > 0)) return bad("filter_likelihood_sigma", likelihood_sigma, "must be > 0");
+  if (!(outlier_distance > 0)) return bad("filter_outlier_distance", outlier_distance, "must be > 0");
+  if (!(motion_noise >= 0 && motion_noise < 1)) return bad("filter_motion_noise", motion_noise, "must be in [0, 1)");
+  if (!(motion_noise_floor_m >= 0)) return bad("filter_motion_noise_floor_m", motion_noise_floor_m, "must be >= 0");
+  if (!(injection_fraction > 0 && injection_fraction <= 0.5))
+    return bad("filter_injection_fraction", injection_fraction, "must be in (0, 0.5]");
+  if (!(injection_weight > 0 && injection_weight <= 1))
+    return bad("filter_injection_weight", injection_weight, "must be in (0, 1]");
+  if (!(cluster_radius_m > 0)) return bad("filter_cluster_radius_m", cluster_radius_m, "must be > 0");
+  if (!(confidence_radius_m > 0)) return bad("filter_confidence_radius_m", confidence_radius_m, "must be > 0");
+  if (!(lost_confidence >= 0 && lost_confidence <= tracking_confidence && tracking_confidence <= 1))
+    return bad("filter_lost_confidence", lost_confidence, "must satisfy 0 <= lost <= tracking <= 1");
+  return "";
+}
+
+const char* filterStatusName(FilterStatus status) {
+  switch (status) {
+    case FilterStatus::kInitializing: return "initializing";
+    case FilterStatus::kLost: return "lost";
+    case FilterStatus::kRelocalizing: return "relocalizing";
+    case FilterStatus::kTracking: return "tracking";
+  }
+  return "unknown";
+}
+
+PlaceFilter::PlaceFilter(const MapTrack& track, const FilterConfig& config)
+    : track_(track), config_(config), rng_(config.seed) {
+  const std::string error = config.validate();
+  if (!error.empty()) throw std::invalid_argument("filter parameter " + error);
+  if (track.map().size() == 0) throw std::invalid_argument("filter: the map is empty");
+}
+
+void PlaceFilter::reset() {
+  particles_.clear();
+  rng_.seed(config_.seed);
+}
+
+void PlaceFilter::predict(double distance_m) {
+  const double sigma = config_.motion_noise * std::fabs(distance_m) + config_.motion_noise_floor_m;
+  std::normal_distribution<double> noise(0.0, sigma);
+  for (Particle& p : particles_) {
+    p.arc = std::clamp(p.arc + distance_m + noise(rng_), 0.0, track_.length(p.run));
+  }
+}
+
+double PlaceFilter::likelihood(const float* query, const Particle& p) const {
+  const DescriptorMap& map = track_.map();
+  const float* d = map.descriptor(track_.entryAt(p.run, p.arc));
+  double sq = 0.0;
+  for (int j = 0; j < map.dim; ++j) sq += (query[j] - d[j]) * static_cast<double>(query[j] - d[j]);
+  const double two_s2 = 2.0 * config_.likelihood_sigma * config_.likelihood_sigma;
+  // The floor: beyond outlier_distance a match carries no information.
+  return std::exp(-sq / two_s2) + std::exp(-config_.outlier_distance * config_.outlier_distance / two_s2);
+}
+
+void PlaceFilter::inject(const std::vector<Neighbor>& retrieved, double weight, size_t count) {
+  if (retrieved.empty()) return;
+  // Lowest weights make room; the new particles go to the retrievals in rank order.
+  std::sort(particles_.begin(), particles_.end(), [](const Particle& a, const Particle& b) { return a.weight > b.weight; });
+  if (particles_.size() + count > static_cast<size_t>(config_.particles)) {
+    const size_t capacity = static_cast<size_t>(config_.particles);
+    particles_.resize(count >= capacity ? 0 : capacity - count);
+  }
+  for (size_t k = 0; k < count; ++k) {
+    const uint32_t entry = retrieved[k % retrieved.size()].index;
+    particles_.push_back({track_.runOf(entry), track_.arcOf(entry), weight});
+  }
+}
+
+void PlaceFilter::normalize() {
+  double total = 0.0;
+  for (const Particle& p : particles_) total += p.weight;
+  if (!(total > 0)) {
+    for (Particle& p : particles_) p.weight = 1.0 / particles_.size();
+    return;
+  }
+  for (Particle& p : particles_) p.weight /= total;
+}
+
+void PlaceFilter::resampleIfDegenerate() {
+  double sum_sq = 0.0;
+  for (const Particle& p : particles_) sum_sq += p.weight * p.weight;
+  const double ess = 1.0 / sum_sq;
+  if (ess >= 0.5 * particles_.size()) return;
+  // Systematic resampling: low variance, keeps the particle count.
+  std::vector<Particle> out;
+  out.reserve(particles_.size());
+  const size_t n = particles_.size();
+  const double step = 1.0 / n;
+  double u = std::uniform_real_distribution<double>(0.0, step)(rng_);
+  double cumulative = particles_[0].weight;
+  size_t i = 0;
+  for (size_t k = 0; k < n; ++k, u += step) {
+    while (u > cumulative && i + 1 < n) cumulative += particles_[++i].weight;
+    out.push_back({particles_[i].run, particles_[i].arc, step});
+  }
+  particles_.swap(out);
+}
+
+void PlaceFilter::update(const float* query, const std::vector<Neighbor>& retrieved) {
+  if (particles_.empty()) {
+    // First evidence: every particle starts at a retrieval.
+    inject(retrieved, 1.0, static_cast<size_t>(config_.particles));
+  } else {
+    const size_t count = std::max<size_t>(1, static_cast<size_t>(config_.injection_fraction * config_.particles));
+    inject(retrieved, config_.injection_weight / particles_.size(), count);
+  }
+  if (particles_.empty()) return;
+  for (Particle& p : particles_) p.weight *= likelihood(query, p);
+  normalize();
+  resampleIfDegenerate();
+}
+
+FilterEstimate PlaceFilter::estimate() const {
+  FilterEstimate e;
+  if (particles_.empty()) return e;
+  const size_t n = particles_.size();
+  x_.resize(n);
+  y_.resize(n);
+  for (size_t i = 0; i < n; ++i) track_.positionAt(particles_[i].run, particles_[i].arc, &x_[i], &y_[i]);
+  // The densest place: the particle with the most posterior mass within cluster_radius_m.
+  const double r2 = config_.cluster_radius_m * config_.cluster_radius_m;
+  size_t best = 0;
+  double best_mass = -1.0;
+  for (size_t i = 0; i < n; ++i) {
+    double mass = 0.0;
+    for (size_t j = 0; j < n; ++j) {
+      const double dx = x_[i] - x_[j], dy = y_[i] - y_[j];
+      if (dx * dx + dy * dy <= r2) mass += particles_[j].weight;
+    }
+    if (mass > best_mass) {
+      best_mass = mass;
+      best = i;
+    }
+  }
+  double mx = 0.0, my = 0.0, mw = 0.0;
+  for (size_t j = 0; j < n; ++j) {
+    const double dx = x_[best] - x_[j], dy = y_[best] - y_[j];
+    if (dx * dx + dy * dy <= r2) {
+      mx += particles_[j].weight * x_[j];
+      my += particles_[j].weight * y_[j];
+      mw += particles_[j].weight;
+    }
+  }
+  e.easting = mx / mw;
+  e.northing = my / mw;
+  double var = 0.0, near = 0.0;
+  const double c2 = config_.confidence_radius_m * config_.confidence_radius_m;
+  for (size_t j = 0; j < n; ++j) {
+    const double dx = x_[j] - e.easting, dy = y_[j] - e.northing;
+    const double d2 = dx * dx + dy * dy;
+    if (d2 <= r2) var += particles_[j].weight * d2;
+    if (d2 <= c2) near += particles_[j].weight;
+  }
+  e.stddev_m = std::sqrt(var / mw);
+  e.confidence = std::min(1.0, near);
+  const Particle& p = particles_[best];
+  e.entry = track_.entryAt(p.run, p.arc);
+  const float yaw = track_.map().heading[e.entry];
+  e.heading_valid = std::isfinite(yaw);
+  e.heading = e.heading_valid ? yaw : 0.0;
+  e.status = e.confidence >= config_.tracking_confidence ? FilterStatus::kTracking
+             : e.confidence < config_.lost_confidence    ? FilterStatus::kLost
+                                                         : FilterStatus::kRelocalizing;
+  return e;
+}
+
+void PlaceFilter::entriesNear(double radius_m, std::vector<uint32_t>* out) const {
+  out->clear();
+  for (const Particle& p : particles_) {
+    const double step = 0.5;  // visit entries along the run around the particle
+    for (double s = p.arc - radius_m; s <= p.arc + radius_m; s += step) {
+      out->push_back(track_.entryAt(p.run, std::clamp(s, 0.0, track_.length(p.run))));
+    }
+  }
+  std::sort(out->begin(), out->end());
+  out->erase(std::unique(out->begin(), out->end()), out->end());
+}
+
+}  // namespace edenet

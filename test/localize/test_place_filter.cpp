@@ -1,0 +1,199 @@
+// The filter on a synthetic map whose descriptors vary smoothly along a 1 km road:
+// convergence, robustness to one wrong window, recovery after a kidnap.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "edenet_localization/localize/place_filter.hpp"
+
+using namespace edenet;
+
+namespace {
+
+constexpr int kDim = 32;
+constexpr double kSpacing = 0.5;   // m between map entries
+constexpr double kLength = 1000.0; // m of road
+
+// A smooth random unit descriptor field along the road: each dimension a sum of
+// sinusoids with wavelengths of 3-20 m, so windows ~1 m apart look alike and windows
+// tens of metres apart do not.
+class Field {
+ public:
+  explicit Field(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> wave(2 * M_PI / 20.0, 2 * M_PI / 3.0), phase(0, 2 * M_PI);
+    for (int j = 0; j < kDim; ++j)
+      for (int k = 0; k < 4; ++k) terms_.push_back({wave(rng), phase(rng)});
+  }
+  std::vector<float> at(double s, double noise = 0.0, std::mt19937* rng = nullptr) const {
+    std::vector<float> d(kDim);
+    std::normal_distribution<double> g(0.0, noise > 0 ? noise : 1.0);
+    double norm = 0.0;
+    for (int j = 0; j < kDim; ++j) {
+      double v = 0.0;
+      for (int k = 0; k < 4; ++k) v += std::cos(terms_[j * 4 + k].first * s + terms_[j * 4 + k].second);
+      if (noise > 0) v += g(*rng);
+      d[j] = static_cast<float>(v);
+      norm += v * v;
+    }
+    for (float& v : d) v = static_cast<float>(v / std::sqrt(norm));
+    return d;
+  }
+
+ private:
+  std::vector<std::pair<double, double>> terms_;
+};
+
+struct Scene {
+  Field field{5};
+  DescriptorMap map;
+  std::unique_ptr<MapTrack> track;
+  std::unique_ptr<DescriptorIndex> index;
+  Scene() {
+    map.dim = kDim;
+    map.meta.utm_zone = 19;
+    map.meta.runs = {"mapping"};
+    // The road runs east then bends north-east: arc length != easting.
+    for (double s = 0; s <= kLength; s += kSpacing) {
+      const double e = s < 500 ? s : 500 + (s - 500) * std::cos(M_PI / 4);
+      const double n = s < 500 ? 0 : (s - 500) * std::sin(M_PI / 4);
+      map.add(field.at(s).data(), 300000.0 + e, 4700000.0 + n, s < 500 ? 0.0f : static_cast<float>(M_PI / 4), 0, s);
+    }
+    track = std::make_unique<MapTrack>(map);
+    IndexConfig linear;
+    linear.type = "linear";
+    index = std::make_unique<DescriptorIndex>(map.descriptors.data(), map.size(), kDim, linear);
+  }
+  void truthAt(double s, double* e, double* n) const { track->positionAt(0, s, e, n); }
+};
+
+// One filter step: drive `step` metres (odometry says `odom`), observe the ground at `s`.
+FilterEstimate step(const Scene& scene, PlaceFilter& filter, double odom, double observe_s, std::mt19937& rng,
+                    double noise = 0.35) {
+  filter.predict(odom);
+  const std::vector<float> q = scene.field.at(observe_s, noise, &rng);
+  std::vector<Neighbor> nn;
+  scene.index->knn(q.data(), 10, &nn);
+  filter.update(q.data(), nn);
+  return filter.estimate();
+}
+
+double errorTo(const Scene& scene, const FilterEstimate& e, double s) {
+  double x, y;
+  scene.truthAt(s, &x, &y);
+  return std::hypot(e.easting - x, e.northing - y);
+}
+
+}  // namespace
+
+TEST(MapTrack, OrdersRunsByTimeAndMeasuresArcLength) {
+  DescriptorMap m;
+  m.dim = 1;
+  m.meta.runs = {"a", "b"};
+  const float d = 0;
+  // Run 1 added out of time order; run 0 is a 3-4-5 triangle leg.
+  m.add(&d, 3, 4, 0, 0, 1.0);
+  m.add(&d, 10, 0, 0, 1, 7.0);
+  m.add(&d, 0, 0, 0, 0, 0.0);
+  m.add(&d, 0, 0, 0, 1, 5.0);
+  m.add(&d, 5, 0, 0, 1, 6.0);
+  MapTrack t(m);
+  EXPECT_EQ(t.runs(), 2);
+  EXPECT_DOUBLE_EQ(t.length(0), 5.0);
+  EXPECT_DOUBLE_EQ(t.length(1), 10.0);
+  EXPECT_EQ(t.entryAt(1, 2.0), 3u);   // nearest to s = 2 is the entry at s = 0
+  EXPECT_EQ(t.entryAt(1, 3.0), 4u);   // ... and to s = 3 the one at s = 5
+  EXPECT_EQ(t.entryAt(1, 99.0), 1u);  // clamped to the end
+  double e, n;
+  t.positionAt(0, 2.5, &e, &n);
+  EXPECT_DOUBLE_EQ(e, 1.5);
+  EXPECT_DOUBLE_EQ(n, 2.0);
+  EXPECT_EQ(t.runOf(4), 1);
+  EXPECT_DOUBLE_EQ(t.arcOf(1), 10.0);
+}
+
+TEST(PlaceFilter, ConvergesAndTracksWithOdometryScaleError) {
+  Scene scene;
+  PlaceFilter filter(*scene.track, FilterConfig());
+  EXPECT_EQ(filter.estimate().status, FilterStatus::kInitializing);
+  std::mt19937 rng(1);
+  double s = 100.0;
+  FilterEstimate e;
+  for (int i = 0; i < 80; ++i) {
+    s += 1.0;
+    e = step(scene, filter, 1.03, s, rng);  // odometry over-reads by 3 %
+    if (i >= 10) {
+      EXPECT_LT(errorTo(scene, e, s), 1.5) << "update " << i;
+      EXPECT_EQ(e.status, FilterStatus::kTracking) << "update " << i << " confidence " << e.confidence;
+    }
+  }
+  EXPECT_GT(e.confidence, 0.5);
+  EXPECT_LT(e.stddev_m, 2.0);
+  EXPECT_TRUE(e.heading_valid);
+  EXPECT_NEAR(e.heading, 0.0, 1e-6);  // still on the eastward leg at s = 180
+}
+
+TEST(PlaceFilter, OneWrongWindowDoesNotMoveThePose) {
+  Scene scene;
+  PlaceFilter filter(*scene.track, FilterConfig());
+  std::mt19937 rng(2);
+  double s = 300.0;
+  for (int i = 0; i < 20; ++i) step(scene, filter, 1.0, s += 1.0, rng);
+  // A window that looks exactly like a place 400 m away.
+  const FilterEstimate after = step(scene, filter, 1.0, s + 400.0, rng, 0.0);
+  s += 1.0;
+  EXPECT_LT(errorTo(scene, after, s), 1.5);
+  const FilterEstimate next = step(scene, filter, 1.0, s += 1.0, rng);
+  EXPECT_LT(errorTo(scene, next, s), 1.5);
+  EXPECT_EQ(next.status, FilterStatus::kTracking);
+}
+
+TEST(PlaceFilter, RecoversAfterAKidnap) {
+  Scene scene;
+  PlaceFilter filter(*scene.track, FilterConfig());
+  std::mt19937 rng(3);
+  double s = 200.0;
+  for (int i = 0; i < 20; ++i) step(scene, filter, 1.0, s += 1.0, rng);
+  ASSERT_EQ(filter.estimate().status, FilterStatus::kTracking);
+  // The vehicle is carried 450 m along the road (onto the bent leg) without odometry.
+  s += 450.0;
+  bool noticed = false;
+  int recovered_after = -1;
+  for (int i = 0; i < 30; ++i) {
+    const FilterEstimate e = step(scene, filter, 1.0, s += 1.0, rng);
+    if (e.status != FilterStatus::kTracking || errorTo(scene, e, s) > 5.0) noticed = true;
+    if (recovered_after < 0 && e.status == FilterStatus::kTracking && errorTo(scene, e, s) < 1.5) {
+      recovered_after = i;
+    }
+  }
+  EXPECT_TRUE(noticed);
+  ASSERT_GE(recovered_after, 0) << "never re-localized";
+  EXPECT_LE(recovered_after, 10) << "re-localized only after " << recovered_after << " m";
+}
+
+TEST(PlaceFilter, EntriesNearCoverTheHypotheses) {
+  Scene scene;
+  PlaceFilter filter(*scene.track, FilterConfig());
+  std::mt19937 rng(4);
+  double s = 50.0;
+  for (int i = 0; i < 15; ++i) step(scene, filter, 1.0, s += 1.0, rng);
+  std::vector<uint32_t> near;
+  filter.entriesNear(5.0, &near);
+  const uint32_t truth = scene.track->entryAt(0, s);
+  EXPECT_TRUE(std::binary_search(near.begin(), near.end(), truth));
+  // Neighbourhoods of the tracked place and of the few re-seeded retrievals, not the
+  // whole 2001-entry map.
+  EXPECT_LT(near.size(), 300u);
+}
+
+TEST(FilterConfig, ValidateNamesTheParameter) {
+  FilterConfig c;
+  EXPECT_EQ(c.validate(), "");
+  c.particles = 3;
+  EXPECT_NE(c.validate().find("filter_particles = 3"), std::string::npos);
+  c = FilterConfig();
+  c.lost_confidence = 0.9;
+  EXPECT_NE(c.validate().find("filter_lost_confidence"), std::string::npos);
+}

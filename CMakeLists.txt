@@ -37,7 +37,9 @@ add_library(edenet_core
   src/core/rolling_window.cpp
   src/core/scan_pipeline.cpp
   src/core/travelled_distance.cpp
-  src/core/sha256.cpp)
+  src/core/sha256.cpp
+  src/core/params.cpp
+  src/core/flat_yaml.cpp)
 target_include_directories(edenet_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
 
 # ---- ROS-free map layer: descriptor search (FLANN), map files ------------------------
@@ -102,8 +104,10 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_preprocess.cpp
     test/core/test_rolling_window.cpp
     test/core/test_scan_pipeline.cpp
-    test/core/test_travelled_distance.cpp)
+    test/core/test_travelled_distance.cpp
+    test/core/test_params.cpp)
   target_link_libraries(test_scan_core edenet_core ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_scan_core PRIVATE EDENET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   catkin_add_gtest(test_map test/map/test_descriptor_index.cpp test/map/test_map_file.cpp)
   target_link_libraries(test_map edenet_map ${GTEST_MAIN_LIBRARIES})

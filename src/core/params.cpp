@@ -1,0 +1,100 @@
+#include "edenet_localization/core/params.hpp"
+
+#include <sstream>
+
+namespace edenet {
+
+namespace {
+[[noreturn]] void wrongType(const ParamReader& p, const std::string& key, const char* type) {
+  throw ConfigError("parameter " + p.name(key) + " must be " + type);
+}
+}  // namespace
+
+bool ParamReader::get(const std::string& key, bool fallback) {
+  read_.insert(key);
+  if (!source_.has(key)) return fallback;
+  if (!source_.getBool(key, &fallback)) wrongType(*this, key, "a boolean");
+  return fallback;
+}
+
+int ParamReader::get(const std::string& key, int fallback) {
+  read_.insert(key);
+  if (!source_.has(key)) return fallback;
+  if (!source_.getInt(key, &fallback)) wrongType(*this, key, "an integer");
+  return fallback;
+}
+
+double ParamReader::get(const std::string& key, double fallback) {
+  read_.insert(key);
+  if (!source_.has(key)) return fallback;
+  if (!source_.getDouble(key, &fallback)) wrongType(*this, key, "a number");
+  return fallback;
+}
+
+std::string ParamReader::get(const std::string& key, const std::string& fallback) {
+  read_.insert(key);
+  std::string value = fallback;
+  if (!source_.has(key)) return value;
+  if (!source_.getString(key, &value)) wrongType(*this, key, "a string");
+  return value;
+}
+
+void ParamReader::requireRange(const std::string& key, double value, double lo, double hi) const {
+  if (value >= lo && value <= hi) return;
+  std::ostringstream s;
+  s << "parameter " << name(key) << " = " << value << ": must be in [" << lo << ", " << hi << "]";
+  throw ConfigError(s.str());
+}
+
+void ParamReader::rejectUnknownKeys() const {
+  std::ostringstream msg;
+  int unknown = 0;
+  for (const std::string& key : source_.keys()) {
+    if (read_.count(key)) continue;
+    msg << (unknown++ ? " " : "") << key;
+  }
+  if (unknown == 0) return;
+  throw ConfigError("unknown parameter(s) in " + source_.where() + ": " + msg.str() +
+                    " (misspelt? the accepted keys are documented in config/localizer.yaml)");
+}
+
+PreprocessConfig readPreprocessConfig(ParamReader& p) {
+  PreprocessConfig c;  // its member initialisers are the one source of defaults
+  c.remove_dc = p.get("remove_dc", c.remove_dc);
+  c.dewow_window_ns = p.get("dewow_window_ns", c.dewow_window_ns);
+  const std::string mode = p.get("time_zero_mode", timeZeroModeName(c.time_zero_mode));
+  if (!parseTimeZeroMode(mode, &c.time_zero_mode)) {
+    throw ConfigError("parameter " + p.name("time_zero_mode") + " = '" + mode +
+                      "': must be fixed, first_break or first_break_common");
+  }
+  c.time_zero_ns = p.get("time_zero_ns", c.time_zero_ns);
+  c.first_break_threshold = p.get("first_break_threshold", c.first_break_threshold);
+  c.first_break_offset_ns = p.get("first_break_offset_ns", c.first_break_offset_ns);
+  c.crop_start_ns = p.get("crop_start_ns", c.crop_start_ns);
+  c.crop_end_ns = p.get("crop_end_ns", c.crop_end_ns);
+  c.depth_bins = p.get("depth_bins", c.depth_bins);
+  c.gain_linear_per_ns = p.get("gain_linear_per_ns", c.gain_linear_per_ns);
+  c.gain_exp_db_per_ns = p.get("gain_exp_db_per_ns", c.gain_exp_db_per_ns);
+  c.gain_max = p.get("gain_max", c.gain_max);
+  const std::string norm = p.get("normalization", normalizationName(c.normalization));
+  if (!parseNormalization(norm, &c.normalization)) {
+    throw ConfigError("parameter " + p.name("normalization") + " = '" + norm + "': must be none or zscore");
+  }
+  const std::string error = c.validate();
+  if (!error.empty()) throw ConfigError("parameter " + p.name(error));
+  return c;
+}
+
+WindowConfig readWindowConfig(ParamReader& p) {
+  WindowConfig c;
+  c.length = p.get("window_length", c.length);
+  c.spacing_m = p.get("window_spacing_m", c.spacing_m);
+  c.sweep_stride = p.get("window_sweep_stride", c.sweep_stride);
+  c.max_gap_s = p.get("window_max_gap_s", c.max_gap_s);
+  c.max_distance_jump_m = p.get("window_max_distance_jump_m", c.max_distance_jump_m);
+  const std::string error = c.validate();
+  if (!error.empty()) throw ConfigError("parameter " + p.name(error));
+  return c;
+}
+
+}  // namespace edenet

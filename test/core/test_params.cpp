@@ -1,0 +1,106 @@
+// Config files through FlatYaml and ParamReader: the shipped yaml loads, and every kind
+// of mistake is named with its file, line or key.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "edenet_localization/core/flat_yaml.hpp"
+
+using edenet::ConfigError;
+using edenet::FlatYaml;
+using edenet::ParamReader;
+
+namespace {
+
+std::string parseError(const std::string& text) {
+  try {
+    FlatYaml::parse(text, "test.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string readError(const std::string& text) {
+  try {
+    const FlatYaml y = FlatYaml::parse(text, "test.yaml");
+    ParamReader p(y);
+    edenet::readPreprocessConfig(p);
+    edenet::readWindowConfig(p);
+    p.rejectUnknownKeys();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(FlatYaml, ShippedLocalizerConfigLoads) {
+  const FlatYaml y = FlatYaml::load(std::string(EDENET_SOURCE_DIR) + "/config/localizer.yaml");
+  ParamReader p(y);
+  const edenet::PreprocessConfig pre = edenet::readPreprocessConfig(p);
+  const edenet::WindowConfig win = edenet::readWindowConfig(p);
+  EXPECT_EQ(pre.time_zero_mode, edenet::TimeZeroMode::kFirstBreakCommon);
+  EXPECT_DOUBLE_EQ(pre.dewow_window_ns, 5.0);
+  EXPECT_DOUBLE_EQ(pre.crop_end_ns, 32.0);
+  EXPECT_EQ(pre.depth_bins, 64);
+  EXPECT_TRUE(pre.remove_dc);
+  EXPECT_EQ(win.length, 100);
+  double rate = 0;
+  ASSERT_TRUE(y.getDouble("expected_rate_hz", &rate));
+  EXPECT_DOUBLE_EQ(rate, 126.0);
+}
+
+TEST(FlatYaml, ParsesScalarsCommentsAndQuotes) {
+  const FlatYaml y = FlatYaml::parse("a: 3   # three\nb: 2.5e-1\nc: true\nd: 'x # not a comment'\n\n# only\ne: word\n",
+                                     "t");
+  int a = 0;
+  double b = 0;
+  bool c = false;
+  std::string d, e;
+  EXPECT_TRUE(y.getInt("a", &a));
+  EXPECT_EQ(a, 3);
+  EXPECT_TRUE(y.getDouble("a", &b));  // integers are numbers too
+  EXPECT_TRUE(y.getDouble("b", &b));
+  EXPECT_DOUBLE_EQ(b, 0.25);
+  EXPECT_FALSE(y.getInt("b", &a));
+  EXPECT_TRUE(y.getBool("c", &c));
+  EXPECT_TRUE(c);
+  EXPECT_TRUE(y.getString("d", &d));
+  EXPECT_EQ(d, "x # not a comment");
+  EXPECT_FALSE(y.getDouble("d", &b));
+  EXPECT_TRUE(y.getString("e", &e));
+  EXPECT_EQ(y.keys().size(), 5u);
+}
+
+TEST(FlatYaml, RejectsWhatItCannotRepresentNamingTheLine) {
+  EXPECT_NE(parseError("a: 1\n  b: 2\n").find("test.yaml:2: nested"), std::string::npos);
+  EXPECT_NE(parseError("a: 1\na: 2\n").find("test.yaml:2: duplicate key 'a'"), std::string::npos);
+  EXPECT_NE(parseError("a: 'open\n").find("unterminated quote"), std::string::npos);
+  EXPECT_NE(parseError("a: [1, 2]\n").find("lists and maps"), std::string::npos);
+  EXPECT_NE(parseError("just words\n").find("expected 'key: value'"), std::string::npos);
+  EXPECT_NE(parseError("a:\n").find("has no value"), std::string::npos);
+  EXPECT_THROW(FlatYaml::load("/nonexistent/config.yaml"), ConfigError);
+}
+
+TEST(ParamReader, NamesWrongTypesBadValuesAndUnknownKeys) {
+  EXPECT_NE(readError("depth_bins: 64.5\n").find("test.yaml/depth_bins must be an integer"), std::string::npos);
+  EXPECT_NE(readError("remove_dc: 'yes'\n").find("remove_dc must be a boolean"), std::string::npos);
+  EXPECT_NE(readError("depth_bins: 1\n").find("test.yaml/depth_bins = 1"), std::string::npos);
+  EXPECT_NE(readError("time_zero_mode: sometimes\n").find("time_zero_mode = 'sometimes'"), std::string::npos);
+  const std::string typo = readError("dewow_windw_ns: 3\n");
+  EXPECT_NE(typo.find("unknown parameter(s) in test.yaml: dewow_windw_ns"), std::string::npos) << typo;
+  EXPECT_EQ(readError("depth_bins: 32\nwindow_length: 50\n"), "");
+}
+
+TEST(FlatYaml, SetOverridesAValue) {
+  FlatYaml y = FlatYaml::parse("depth_bins: 64\n", "t");
+  y.set("depth_bins", "32");
+  y.set("crop_end_ns", "20");
+  ParamReader p(y);
+  const edenet::PreprocessConfig pre = edenet::readPreprocessConfig(p);
+  EXPECT_EQ(pre.depth_bins, 32);
+  EXPECT_DOUBLE_EQ(pre.crop_end_ns, 20.0);
+  EXPECT_THROW(y.set("bad key", "1"), ConfigError);
+}

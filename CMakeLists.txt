@@ -47,7 +47,8 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(edenet_map
   src/map/descriptor_index.cpp
   src/map/descriptor_map.cpp
-  src/map/map_file.cpp)
+  src/map/map_file.cpp
+  src/map/h5_file.cpp)
 target_include_directories(edenet_map PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(edenet_map edenet_core flann::flann_cpp ${HDF5_C_LIBRARIES})
 

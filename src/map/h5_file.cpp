@@ -1,0 +1,162 @@
+#include "edenet_localization/map/h5_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <sstream>
+
+namespace edenet {
+
+namespace {
+// Errors become exceptions with our messages instead of HDF5's stderr dumps.
+void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+std::string shape(const std::vector<hsize_t>& d) {
+  std::ostringstream s;
+  s << "[";
+  for (size_t i = 0; i < d.size(); ++i) s << (i ? ", " : "") << d[i];
+  s << "]";
+  return s.str();
+}
+}  // namespace
+
+H5Writer::H5Writer(const std::string& path) : path_(path), tmp_(path + ".tmp." + std::to_string(getpid())) {
+  quiet();
+  file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw H5Error("cannot create " + tmp_ + " (is the directory writable?)");
+}
+
+H5Writer::~H5Writer() {
+  if (file_ >= 0) H5Fclose(file_);
+  if (!committed_) std::remove(tmp_.c_str());
+}
+
+void H5Writer::attr(const char* name, const std::string& value) {
+  H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type, value.empty() ? 1 : value.size());
+  H5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  H5Handle a(H5Acreate2(file_, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!a.ok() || H5Awrite(a, type, value.c_str()) < 0) throw H5Error(std::string("cannot write attribute ") + name);
+}
+
+void H5Writer::attr(const char* name, double value) {
+  H5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  H5Handle a(H5Acreate2(file_, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!a.ok() || H5Awrite(a, H5T_NATIVE_DOUBLE, &value) < 0) throw H5Error(std::string("cannot write attribute ") + name);
+}
+
+void H5Writer::write(const char* name, hid_t file_type, hid_t mem_type, const void* data, const std::vector<hsize_t>& dims) {
+  H5Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  H5Handle set(H5Dcreate2(file_, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  hsize_t count = 1;
+  for (hsize_t d : dims) count *= d;
+  if (!set.ok() || (count > 0 && H5Dwrite(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)) {
+    throw H5Error(std::string("cannot write dataset ") + name);
+  }
+}
+
+void H5Writer::dataset(const char* name, const std::vector<float>& v, const std::vector<hsize_t>& dims) {
+  write(name, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, v.data(), dims);
+}
+void H5Writer::dataset(const char* name, const std::vector<double>& v, const std::vector<hsize_t>& dims) {
+  write(name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data(), dims);
+}
+void H5Writer::dataset(const char* name, const std::vector<uint16_t>& v, const std::vector<hsize_t>& dims) {
+  write(name, H5T_STD_U16LE, H5T_NATIVE_UINT16, v.data(), dims);
+}
+void H5Writer::dataset(const char* name, const std::vector<int32_t>& v, const std::vector<hsize_t>& dims) {
+  write(name, H5T_STD_I32LE, H5T_NATIVE_INT32, v.data(), dims);
+}
+void H5Writer::dataset(const char* name, const std::vector<uint8_t>& v, const std::vector<hsize_t>& dims) {
+  write(name, H5T_STD_U8LE, H5T_NATIVE_UINT8, v.data(), dims);
+}
+
+void H5Writer::commit() {
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0 || H5Fclose(file_) < 0) {
+    file_ = -1;
+    throw H5Error("cannot flush " + tmp_);
+  }
+  file_ = -1;
+  // The rename is atomic only once the bytes are on disk.
+  const int fd = open(tmp_.c_str(), O_RDONLY);
+  const bool synced = fd >= 0 && fsync(fd) == 0;
+  if (fd >= 0) close(fd);
+  if (!synced) throw H5Error("cannot sync " + tmp_);
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) throw H5Error("cannot rename " + tmp_ + " to " + path_);
+  committed_ = true;
+}
+
+H5Reader::H5Reader(const std::string& path, const std::string& what) : path_(path), what_(what) {
+  quiet();
+  if (access(path.c_str(), R_OK) != 0) fail("cannot be read (missing?)");
+  if (H5Fis_hdf5(path.c_str()) <= 0) fail("not an HDF5 file (truncated or corrupt?)");
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file_ < 0) fail("cannot be opened as HDF5 (truncated or corrupt?)");
+}
+
+H5Reader::~H5Reader() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+void H5Reader::fail(const std::string& fault) const { throw H5Error(what_ + " " + path_ + ": " + fault); }
+
+std::string H5Reader::text(const char* name) const {
+  if (H5Aexists(file_, name) <= 0) fail(std::string("attribute '") + name + "' is missing");
+  H5Handle a(H5Aopen(file_, name, H5P_DEFAULT), H5Aclose);
+  H5Handle type(H5Aget_type(a), H5Tclose);
+  if (H5Tget_class(type) != H5T_STRING) fail(std::string("attribute '") + name + "' is not text");
+  const size_t size = H5Tget_size(type);
+  if (size > (64u << 20)) fail(std::string("attribute '") + name + "' is implausibly large");
+  std::vector<char> buf(size + 1, '\0');
+  H5Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(mem, size + 1);
+  if (H5Aread(a, mem, buf.data()) < 0) fail(std::string("cannot read attribute '") + name + "'");
+  return std::string(buf.data());
+}
+
+double H5Reader::number(const char* name) const {
+  if (H5Aexists(file_, name) <= 0) fail(std::string("attribute '") + name + "' is missing");
+  H5Handle a(H5Aopen(file_, name, H5P_DEFAULT), H5Aclose);
+  H5Handle type(H5Aget_type(a), H5Tclose);
+  double v = 0;
+  if (H5Tget_class(type) != H5T_FLOAT || H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0) {
+    fail(std::string("attribute '") + name + "' is not a number");
+  }
+  return v;
+}
+
+bool H5Reader::hasDataset(const char* name) const { return H5Lexists(file_, name, H5P_DEFAULT) > 0; }
+
+std::vector<hsize_t> H5Reader::dims(const char* name) const {
+  if (!hasDataset(name)) fail(std::string("dataset '") + name + "' is missing");
+  H5Handle set(H5Dopen2(file_, name, H5P_DEFAULT), H5Dclose);
+  H5Handle space(H5Dget_space(set), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank < 0 || rank > 8) fail(std::string("dataset '") + name + "' has an unreadable shape");
+  std::vector<hsize_t> d(rank);
+  H5Sget_simple_extent_dims(space, d.data(), nullptr);
+  return d;
+}
+
+template <typename T>
+std::vector<T> H5Reader::read(const char* name, hid_t mem_type, const std::vector<hsize_t>& expected) const {
+  const std::vector<hsize_t> d = dims(name);
+  if (d != expected) fail(std::string("dataset '") + name + "' has shape " + shape(d) + ", expected " + shape(expected));
+  hsize_t count = 1;
+  for (hsize_t x : d) count *= x;
+  std::vector<T> v(count);
+  H5Handle set(H5Dopen2(file_, name, H5P_DEFAULT), H5Dclose);
+  if (count > 0 && H5Dread(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
+    fail(std::string("cannot read dataset '") + name + "' (truncated or corrupt?)");
+  }
+  return v;
+}
+
+std::vector<float> H5Reader::floats(const char* n, const std::vector<hsize_t>& e) const { return read<float>(n, H5T_NATIVE_FLOAT, e); }
+std::vector<double> H5Reader::doubles(const char* n, const std::vector<hsize_t>& e) const { return read<double>(n, H5T_NATIVE_DOUBLE, e); }
+std::vector<uint16_t> H5Reader::uint16s(const char* n, const std::vector<hsize_t>& e) const { return read<uint16_t>(n, H5T_NATIVE_UINT16, e); }
+std::vector<int32_t> H5Reader::int32s(const char* n, const std::vector<hsize_t>& e) const { return read<int32_t>(n, H5T_NATIVE_INT32, e); }
+std::vector<uint8_t> H5Reader::bytes(const char* n, const std::vector<hsize_t>& e) const { return read<uint8_t>(n, H5T_NATIVE_UINT8, e); }
+
+}  // namespace edenet

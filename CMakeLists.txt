@@ -39,7 +39,8 @@ add_library(edenet_core
   src/core/travelled_distance.cpp
   src/core/sha256.cpp
   src/core/params.cpp
-  src/core/flat_yaml.cpp)
+  src/core/flat_yaml.cpp
+  src/core/localizer_config.cpp)
 target_include_directories(edenet_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
 
 # ---- ROS-free map layer: descriptor search (FLANN), map files ------------------------

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "edenet_localization/core/flat_yaml.hpp"
+#include "edenet_localization/core/localizer_config.hpp"
 
 using edenet::ConfigError;
 using edenet::FlatYaml;
@@ -39,17 +40,17 @@ std::string readError(const std::string& text) {
 TEST(FlatYaml, ShippedLocalizerConfigLoads) {
   const FlatYaml y = FlatYaml::load(std::string(EDENET_SOURCE_DIR) + "/config/localizer.yaml");
   ParamReader p(y);
-  const edenet::PreprocessConfig pre = edenet::readPreprocessConfig(p);
-  const edenet::WindowConfig win = edenet::readWindowConfig(p);
+  const edenet::LocalizerConfig c = edenet::readLocalizerConfig(p);
+  p.rejectUnknownKeys();  // offline tools validate the whole file too
+  const edenet::PreprocessConfig& pre = c.preprocess;
+  const edenet::WindowConfig& win = c.window;
+  EXPECT_DOUBLE_EQ(c.expected_rate_hz, 126.0);
   EXPECT_EQ(pre.time_zero_mode, edenet::TimeZeroMode::kFirstBreakCommon);
   EXPECT_DOUBLE_EQ(pre.dewow_window_ns, 5.0);
   EXPECT_DOUBLE_EQ(pre.crop_end_ns, 32.0);
   EXPECT_EQ(pre.depth_bins, 64);
   EXPECT_TRUE(pre.remove_dc);
   EXPECT_EQ(win.length, 100);
-  double rate = 0;
-  ASSERT_TRUE(y.getDouble("expected_rate_hz", &rate));
-  EXPECT_DOUBLE_EQ(rate, 126.0);
 }
 
 TEST(FlatYaml, ParsesScalarsCommentsAndQuotes) {

@@ -31,7 +31,7 @@ std::string errorOf(const std::string& ns) {
 }  // namespace
 
 TEST(LocalizerParams, ShippedConfigLoads) {
-  const edenet_ros::LocalizerParams p = readLocalizerParams(ros::NodeHandle("/shipped_localizer"));
+  const edenet::LocalizerConfig p = readLocalizerParams(ros::NodeHandle("/shipped_localizer"));
   EXPECT_EQ(p.window.length, 100);
   EXPECT_EQ(p.preprocess.depth_bins, 64);
   EXPECT_EQ(p.preprocess.time_zero_mode, edenet::TimeZeroMode::kFirstBreakCommon);

@@ -20,24 +20,15 @@
 #include <nav_msgs/Odometry.h>
 
 #include "edenet_localization/GprScan.h"
+#include "edenet_localization/core/localizer_config.hpp"
 #include "edenet_localization/core/scan_pipeline.hpp"
 #include "edenet_localization/core/travelled_distance.hpp"
 
 namespace edenet_ros {
 
-/// Everything the wrapper reads from its private namespace, validated.
-struct LocalizerParams {
-  edenet::PreprocessConfig preprocess;
-  edenet::WindowConfig window;
-  double expected_rate_hz = 126.0;  ///< input rate diagnostics compare against
-  double rate_tolerance = 0.5;      ///< accepted fraction below/above expected_rate_hz
-  double input_timeout_s = 1.0;     ///< no sweep for this long is an error
-  double diagnostics_period_s = 1.0;
-  double odom_max_extrapolation_s = 0.1;  ///< distance mode: lookups this far past the newest odometry
-};
-
-/// Reads and validates LocalizerParams; throws ConfigError naming the parameter.
-LocalizerParams readLocalizerParams(const ros::NodeHandle& private_nh);
+/// Reads and validates the private namespace (keys of config/localizer.yaml); throws
+/// ConfigError naming the parameter.
+edenet::LocalizerConfig readLocalizerParams(const ros::NodeHandle& private_nh);
 
 class LocalizerRos {
  public:
@@ -51,7 +42,7 @@ class LocalizerRos {
   void diagnoseWindow(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::string name_;
-  LocalizerParams params_;
+  edenet::LocalizerConfig params_;
   edenet::ScanPipeline pipeline_;
   edenet::Sweep sweep_;  // reused per callback
 

@@ -10,7 +10,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 set(CATKIN_DEPS
-  roscpp nodelet pluginlib rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
+  roscpp roslib nodelet pluginlib rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
   diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_eigen tf2_geometry_msgs
   message_generation)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
@@ -40,7 +40,8 @@ add_library(edenet_core
   src/core/sha256.cpp
   src/core/params.cpp
   src/core/flat_yaml.cpp
-  src/core/localizer_config.cpp)
+  src/core/localizer_config.cpp
+  src/core/progress.cpp)
 target_include_directories(edenet_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
 
 # ---- ROS-free map layer: descriptor search (FLANN), map files ------------------------
@@ -63,10 +64,15 @@ target_link_libraries(edenet_localize edenet_map)
 add_library(edenet_ros
   src/ros/conversions.cpp
   src/ros/param_reader.cpp
-  src/ros/localizer_ros.cpp)
+  src/ros/localizer_ros.cpp
+  src/ros/survey_bag.cpp)
 target_include_directories(edenet_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(edenet_ros edenet_core ${catkin_LIBRARIES})
 add_dependencies(edenet_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+# ---- Offline tools --------------------------------------------------------------------
+add_executable(export_windows src/tools/export_windows.cpp)
+target_link_libraries(export_windows edenet_ros edenet_map)
 
 # ---- Thin shells: node and nodelet ---------------------------------------------------
 add_executable(localizer_node src/nodes/localizer_node.cpp)
@@ -78,7 +84,7 @@ target_link_libraries(edenet_localization_nodelet edenet_ros)
 install(TARGETS edenet_core edenet_map edenet_localize edenet_ros edenet_localization_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS localizer_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS localizer_node export_windows RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

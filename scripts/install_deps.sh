@@ -11,7 +11,7 @@ PACKAGES=(
   # build tools
   build-essential cmake catkin
   # ROS 1 C++ and message packages
-  libroscpp-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
+  libroscpp-dev libroslib-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
   libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev librosbag-dev
   ros-message-generation ros-message-runtime
   ros-std-msgs ros-geometry-msgs ros-sensor-msgs ros-nav-msgs ros-diagnostic-msgs
@@ -20,6 +20,7 @@ PACKAGES=(
   # ROS 1 tools: launch, test, bags, introspection
   python3-roslaunch python3-rostest librostest-dev rosbash python3-rosbag
   python3-rospy python3-rostopic python3-rosnode python3-rosmsg python3-rosparam
+  python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-diagnostic-msgs
   # core libraries
   libopencv-dev libeigen3-dev libflann-dev libgeographiclib-dev libhdf5-dev
   # tests and benchmarks
@@ -64,8 +65,8 @@ else
 fi
 
 export DEBIAN_FRONTEND=noninteractive
-"${SUDO[@]}" apt-get update -qq || echo "install_deps: apt-get update failed; trying the cached lists" >&2
-if ! "${SUDO[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"; then
+"${SUDO[@]}" apt-get -o DPkg::Lock::Timeout=600 update -qq || echo "install_deps: apt-get update failed; trying the cached lists" >&2
+if ! "${SUDO[@]}" apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends "${missing[@]}"; then
   echo "install_deps: apt-get install failed" >&2
 fi
 

@@ -9,7 +9,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 # rosdep key in package.xml -> the Debian 12 package that provides it
 ROSDEP_TO_DEBIAN = {
     "catkin": "catkin", "message_generation": "ros-message-generation",
-    "message_runtime": "ros-message-runtime", "roscpp": "libroscpp-dev",
+    "message_runtime": "ros-message-runtime", "roscpp": "libroscpp-dev", "roslib": "libroslib-dev",
     "nodelet": "libnodeletlib-dev", "pluginlib": "pluginlib-dev", "rosbag": "librosbag-dev",
     "std_msgs": "ros-std-msgs", "geometry_msgs": "ros-geometry-msgs",
     "sensor_msgs": "ros-sensor-msgs", "nav_msgs": "ros-nav-msgs",

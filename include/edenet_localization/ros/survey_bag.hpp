@@ -1,0 +1,63 @@
+// A recorded survey read straight from its rosbag(s) (no playback, no master): the
+// small streams (odometry, metric poses, GPS fixes) are loaded first, then the sweeps
+// are streamed in time order, each with the travelled distance and pose at its stamp.
+// Shared by every offline tool: window export for training, map building, evaluation.
+#pragma once
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "edenet_localization/core/sweep.hpp"
+
+namespace edenet_ros {
+
+/// Topics of a survey bag; an empty name means "not used".
+struct SurveyTopics {
+  std::string scan = "/gpr/scan";            ///< edenet_localization/GprScan
+  std::string odom = "/odom";                ///< nav_msgs/Odometry: travelled distance
+  std::string pose = "/ground_truth/pose";   ///< geometry_msgs/PoseStamped in a metric frame
+};
+
+class SurveyBagError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A metric pose (UTM or local frame), ENU yaw.
+struct TimedPose {
+  double stamp = 0.0, x = 0.0, y = 0.0, yaw = 0.0;
+};
+
+class SurveyBag {
+ public:
+  /// Opens `path` and loads odometry and poses. Throws SurveyBagError naming the bag and
+  /// the problem (unreadable, no scans on the topic, wrong message type).
+  SurveyBag(const std::string& path, const SurveyTopics& topics);
+
+  const std::string& path() const { return path_; }
+  size_t scanCount() const { return scan_count_; }
+  bool hasOdometry() const { return odom_.size() >= 2; }
+  bool hasPoses() const { return poses_.size() >= 2; }
+  const std::string& poseFrame() const { return pose_frame_; }
+
+  /// Travelled distance at `stamp` (m, from odometry), interpolated; false outside.
+  bool distanceAt(double stamp, double* distance) const;
+  /// Pose at `stamp`, interpolated; false outside or across a gap of more than
+  /// `max_gap_s` between pose samples.
+  bool poseAt(double stamp, TimedPose* pose, double max_gap_s = 1.0) const;
+
+  /// Streams every scan in time order; `fn` returns false to stop early.
+  void forEachSweep(const std::function<bool(const edenet::Sweep&)>& fn) const;
+
+ private:
+  std::string path_;
+  SurveyTopics topics_;
+  size_t scan_count_ = 0;
+  std::vector<double> odom_t_, odom_;  // stamp, cumulative distance
+  std::vector<TimedPose> poses_;
+  std::string pose_frame_;
+};
+
+}  // namespace edenet_ros

@@ -1,0 +1,129 @@
+#include "edenet_localization/ros/survey_bag.hpp"
+
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "edenet_localization/GprScan.h"
+#include "edenet_localization/ros/conversions.hpp"
+
+namespace edenet_ros {
+
+namespace {
+
+double yawOf(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+// Index of the last sample at or before t in a sorted stamp vector, or -1.
+template <typename Stamp>
+long before(const std::vector<Stamp>& v, double t, double (*stampOf)(const Stamp&)) {
+  auto it = std::upper_bound(v.begin(), v.end(), t, [stampOf](double a, const Stamp& s) { return a < stampOf(s); });
+  return static_cast<long>(it - v.begin()) - 1;
+}
+
+double plain(const double& t) { return t; }
+double poseStamp(const TimedPose& p) { return p.stamp; }
+
+}  // namespace
+
+SurveyBag::SurveyBag(const std::string& path, const SurveyTopics& topics) : path_(path), topics_(topics) {
+  rosbag::Bag bag;
+  try {
+    bag.open(path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw SurveyBagError("bag " + path + ": cannot be opened: " + e.what());
+  }
+  try {
+    rosbag::View scans(bag, rosbag::TopicQuery(topics.scan));
+    scan_count_ = scans.size();
+    for (const rosbag::ConnectionInfo* c : scans.getConnections()) {
+      if (c->datatype != "edenet_localization/GprScan") {
+        throw SurveyBagError("bag " + path + ": topic " + topics.scan + " carries " + c->datatype +
+                             ", not edenet_localization/GprScan");
+      }
+    }
+    if (scan_count_ == 0) throw SurveyBagError("bag " + path + ": no messages on " + topics.scan);
+
+    double last_x = 0, last_y = 0, distance = 0;
+    std::vector<std::string> small;
+    if (!topics.odom.empty()) small.push_back(topics.odom);
+    if (!topics.pose.empty()) small.push_back(topics.pose);
+    rosbag::View view(bag, rosbag::TopicQuery(small));
+    for (const rosbag::MessageInstance& m : view) {
+      if (m.getTopic() == topics.odom) {
+        const auto o = m.instantiate<nav_msgs::Odometry>();
+        if (!o) throw SurveyBagError("bag " + path + ": " + topics.odom + " is not nav_msgs/Odometry");
+        const double t = o->header.stamp.toSec(), x = o->pose.pose.position.x, y = o->pose.pose.position.y;
+        if (!odom_t_.empty() && t <= odom_t_.back()) continue;  // out of order: skip, do not go back
+        if (!odom_t_.empty()) distance += std::hypot(x - last_x, y - last_y);
+        odom_t_.push_back(t);
+        odom_.push_back(distance);
+        last_x = x;
+        last_y = y;
+      } else {
+        const auto p = m.instantiate<geometry_msgs::PoseStamped>();
+        if (!p) throw SurveyBagError("bag " + path + ": " + topics.pose + " is not geometry_msgs/PoseStamped");
+        const double t = p->header.stamp.toSec();
+        if (!poses_.empty() && t <= poses_.back().stamp) continue;
+        pose_frame_ = p->header.frame_id;
+        poses_.push_back({t, p->pose.position.x, p->pose.position.y, yawOf(p->pose.orientation)});
+      }
+    }
+  } catch (const rosbag::BagException& e) {
+    throw SurveyBagError("bag " + path + ": unreadable (truncated?): " + e.what());
+  }
+}
+
+bool SurveyBag::distanceAt(double stamp, double* distance) const {
+  const long i = before(odom_t_, stamp, plain);
+  if (i < 0 || i + 1 >= static_cast<long>(odom_t_.size())) {
+    if (i >= 0 && odom_t_[i] == stamp) return *distance = odom_[i], true;
+    return false;
+  }
+  const double w = (stamp - odom_t_[i]) / (odom_t_[i + 1] - odom_t_[i]);
+  *distance = odom_[i] + w * (odom_[i + 1] - odom_[i]);
+  return true;
+}
+
+bool SurveyBag::poseAt(double stamp, TimedPose* pose, double max_gap_s) const {
+  const long i = before(poses_, stamp, poseStamp);
+  if (i < 0) return false;
+  if (i + 1 >= static_cast<long>(poses_.size())) {
+    if (poses_[i].stamp != stamp) return false;
+    *pose = poses_[i];
+    return true;
+  }
+  const TimedPose& a = poses_[i];
+  const TimedPose& b = poses_[i + 1];
+  if (b.stamp - a.stamp > max_gap_s) return false;
+  const double w = (stamp - a.stamp) / (b.stamp - a.stamp);
+  pose->stamp = stamp;
+  pose->x = a.x + w * (b.x - a.x);
+  pose->y = a.y + w * (b.y - a.y);
+  pose->yaw = std::atan2((1 - w) * std::sin(a.yaw) + w * std::sin(b.yaw), (1 - w) * std::cos(a.yaw) + w * std::cos(b.yaw));
+  return true;
+}
+
+void SurveyBag::forEachSweep(const std::function<bool(const edenet::Sweep&)>& fn) const {
+  rosbag::Bag bag;
+  try {
+    bag.open(path_, rosbag::bagmode::Read);
+    rosbag::View view(bag, rosbag::TopicQuery(topics_.scan));
+    edenet::Sweep sweep;
+    for (const rosbag::MessageInstance& m : view) {
+      const auto msg = m.instantiate<edenet_localization::GprScan>();
+      if (!msg) continue;  // type checked at open
+      fromMsg(*msg, &sweep);
+      if (!fn(sweep)) return;
+    }
+  } catch (const rosbag::BagException& e) {
+    throw SurveyBagError("bag " + path_ + ": unreadable while streaming scans (truncated?): " + e.what());
+  }
+}
+
+}  // namespace edenet_ros

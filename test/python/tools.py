@@ -1,0 +1,15 @@
+"""Finds the package's built tools in the devel space the tests run in."""
+import os
+
+import pytest
+
+
+def devel_tool(name):
+    """Path of `name` from the first CMAKE_PREFIX_PATH entry that has it; fails (not skips)."""
+    candidates = [os.path.join(prefix, "lib", "edenet_localization", name)
+                  for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep) if prefix]
+    for path in candidates:
+        if os.access(path, os.X_OK):
+            return path
+    pytest.fail(f"{name} not found in the devel space (looked in: {', '.join(candidates) or '<none>'}); "
+                "run the tests through build/devel/env.sh after `make build`")

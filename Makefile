@@ -15,9 +15,15 @@ PY := /usr/bin/python3
 deps:
 	@scripts/install_deps.sh
 
+# The devel space sits beside the build directory, with $(BUILD_DIR)/devel a link to it:
+# rosrun ignores every executable under <package>/build/, so a devel space inside
+# build/ would make `rosrun edenet_localization <tool>` fail for an in-source build.
+DEVEL_DIR := $(abspath $(BUILD_DIR))-devel
+
 $(BUILD_DIR)/Makefile: CMakeLists.txt package.xml | deps
 	cmake -S . -B $(BUILD_DIR) -DPYTHON_EXECUTABLE=$(PY) -DPython3_EXECUTABLE=$(PY) \
-	  -DCATKIN_ENABLE_TESTING=ON $(CMAKE_FLAGS)
+	  -DCATKIN_DEVEL_PREFIX=$(DEVEL_DIR) -DCATKIN_ENABLE_TESTING=ON $(CMAKE_FLAGS)
+	ln -sfn $(DEVEL_DIR) $(BUILD_DIR)/devel
 
 build: deps $(BUILD_DIR)/Makefile
 	cmake --build $(BUILD_DIR) -j$(JOBS)
@@ -37,4 +43,4 @@ bench: build
 	  echo "== $$b"; $(BUILD_DIR)/devel/env.sh $$b; done
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(DEVEL_DIR)

@@ -18,8 +18,9 @@ ENV="$BUILD/devel/env.sh"
 
 BAG="$DEMO/demo_sunny.bag"
 if [[ ! -s "$BAG" ]]; then
-  echo "== simulating a 60 s survey -> $BAG"
-  "$ENV" rosrun edenet_localization gpr_simulate $DEMO_SIM_ARGS --out "$BAG"
+  echo "== simulating a 240 m survey (grounded array, sunny, 30 s) -> $BAG"
+  "$ENV" rosrun edenet_localization gpr_simulate --world-seed 1 --sensor grounded --condition sunny \
+    --length 240 --quiet --out "$BAG"
 fi
 
 pids=()

@@ -65,7 +65,8 @@ add_library(edenet_ros
   src/ros/conversions.cpp
   src/ros/param_reader.cpp
   src/ros/localizer_ros.cpp
-  src/ros/survey_bag.cpp)
+  src/ros/survey_bag.cpp
+  src/ros/atomic_bag.cpp)
 target_include_directories(edenet_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(edenet_ros edenet_core ${catkin_LIBRARIES})
 add_dependencies(edenet_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -113,7 +114,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_rolling_window.cpp
     test/core/test_scan_pipeline.cpp
     test/core/test_travelled_distance.cpp
-    test/core/test_params.cpp)
+    test/core/test_params.cpp
+    test/core/test_sha256.cpp)
   target_link_libraries(test_scan_core edenet_core ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_scan_core PRIVATE EDENET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 

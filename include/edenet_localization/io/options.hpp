@@ -1,0 +1,32 @@
+// What a user can tell an importer that the file does not say (or says wrongly).
+#pragma once
+
+#include <cmath>
+#include <initializer_list>
+#include <string>
+
+namespace edenet::io {
+
+/// Stamp of the first trace when neither the file nor the user gives a time base:
+/// rosbag refuses time 0, so a recording without a clock starts at 1 s.
+constexpr double kDefaultStartTime = 1.0;
+
+struct ImportOptions {
+  double start_time = std::nan("");          ///< epoch s of trace 0; NaN: the file's own (else kDefaultStartTime)
+  double trace_rate_hz = std::nan("");       ///< NaN: the file's rate; set: stamp_i = start + i / rate
+  double sample_interval_ns = std::nan("");  ///< NaN: the file's; required where the format has none
+  double channel_spacing_m = std::nan("");   ///< NaN: the file's; required for multi-channel DZT
+  double speed_mps = 1.0;                    ///< distance-triggered data with no clock: assumed speed
+  std::string positions_file;                ///< extra position file (DT1 GPS.xyz / topo, DZT profile .txt)
+  bool no_positions = false;                 ///< ignore every position source
+  bool keep_header_samples = false;          ///< DZT: keep samples 0-1 (trace number, mark) as they are
+};
+
+/// `path` with its extension replaced by each of `extensions` in turn: the first that
+/// exists, else "". Sidecars of the DOS-era formats come in either case.
+std::string findSidecar(const std::string& path, std::initializer_list<const char*> extensions);
+
+/// Extension of `path` upper-cased without the dot ("DZT"), "" when none.
+std::string upperExtension(const std::string& path);
+
+}  // namespace edenet::io

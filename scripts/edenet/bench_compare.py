@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""One table: C++ engine (bench_edenet) vs PyTorch single-threaded, on the same weights.
+
+Usage (from scripts/): /usr/bin/python3 -m edenet.bench_compare BENCH_EDENET [--weights FILE]
+Without --weights a random default model is written to a temporary file first.
+"""
+import argparse
+import os
+import re
+import subprocess
+import tempfile
+import time
+
+import torch
+
+from .config import EdenetConfig
+from .macs import count_macs
+from .model import EDENet
+from .weights_io import default_preprocess, load_model, write_weights
+
+
+def torch_forward_ms(model: EDENet, reps: int = 200) -> float:
+    torch.set_num_threads(1)
+    cfg = model.cfg
+    x = torch.randn(1, cfg.channels, cfg.depth_bins, cfg.length)
+    best = float("inf")
+    with torch.no_grad():
+        for _ in range(5):
+            model(x)
+        for _ in range(reps):
+            t0 = time.perf_counter()
+            model(x)
+            best = min(best, time.perf_counter() - t0)
+    return 1e3 * best
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("bench", help="path to bench_edenet")
+    ap.add_argument("--weights")
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        path = args.weights
+        if not path:
+            torch.manual_seed(0)
+            path = os.path.join(tmp, "random.edenet")
+            write_weights(path, EDENet(EdenetConfig()), default_preprocess())
+        model, _ = load_model(path)
+        model.eval()
+        out = subprocess.run([args.bench, "--benchmark_min_time=0.5"], capture_output=True, text=True,
+                             env=dict(os.environ, EDENET_BENCH_WEIGHTS=path), check=True).stdout
+    m = re.search(r"thread CPU time\s*: full p50 ([\d.]+) us p99 ([\d.]+) us; "
+                  r"incremental p50 ([\d.]+) us p99 ([\d.]+) us", out)
+    if not m:
+        raise SystemExit("bench_edenet output not understood:\n" + out)
+    full50, full99, inc50, inc99 = (float(v) for v in m.groups())
+    torch_ms = torch_forward_ms(model)
+    macs = count_macs(model.cfg)
+    print(out)
+    print(f"{'':34s}{'p50':>10s}{'p99':>10s}")
+    print(f"{'C++ incremental per column (us)':34s}{inc50:10.1f}{inc99:10.1f}")
+    print(f"{'C++ full forward per window (us)':34s}{full50:10.1f}{full99:10.1f}")
+    print(f"{'PyTorch 1 thread per window (us)':34s}{1e3 * torch_ms:10.1f}{'(min)':>10s}")
+    print(f"C++ full vs PyTorch: {1e3 * torch_ms / full50:.2f} x faster; "
+          f"MACs per window {macs['window']:,}, per column {macs['column']:,}")
+
+
+if __name__ == "__main__":
+    main()

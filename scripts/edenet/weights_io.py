@@ -1,0 +1,115 @@
+"""EDENet weights file (format version 1; specification in docs/edenet.md).
+
+  bytes 0..7   magic b"EDENETWT"
+  8..11        u32 LE format version (1)
+  12..15       u32 LE header length H
+  16..16+H     UTF-8 JSON header: arch (EdenetConfig keys), input_shape [C, D', L],
+               preprocess (config/localizer.yaml preprocessing keys), tensors [{name, shape}]
+  ...          the tensors' float32 LE data, concatenated in header order
+  last 32      SHA-256 over every byte before it (the fingerprint)
+"""
+import hashlib
+import json
+import os
+import struct
+from typing import Dict, Tuple
+
+import numpy as np
+import torch
+
+from .config import EdenetConfig
+from .model import EDENet
+
+MAGIC = b"EDENETWT"
+VERSION = 1
+# The preprocessing keys of config/localizer.yaml (PreprocessConfig); all are required so a
+# model never runs behind preprocessing it was not trained with.
+PREPROCESS_KEYS = ("remove_dc", "dewow_window_ns", "time_zero_mode", "time_zero_ns",
+                   "first_break_threshold", "first_break_offset_ns", "crop_start_ns",
+                   "crop_end_ns", "depth_bins", "gain_linear_per_ns", "gain_exp_db_per_ns",
+                   "gain_max", "normalization")
+
+
+def default_preprocess(depth_bins: int = 64) -> dict:
+    """The shipped config/localizer.yaml values (for tests and examples)."""
+    return {"remove_dc": True, "dewow_window_ns": 5.0, "time_zero_mode": "first_break_common",
+            "time_zero_ns": 0.0, "first_break_threshold": 0.5, "first_break_offset_ns": 1.0,
+            "crop_start_ns": 0.0, "crop_end_ns": 32.0, "depth_bins": depth_bins,
+            "gain_linear_per_ns": 0.1, "gain_exp_db_per_ns": 0.3, "gain_max": 100.0,
+            "normalization": "zscore"}
+
+
+def _check_preprocess(pre: dict, cfg: EdenetConfig) -> dict:
+    missing = [k for k in PREPROCESS_KEYS if k not in pre]
+    extra = [k for k in pre if k not in PREPROCESS_KEYS]
+    if missing or extra:
+        raise ValueError(f"preprocess: missing keys {missing}, unknown keys {extra}")
+    if int(pre["depth_bins"]) != cfg.depth_bins:
+        raise ValueError(f"preprocess depth_bins = {pre['depth_bins']} but the model input has "
+                         f"{cfg.depth_bins} depth bins")
+    return {k: pre[k] for k in PREPROCESS_KEYS}
+
+
+def encode(model: EDENet, preprocess: dict, meta: dict = None) -> bytes:
+    cfg = model.cfg
+    tensors = model.export_tensors()
+    header = {"format": "edenet-weights", "version": VERSION, "arch": cfg.to_dict(),
+              "input_shape": [cfg.channels, cfg.depth_bins, cfg.length],
+              "preprocess": _check_preprocess(preprocess, cfg),
+              "tensors": [{"name": k, "shape": list(v.shape)} for k, v in tensors.items()],
+              "meta": meta or {}}
+    hbytes = json.dumps(header, sort_keys=True, allow_nan=False).encode("utf-8")
+    parts = [MAGIC, struct.pack("<II", VERSION, len(hbytes)), hbytes]
+    parts += [v.numpy().astype("<f4").tobytes() for v in tensors.values()]
+    body = b"".join(parts)
+    return body + hashlib.sha256(body).digest()
+
+
+def write_weights(path: str, model: EDENet, preprocess: dict, meta: dict = None) -> str:
+    """Writes atomically (temporary file beside the target, then rename); returns the
+    fingerprint as hex."""
+    data = encode(model, preprocess, meta)
+    tmp = f"{path}.tmp{os.getpid()}"
+    with open(tmp, "wb") as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+    return data[-32:].hex()
+
+
+def read_weights(path: str) -> Tuple[dict, Dict[str, torch.Tensor]]:
+    """Returns (header, tensors); raises ValueError naming the file and the fault."""
+    with open(path, "rb") as f:
+        data = f.read()
+    def fail(what):
+        raise ValueError(f"{path}: {what}")
+    if len(data) < 16 + 32:
+        fail(f"truncated: {len(data)} bytes is shorter than the fixed part (48)")
+    if data[:8] != MAGIC:
+        fail("not an EDENet weights file (bad magic)")
+    version, hlen = struct.unpack("<II", data[8:16])
+    if version != VERSION:
+        fail(f"format version {version}, this reader supports {VERSION}")
+    if 16 + hlen + 32 > len(data):
+        fail(f"truncated: header length {hlen} runs past the end of the file")
+    header = json.loads(data[16:16 + hlen].decode("utf-8"))
+    counts = [int(np.prod(t["shape"])) for t in header["tensors"]]
+    expected = 16 + hlen + 4 * sum(counts) + 32
+    if len(data) != expected:
+        fail(f"size {len(data)} bytes, header implies {expected}")
+    if hashlib.sha256(data[:-32]).digest() != data[-32:]:
+        fail("fingerprint mismatch (corrupted)")
+    tensors, off = {}, 16 + hlen
+    for t, n in zip(header["tensors"], counts):
+        arr = np.frombuffer(data, dtype="<f4", count=n, offset=off).reshape(t["shape"])
+        tensors[t["name"]] = torch.from_numpy(arr.astype(np.float32))
+        off += 4 * n
+    return header, tensors
+
+
+def load_model(path: str) -> Tuple[EDENet, dict]:
+    header, tensors = read_weights(path)
+    model = EDENet(EdenetConfig.from_dict(header["arch"]))
+    model.import_tensors(tensors)
+    return model, header

@@ -1,0 +1,31 @@
+#include "edenet_localization/geo/utm.hpp"
+
+#include <GeographicLib/UTMUPS.hpp>
+
+namespace edenet {
+namespace geo {
+
+int standardZone(const LatLon& ll) { return GeographicLib::UTMUPS::StandardZone(ll.lat_deg, ll.lon_deg); }
+
+Utm toUtm(const LatLon& ll, int zone) {
+  Utm out;
+  double gamma = 0.0, k = 0.0;
+  GeographicLib::UTMUPS::Forward(ll.lat_deg, ll.lon_deg, out.zone, out.north, out.easting, out.northing,
+                                 gamma, k, zone > 0 ? zone : GeographicLib::UTMUPS::STANDARD);
+  return out;
+}
+
+LatLon toLatLon(const Utm& utm) {
+  LatLon out;
+  GeographicLib::UTMUPS::Reverse(utm.zone, utm.north, utm.easting, utm.northing, out.lat_deg, out.lon_deg);
+  return out;
+}
+
+double gridConvergenceDeg(const Utm& utm) {
+  double lat = 0.0, lon = 0.0, gamma = 0.0, k = 0.0;
+  GeographicLib::UTMUPS::Reverse(utm.zone, utm.north, utm.easting, utm.northing, lat, lon, gamma, k);
+  return gamma;
+}
+
+}  // namespace geo
+}  // namespace edenet

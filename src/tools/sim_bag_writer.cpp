@@ -1,0 +1,148 @@
+#include "sim_bag_writer.hpp"
+
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <rosbag/bag.h>
+#include <sensor_msgs/NavSatFix.h>
+#include <std_msgs/String.h>
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <thread>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "edenet_localization/ros/atomic_bag.hpp"
+#include "edenet_localization/ros/conversions.hpp"
+
+namespace edenet_tools {
+
+namespace {
+
+void yawQuaternion(double yaw, geometry_msgs::Quaternion* q) {
+  q->x = q->y = 0.0;
+  q->z = std::sin(0.5 * yaw);
+  q->w = std::cos(0.5 * yaw);
+}
+
+// Message builders shared by both sinks.
+struct Messages {
+  explicit Messages(const SimTopics& t) : t(t) {}
+  const SimTopics& t;
+  geometry_msgs::PoseStamped truth(const edenet::sim::SimStep& s, const ros::Time& stamp) const {
+    geometry_msgs::PoseStamped m;
+    m.header.stamp = stamp;
+    m.header.frame_id = t.utm_frame;
+    m.pose.position.x = s.truth.p.x;  // UTM easting (zone in /sim/info)
+    m.pose.position.y = s.truth.p.y;  // UTM northing
+    m.pose.position.z = 0.0;
+    yawQuaternion(s.truth.heading, &m.pose.orientation);
+    return m;
+  }
+  sensor_msgs::NavSatFix fix(const edenet::sim::GpsFix& f, const ros::Time& stamp) const {
+    sensor_msgs::NavSatFix m;
+    m.header.stamp = stamp;
+    m.header.frame_id = t.gps_frame;
+    m.status.status = f.rtk ? sensor_msgs::NavSatStatus::STATUS_GBAS_FIX : sensor_msgs::NavSatStatus::STATUS_FIX;
+    m.status.service = sensor_msgs::NavSatStatus::SERVICE_GPS;
+    m.latitude = f.ll.lat_deg;
+    m.longitude = f.ll.lon_deg;
+    m.altitude = f.altitude;
+    const double v = f.sigma_m * f.sigma_m;
+    m.position_covariance = {v, 0, 0, 0, v, 0, 0, 0, 2.25 * v};
+    m.position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_DIAGONAL_KNOWN;
+    return m;
+  }
+  nav_msgs::Odometry odom(const edenet::sim::OdomSample& o, const ros::Time& stamp) const {
+    nav_msgs::Odometry m;
+    m.header.stamp = stamp;
+    m.header.frame_id = t.odom_frame;
+    m.child_frame_id = t.base_frame;
+    m.pose.pose.position.x = o.x;
+    m.pose.pose.position.y = o.y;
+    yawQuaternion(o.yaw, &m.pose.pose.orientation);
+    m.twist.twist.linear.x = o.speed;
+    m.twist.twist.angular.z = o.yaw_rate;
+    // Drift grows without bound: the pose covariance says "relative only".
+    m.pose.covariance[0] = m.pose.covariance[7] = 1.0;
+    m.pose.covariance[35] = 0.01;
+    m.twist.covariance[0] = 0.01 * 0.01 * o.speed * o.speed + 1e-4;
+    m.twist.covariance[35] = 1e-4;
+    return m;
+  }
+};
+
+class BagSink : public SimSink {
+ public:
+  BagSink(const std::string& path, const SimTopics& t) : t_(t), msgs_(t_), bag_(path) {}
+  void info(double stamp, const std::string& yaml) override {
+    std_msgs::String m;
+    m.data = yaml;
+    bag_.write(t_.info, ros::Time(stamp), m);
+  }
+  void step(const edenet::sim::SimStep& s) override {
+    const ros::Time stamp(s.stamp);
+    bag_.write(t_.truth, stamp, msgs_.truth(s, stamp));
+    if (!s.dropped) bag_.write(t_.scan, stamp, *edenet_ros::toMsg(s.sweep, t_.gpr_frame));
+    for (const auto& f : s.gps) bag_.write(t_.fix, ros::Time(f.stamp), msgs_.fix(f, ros::Time(f.stamp)));
+    for (const auto& o : s.odom) bag_.write(t_.odom, ros::Time(o.stamp), msgs_.odom(o, ros::Time(o.stamp)));
+  }
+  void finish() override { bag_.commit(); }
+
+ private:
+  SimTopics t_;
+  Messages msgs_;
+  edenet_ros::AtomicBag bag_;  // uncompressed, fixed chunks: the same run gives the same bytes
+};
+
+class LiveSink : public SimSink {
+ public:
+  explicit LiveSink(const SimTopics& t) : t_(t), msgs_(t_) {
+    ros::NodeHandle nh;
+    scan_ = nh.advertise<edenet_localization::GprScan>(t_.scan, 200);
+    fix_ = nh.advertise<sensor_msgs::NavSatFix>(t_.fix, 50);
+    odom_ = nh.advertise<nav_msgs::Odometry>(t_.odom, 100);
+    truth_ = nh.advertise<geometry_msgs::PoseStamped>(t_.truth, 200);
+    info_ = nh.advertise<std_msgs::String>(t_.info, 1, true);
+  }
+  void info(double stamp, const std::string& yaml) override {
+    sim0_ = stamp;
+    wall0_ = ros::Time::now();
+    std_msgs::String m;
+    m.data = yaml;
+    info_.publish(m);
+  }
+  void step(const edenet::sim::SimStep& s) override {
+    // Live stamps: wall time at the start + simulation time (the demo's clock).
+    const ros::Time stamp = wall0_ + ros::Duration(s.stamp - sim0_);
+    ros::Time::sleepUntil(stamp);
+    if (!ros::ok()) throw std::runtime_error("ROS shut down");
+    truth_.publish(msgs_.truth(s, stamp));
+    if (!s.dropped) {
+      edenet_localization::GprScanPtr scan = edenet_ros::toMsg(s.sweep, t_.gpr_frame);
+      scan->header.stamp = stamp;
+      scan_.publish(scan);  // zero copy inside a nodelet manager: not touched again
+    }
+    for (const auto& f : s.gps) fix_.publish(msgs_.fix(f, wall0_ + ros::Duration(f.stamp - sim0_)));
+    for (const auto& o : s.odom) odom_.publish(msgs_.odom(o, wall0_ + ros::Duration(o.stamp - sim0_)));
+  }
+  void finish() override {}
+
+ private:
+  SimTopics t_;
+  Messages msgs_;
+  ros::Publisher scan_, fix_, odom_, truth_, info_;
+  double sim0_ = 0;
+  ros::Time wall0_;
+};
+
+}  // namespace
+
+std::unique_ptr<SimSink> makeBagSink(const std::string& path, const SimTopics& topics) {
+  return std::make_unique<BagSink>(path, topics);
+}
+std::unique_ptr<SimSink> makeLiveSink(const SimTopics& topics) { return std::make_unique<LiveSink>(topics); }
+
+}  // namespace edenet_tools

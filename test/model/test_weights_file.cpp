@@ -1,0 +1,152 @@
+// The weights-file reader refuses every damaged or mismatched file with an error that
+// names the file and the fault: truncation at every length, flipped bytes, wrong version,
+// wrong tensor shape, and an engine request that disagrees with the file.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "edenet_localization/model/edenet.hpp"
+#include "weights_fixture.hpp"
+
+namespace {
+
+const char* kName = "fixture.edenet";
+
+// A small aggregation layer keeps the file (and the per-case SHA-256) small: ~90 kB.
+edenet::EdenetArch fileArch() {
+  edenet::EdenetArch a = edenet_test::smallArch();
+  a.descriptor_dim = 8;
+  return a;
+}
+
+std::string errorOf(const std::vector<std::uint8_t>& bytes) {
+  try {
+    edenet::parseWeightsFile(kName, bytes);
+  } catch (const edenet::WeightsFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST(WeightsFile, ValidFileParses) {
+  const auto a = fileArch();
+  const auto tensors = edenet_test::randomTensors(a, 1);
+  const auto bytes = edenet_test::encodeWeights(a, tensors);
+  const edenet::WeightsFile w = edenet::parseWeightsFile(kName, bytes);
+  EXPECT_EQ(w.version, 1u);
+  EXPECT_EQ(w.arch.kernel_sizes, a.kernel_sizes);
+  EXPECT_EQ(w.arch.embeddingDim(), 8 * 8 * (9 + 10 + 11));
+  EXPECT_EQ(w.preprocess.time_zero_mode, edenet::TimeZeroMode::kFirstBreakCommon);
+  EXPECT_DOUBLE_EQ(w.preprocess.crop_end_ns, 32.0);
+  EXPECT_EQ(w.tensors.size(), tensors.size());
+  for (const auto& [name, t] : tensors) EXPECT_EQ(w.tensor(name).data, t.data) << name;
+  EXPECT_EQ(edenet::toHex(w.fingerprint),
+            edenet::toHex(edenet::sha256(bytes.data(), bytes.size() - 32)));
+}
+
+TEST(WeightsFile, TruncatedAnywhereIsRefused) {
+  const auto bytes = edenet_test::randomWeightsBytes(fileArch(), 2);
+  int checked = 0;
+  for (std::size_t len = 0; len < bytes.size(); len += (len < 4096 ? 1 : 997)) {
+    const std::string e = errorOf(std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + len));
+    ASSERT_TRUE(contains(e, kName) && contains(e, "truncated")) << "length " << len << ": '" << e << "'";
+    ++checked;
+  }
+  EXPECT_GT(checked, 4000);
+  const std::string e = errorOf(std::vector<std::uint8_t>(bytes.begin(), bytes.end() - 1));
+  EXPECT_TRUE(contains(e, "truncated")) << e;
+}
+
+TEST(WeightsFile, FlippedByteAnywhereIsRefused) {
+  const auto bytes = edenet_test::randomWeightsBytes(fileArch(), 3);
+  const std::size_t header_end = 16 + (bytes[12] | (bytes[13] << 8) | (bytes[14] << 16) | (bytes[15] << 24));
+  for (std::size_t pos = 0; pos < bytes.size(); pos += (pos < header_end ? 1 : 331)) {
+    for (std::uint8_t mask : {0x01, 0x80}) {
+      auto bad = bytes;
+      bad[pos] ^= mask;
+      const std::string e = errorOf(bad);
+      ASSERT_TRUE(contains(e, kName)) << "byte " << pos << " ^ " << int(mask) << " was accepted";
+      if (pos >= header_end) {
+        ASSERT_TRUE(contains(e, "fingerprint mismatch")) << pos << ": " << e;
+      }
+    }
+  }
+  EXPECT_TRUE(contains(errorOf([&] { auto b = bytes; b[0] ^= 1; return b; }()), "bad magic"));
+}
+
+TEST(WeightsFile, TrailingBytesAreRefused) {
+  auto bytes = edenet_test::randomWeightsBytes(fileArch(), 4);
+  bytes.push_back(0);
+  EXPECT_TRUE(contains(errorOf(bytes), "trailing")) << errorOf(bytes);
+}
+
+TEST(WeightsFile, WrongVersionIsRefused) {
+  const auto a = fileArch();
+  const std::string e = errorOf(edenet_test::encodeWeights(a, edenet_test::randomTensors(a, 5), 2));
+  EXPECT_TRUE(contains(e, "format version 2") && contains(e, "supports 1")) << e;
+}
+
+TEST(WeightsFile, TensorShapeDisagreeingWithArchIsRefused) {
+  const auto a = fileArch();
+  auto tensors = edenet_test::randomTensors(a, 6);
+  for (auto& [name, t] : tensors) {
+    if (name == "bank0.mix") {
+      t.shape = {16, 5};
+      t.data.resize(80);
+    }
+  }
+  const std::string e = errorOf(edenet_test::encodeWeights(a, tensors));
+  EXPECT_TRUE(contains(e, "'bank0.mix' has shape [ 16 5 ]") && contains(e, "[ 16 4 ]")) << e;
+}
+
+TEST(WeightsFile, MissingFileIsNamed) {
+  try {
+    edenet::readWeightsFile("/nonexistent/x.edenet");
+    FAIL() << "no error";
+  } catch (const edenet::WeightsFileError& e) {
+    EXPECT_TRUE(contains(e.what(), "/nonexistent/x.edenet: cannot open")) << e.what();
+  }
+}
+
+TEST(WeightsFile, ReadFromDiskEqualsParse) {
+  const auto bytes = edenet_test::randomWeightsBytes(fileArch(), 7);
+  const std::string path = ::testing::TempDir() + "edenet_fixture.bin";
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  EXPECT_EQ(edenet::readWeightsFile(path).fingerprint, edenet::parseWeightsFile(kName, bytes).fingerprint);
+  std::remove(path.c_str());
+}
+
+TEST(EngineRequest, MismatchesAreRefusedByName) {
+  const auto w = edenet::parseWeightsFile(kName, edenet_test::randomWeightsBytes(fileArch(), 8));
+  auto refusal = [&](edenet::EngineRequest r) -> std::string {
+    try {
+      edenet::EdenetEngine engine(w, r);
+    } catch (const edenet::WeightsFileError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  edenet::EngineRequest ok;
+  ok.channels = 11; ok.depth_bins = 64; ok.length = 100;
+  EXPECT_EQ(refusal(ok), "");
+  auto r = ok; r.channels = 8;
+  EXPECT_TRUE(contains(refusal(r), "channels (C) is 11 in the file, 8 requested")) << refusal(r);
+  r = ok; r.depth_bins = 128;
+  EXPECT_TRUE(contains(refusal(r), "depth_bins (D') is 64 in the file, 128 requested")) << refusal(r);
+  r = ok; r.length = 50;
+  EXPECT_TRUE(contains(refusal(r), "length (L) is 100")) << refusal(r);
+  r = ok; r.filter = "conv";
+  EXPECT_TRUE(contains(refusal(r), "filter is 'gabor'")) << refusal(r);
+  r = ok; r.descriptor_dim = 256;
+  EXPECT_TRUE(contains(refusal(r), "descriptor_dim is 8")) << refusal(r);
+  edenet::PreprocessConfig pre = w.preprocess;
+  r = ok; r.preprocess = &pre;
+  EXPECT_EQ(refusal(r), "");
+  pre.gain_max = 50.0;
+  EXPECT_TRUE(contains(refusal(r), "preprocessing differs")) << refusal(r);
+}

@@ -19,7 +19,7 @@ ENV="$BUILD/devel/env.sh"
 BAG="$DEMO/demo_sunny.bag"
 if [[ ! -s "$BAG" ]]; then
   echo "== simulating a 240 m survey (grounded array, sunny, 30 s) -> $BAG"
-  "$ENV" rosrun edenet_localization gpr_simulate --world-seed 1 --sensor grounded --condition sunny \
+  "$ENV" "$BUILD/devel/lib/edenet_localization/gpr_simulate" --world-seed 1 --sensor grounded --condition sunny \
     --length 240 --quiet --out "$BAG"
 fi
 

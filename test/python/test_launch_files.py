@@ -1,0 +1,32 @@
+"""Every shipped launch file parses, resolves its arguments and names the nodes it starts
+(the rostests run localizer.launch for real; this catches the others' typos)."""
+import os
+import subprocess
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+EXPECTED = {
+    "localizer.launch": {"/gpr_manager", "/localizer"},
+    "simulator.launch": {"/gpr_simulate"},
+}
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_launch_file_resolves(name):
+    r = subprocess.run(["roslaunch", "--nodes", os.path.join(ROOT, "launch", name)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert set(r.stdout.split()) == EXPECTED[name]
+
+
+def test_every_launch_file_is_covered():
+    shipped = {f for f in os.listdir(os.path.join(ROOT, "launch")) if f.endswith(".launch")}
+    assert shipped == set(EXPECTED)
+
+
+def test_standalone_localizer_is_one_node():
+    r = subprocess.run(["roslaunch", "--nodes", os.path.join(ROOT, "launch", "localizer.launch"),
+                        "standalone:=true"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == ["/localizer"]

@@ -1,0 +1,111 @@
+"""Windows for training and validation, taken from export_windows files.
+
+Every window comes from the C++ scan core through WindowFile (no preprocessing here).
+A window is labelled with the ground-truth position of its newest column (what an online
+localizer reports). Runs of the same world share one metric frame (UTM for the
+simulator); positives and negatives are always taken from *other* runs of the same world
+than the anchor, since a run trivially matches itself.
+"""
+import os
+
+import numpy as np
+
+from .windows import WindowFile
+
+
+def world_of(wf):
+    """The world a run belongs to: the folder of its source bag (world_<seed> for the
+    simulator suites; one folder per surveyed area for a user's bags)."""
+    return os.path.basename(os.path.dirname(wf.attrs["source_bag"])) or "default"
+
+
+def run_name(wf):
+    return os.path.splitext(os.path.basename(wf.attrs["source_bag"]))[0]
+
+
+class WindowSet:
+    """All usable windows of a group of runs: (run, end column) with their positions."""
+
+    def __init__(self, paths, stride_m=0.5):
+        self.files = [WindowFile(p) for p in paths]
+        if not self.files:
+            raise ValueError("no window files given")
+        lengths = {wf.length for wf in self.files}
+        pre = {wf.attrs["preprocessing"] for wf in self.files}
+        if len(lengths) != 1 or len(pre) != 1:
+            raise ValueError("window files disagree in window length or preprocessing: "
+                             "export them all with the same config")
+        worlds = sorted({world_of(wf) for wf in self.files})
+        runs, ends, xy = [], [], []
+        self.world_ids = []
+        for r, wf in enumerate(self.files):
+            spacing = float(wf.attrs["window_spacing_m"])
+            step = max(1, int(round(stride_m / spacing))) if spacing > 0 else 1
+            e = wf.valid_ends()[::step]
+            e = e[np.isfinite(wf.easting[e]) & np.isfinite(wf.northing[e])]
+            runs.append(np.full(len(e), r))
+            ends.append(e)
+            xy.append(np.stack([wf.easting[e], wf.northing[e]], axis=1))
+            self.world_ids.append(worlds.index(world_of(wf)))
+        self.run = np.concatenate(runs)
+        self.end = np.concatenate(ends)
+        self.xy = np.concatenate(xy)
+        self.world = np.array(self.world_ids)[self.run]
+        self.worlds = worlds
+
+    def __len__(self):
+        return len(self.end)
+
+    def window(self, i):
+        return self.files[self.run[i]].window(int(self.end[i]))
+
+    def batch(self, indices):
+        return np.stack([self.window(i) for i in indices])
+
+    def preprocessing(self):
+        return self.files[0].preprocessing()
+
+    def spacing_m(self):
+        return float(self.files[0].attrs["window_spacing_m"])
+
+    def runs_named(self, predicate):
+        """Window indices of the runs whose name satisfies `predicate`."""
+        keep = [r for r, wf in enumerate(self.files) if predicate(run_name(wf))]
+        return np.flatnonzero(np.isin(self.run, keep))
+
+
+def cross_run_neighbours(ws, radius_m):
+    """For each window, the windows of other runs in the same world within radius_m
+    (a list of index arrays), by a grid hash on the positions."""
+    cell = radius_m
+    keys = {}
+    grid = np.floor(ws.xy / cell).astype(np.int64)
+    for i, (gx, gy) in enumerate(grid):
+        keys.setdefault((ws.world[i], gx, gy), []).append(i)
+    out = []
+    for i, (gx, gy) in enumerate(grid):
+        cand = []
+        for dx in (-1, 0, 1):
+            for dy in (-1, 0, 1):
+                cand += keys.get((ws.world[i], gx + dx, gy + dy), [])
+        cand = np.array(cand, dtype=np.int64)
+        if len(cand):
+            d = np.hypot(*(ws.xy[cand] - ws.xy[i]).T)
+            cand = cand[(d <= radius_m) & (ws.run[cand] != ws.run[i])]
+        out.append(cand)
+    return out
+
+
+def preprocess_for_weights(ws):
+    """The export's preprocessing (PreprocessConfig::canonical) typed for the weights file."""
+    typed = {}
+    for k, v in ws.preprocessing().items():
+        if k == "remove_dc":
+            typed[k] = v == "1"
+        elif k == "depth_bins":
+            typed[k] = int(v)
+        elif k in ("time_zero_mode", "normalization"):
+            typed[k] = v
+        else:
+            typed[k] = float(v)
+    return typed

@@ -1,0 +1,219 @@
+#!/usr/bin/python3
+"""Trains EDENet on windows exported by the C++ scan core (export_windows) and writes the
+weights file the C++ engine runs.
+
+  scripts/train_edenet.py --train RUN.h5 [RUN.h5 ...] --val-map MAP.h5 --val-query Q.h5 [...] \
+      --out config/weights/edenet_grounded_v1.edenet [--minutes 35] [--seed 0]
+
+Runs of the same world (the folder of their source bag) share a metric frame; every anchor
+window is paired with windows of *other* runs: the positive is the one nearest to the
+anchor's true position within --pos-radius (the simulator's ground truth is exact, so the
+paper's "nearest in embedding space among those at the right place" reduces to this);
+negatives are the nearest in embedding space to the anchor among a pool of --pool windows
+farther than --neg-radius (hard negatives; the pool is re-drawn and re-embedded every
+--refresh-steps), plus one random one.
+Loss: max-margin triplet, mean over negatives of max(0, margin + d(a, p) - d(a, n)).
+Every epoch: recall@1 (3 m and 1 m) of the validation queries against the validation map,
+a checkpoint (atomic), and the best weights so far (by recall@1 at 3 m).
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+import numpy as np
+import torch
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from edenet.augment import augment  # noqa: E402
+from edenet.config import EdenetConfig  # noqa: E402
+from edenet.model import EDENet  # noqa: E402
+from edenet.training_data import (WindowSet, cross_run_neighbours,  # noqa: E402
+                                  preprocess_for_weights)
+from edenet.weights_io import write_weights  # noqa: E402
+
+
+def parse():
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--train", nargs="+", required=True, help="export_windows files for training")
+    p.add_argument("--val-map", nargs="+", required=True, help="validation map runs")
+    p.add_argument("--val-query", nargs="+", required=True, help="validation query runs")
+    p.add_argument("--out", required=True, help="weights file to write")
+    p.add_argument("--checkpoint", default=None, help="checkpoint path (default: OUT.ckpt)")
+    p.add_argument("--resume", action="store_true", help="continue from the checkpoint")
+    p.add_argument("--minutes", type=float, default=35.0, help="wall-clock budget")
+    p.add_argument("--epochs", type=int, default=1000, help="at most this many epochs")
+    p.add_argument("--steps-per-epoch", type=int, default=300)
+    p.add_argument("--batch", type=int, default=16, help="anchors per step")
+    p.add_argument("--negatives", type=int, default=4, help="hard negatives per anchor (+1 random)")
+    p.add_argument("--margin", type=float, default=0.3)
+    p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument("--pos-radius", type=float, default=1.0, help="m: positives are this close")
+    p.add_argument("--neg-radius", type=float, default=3.0, help="m: negatives are farther")
+    p.add_argument("--stride", type=float, default=0.5, help="m between training windows")
+    p.add_argument("--refresh-steps", type=int, default=100, help="re-draw the mining pool every N steps")
+    p.add_argument("--pool", type=int, default=3000, help="windows in the hard-negative pool")
+    p.add_argument("--filter", default="gabor", choices=["gabor", "conv"], help="ablation: conv")
+    p.add_argument("--no-daa", action="store_true", help="ablation: no direction-aware attention")
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--curve", default=None, help="training curve PNG (default: OUT.png)")
+    return p.parse_args()
+
+
+@torch.no_grad()
+def embed(model, ws, indices, batch=64):
+    model.eval()
+    out = []
+    for s in range(0, len(indices), batch):
+        out.append(model(torch.from_numpy(ws.batch(indices[s:s + batch]))).numpy())
+    model.train()
+    return np.concatenate(out) if out else np.zeros((0, model.cfg.descriptor_dim), np.float32)
+
+
+def recall(model, val, map_idx, query_idx, radii=(3.0, 1.0), ks=(1, 5, 10)):
+    """recall@k of each query against the map: the retrieved entry within R of the truth."""
+    m = embed(model, val, map_idx)
+    q = embed(model, val, query_idx)
+    d = ((q[:, None, :] - m[None, :, :]) ** 2).sum(-1)
+    order = np.argsort(d, axis=1)[:, :max(ks)]
+    err = np.hypot(*(val.xy[map_idx][order] - val.xy[query_idx][:, None, :]).transpose(2, 0, 1))
+    return {f"r@{k}_{r:g}m": float((err[:, :k] <= r).any(axis=1).mean()) for r in radii for k in ks}
+
+
+class Progress:
+    def __init__(self, total_s):
+        self.start, self.total, self.tty = time.time(), total_s, sys.stderr.isatty()
+        self.last = 0
+
+    def show(self, text, force=False):
+        now = time.time()
+        if not force and now - self.last < (0.5 if self.tty else 30):
+            return
+        self.last = now
+        el = now - self.start
+        line = f"[{el / 60:5.1f}/{self.total / 60:.0f} min] {text}"
+        sys.stderr.write(("\r" + line + " " * 8) if self.tty else line + "\n")
+        sys.stderr.flush()
+
+
+def save_checkpoint(path, model, opt, state):
+    tmp = path + ".tmp"
+    torch.save({"model": model.state_dict(), "opt": opt.state_dict(), "state": state}, tmp)
+    os.replace(tmp, path)
+
+
+def plot_curve(path, history):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(10, 3.6))
+    steps = [h["step"] for h in history]
+    ax[0].plot(steps, [h["loss"] for h in history], "-o", ms=3)
+    ax[0].set_xlabel("step")
+    ax[0].set_ylabel("triplet loss (epoch mean)")
+    ax[0].grid(alpha=0.3)
+    for key, style in (("r@1_3m", "-o"), ("r@1_1m", "-s"), ("r@5_3m", "--")):
+        ax[1].plot(steps, [h["val"][key] for h in history], style, ms=3, label=key.replace("_", " R="))
+    ax[1].set_xlabel("step")
+    ax[1].set_ylabel("validation recall")
+    ax[1].set_ylim(0, 1)
+    ax[1].grid(alpha=0.3)
+    ax[1].legend()
+    fig.tight_layout()
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=110)
+    os.replace(tmp, path)
+
+
+def main():
+    a = parse()
+    rng = np.random.default_rng(a.seed)
+    torch.manual_seed(a.seed)
+    torch.set_num_threads(a.threads)
+    budget_s = 60 * a.minutes
+    t0 = time.time()
+
+    train = WindowSet(a.train, a.stride)
+    val = WindowSet(a.val_map + a.val_query, a.stride)
+    map_idx = np.flatnonzero(np.isin(val.run, range(len(a.val_map))))
+    query_idx = np.flatnonzero(~np.isin(val.run, range(len(a.val_map))))
+    query_idx = query_idx[:: max(1, len(query_idx) // 2000)]  # a fixed, bounded query set
+    positives = cross_run_neighbours(train, a.pos_radius)
+    anchors = np.array([i for i, p in enumerate(positives) if len(p)])
+    wf0 = train.files[0]
+    c, d = wf0.columns.shape[1:]
+    cfg = EdenetConfig(channels=c, depth_bins=d, length=wf0.length, filter=a.filter, daa=not a.no_daa)
+    model = EDENet(cfg)
+    opt = torch.optim.Adam(model.parameters(), lr=a.lr)
+    ckpt = a.checkpoint or a.out + ".ckpt"
+    state = {"step": 0, "epoch": 0, "history": [], "best": -1.0}
+    if a.resume and os.path.exists(ckpt):
+        saved = torch.load(ckpt)
+        model.load_state_dict(saved["model"])
+        opt.load_state_dict(saved["opt"])
+        state = saved["state"]
+    print(f"train: {len(train)} windows in {len(train.files)} runs of {len(train.worlds)} worlds, "
+          f"{len(anchors)} with a cross-run positive within {a.pos_radius} m; "
+          f"val: {len(map_idx)} map / {len(query_idx)} query windows; model {cfg.to_dict()}", flush=True)
+
+    progress = Progress(budget_s)
+    pool = table = None
+    while state["epoch"] < a.epochs and time.time() - t0 < budget_s:
+        losses = []
+        for _ in range(a.steps_per_epoch):
+            if pool is None or state["step"] % a.refresh_steps == 0:
+                progress.show("embedding the hard-negative pool", force=True)
+                pool = rng.choice(len(train), min(a.pool, len(train)), replace=False)
+                table = embed(model, train, pool)
+            pick = rng.choice(anchors, a.batch, replace=False)
+            anchor_f = embed(model, train, pick)
+            batch, n_neg = [], a.negatives + 1
+            for i, fa in zip(pick, anchor_f):
+                cand = positives[i]
+                p = cand[np.argmin(np.hypot(*(train.xy[cand] - train.xy[i]).T))]
+                far = (train.world[pool] == train.world[i]) & \
+                      (np.hypot(*(train.xy[pool] - train.xy[i]).T) > a.neg_radius)
+                far_idx, far_f = pool[far], table[far]
+                hard = far_idx[np.argpartition(((far_f - fa) ** 2).sum(1), a.negatives)[:a.negatives]]
+                batch += [i, p] + list(hard) + [rng.choice(far_idx)]
+            x = torch.from_numpy(np.stack([augment(train.window(j), rng) for j in batch]))
+            f = model(x).view(a.batch, 2 + n_neg, -1)
+            dp = (f[:, 0] - f[:, 1]).norm(dim=1, keepdim=True)
+            dn = (f[:, :1] - f[:, 2:]).norm(dim=2)
+            loss = torch.relu(a.margin + dp - dn).mean()
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            losses.append(float(loss))
+            state["step"] += 1
+            progress.show(f"epoch {state['epoch'] + 1} step {state['step']} loss {np.mean(losses[-50:]):.4f}")
+            if time.time() - t0 > budget_s:
+                break
+        state["epoch"] += 1
+        scores = recall(model, val, map_idx, query_idx)
+        state["history"].append({"epoch": state["epoch"], "step": state["step"], "loss": float(np.mean(losses)),
+                                 "val": scores, "minutes": (time.time() - t0) / 60})
+        progress.show(f"epoch {state['epoch']} loss {np.mean(losses):.4f} val {json.dumps(scores)}", force=True)
+        if scores["r@1_3m"] > state["best"]:
+            state["best"] = scores["r@1_3m"]
+            meta = {"trained_steps": state["step"], "epoch": state["epoch"], "val": scores,
+                    "window_spacing_m": train.spacing_m(), "train_files": [os.path.basename(p) for p in a.train],
+                    "command": " ".join(sys.argv), "seed": a.seed}
+            fp = write_weights(a.out, model, preprocess_for_weights(train), meta)
+            state["best_fingerprint"] = fp
+        save_checkpoint(ckpt, model, opt, state)
+        plot_curve(a.curve or os.path.splitext(a.out)[0] + ".png", state["history"])
+    sys.stderr.write("\n")
+    with open(os.path.splitext(a.out)[0] + ".json", "w") as f:
+        json.dump({"history": state["history"], "best_r@1_3m": state["best"],
+                   "fingerprint": state.get("best_fingerprint"), "command": " ".join(sys.argv)}, f, indent=1)
+    print(f"best validation recall@1 (3 m): {state['best']:.3f} -> {a.out} "
+          f"(fingerprint {state.get('best_fingerprint')}), {state['step']} steps in "
+          f"{(time.time() - t0) / 60:.1f} min")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

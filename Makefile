@@ -9,6 +9,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 PY := /usr/bin/python3
+WEIGHTS ?= config/weights/edenet_grounded_v1.edenet
 
 .PHONY: deps build build-tests test demo bench clean
 
@@ -40,7 +41,12 @@ demo: build
 bench: build
 	cmake --build $(BUILD_DIR) -j$(JOBS) --target benchmarks
 	@set -e; for b in $(BUILD_DIR)/devel/lib/edenet_localization/bench_*; do \
+	  case $$b in */bench_edenet) continue;; esac; \
 	  echo "== $$b"; $(BUILD_DIR)/devel/env.sh $$b; done
+	@# EDENet: the C++ engine and PyTorch single-threaded on the committed default weights
+	@echo "== EDENet engine vs PyTorch ($(WEIGHTS))"
+	cd scripts && $(PY) -m edenet.bench_compare $(abspath $(BUILD_DIR))/devel/lib/edenet_localization/bench_edenet \
+	  --weights $(abspath $(WEIGHTS))
 
 clean:
 	rm -rf $(BUILD_DIR) $(DEVEL_DIR)

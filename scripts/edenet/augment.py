@@ -12,10 +12,7 @@ The window is z-scored again afterwards, as the C++ scan core delivers it.
 """
 import numpy as np
 
-
-def _zscore(w):
-    m, s = w.mean(), w.std()
-    return (w - m) / s if s > 1e-12 else w - m
+from .windows import normalize
 
 
 def augment(w, rng, strength=1.0):
@@ -45,4 +42,4 @@ def augment(w, rng, strength=1.0):
         else:  # a burst of radio interference over a few columns
             col = rng.integers(0, w.shape[2] - 3)
             w[:, :, col:col + 3] += rng.normal(0, 1.0, (c, d, 3)).astype(np.float32)
-    return _zscore(w).astype(np.float32)
+    return normalize(w)

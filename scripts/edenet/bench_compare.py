@@ -34,6 +34,20 @@ def torch_forward_ms(model: EDENet, reps: int = 200) -> float:
     return 1e3 * best
 
 
+def core_peak_gmacs():
+    """Assumed FP32 peak of one core: MACs per cycle from the SIMD flags (2 FMA pipes:
+    16 with AVX2 + FMA, 8 without) times the clock /proc/cpuinfo reports (nominal)."""
+    flags, mhz = "", 0.0
+    with open("/proc/cpuinfo") as f:
+        for line in f:
+            if line.startswith("flags") and not flags:
+                flags = line
+            if line.startswith("cpu MHz") and not mhz:
+                mhz = float(line.split(":")[1])
+    per_cycle = 16 if (" avx2" in flags and " fma" in flags) else 8
+    return per_cycle * mhz / 1e3, per_cycle, mhz / 1e3
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("bench", help="path to bench_edenet")
@@ -63,6 +77,11 @@ def main():
     print(f"{'PyTorch 1 thread per window (us)':34s}{1e3 * torch_ms:10.1f}{'(min)':>10s}")
     print(f"C++ full vs PyTorch: {1e3 * torch_ms / full50:.2f} x faster; "
           f"MACs per window {macs['window']:,}, per column {macs['column']:,}")
+    peak, per_cycle, ghz = core_peak_gmacs()
+    for name, us, n in (("full forward", full50, macs["window"]), ("incremental", inc50, macs["column"])):
+        rate = n / us / 1e3
+        print(f"{name}: {rate:.1f} GMAC/s = {100 * rate / peak:.0f} % of one core's assumed peak "
+              f"({per_cycle} MAC/cycle x {ghz:.2f} GHz = {peak:.1f} GMAC/s)")
 
 
 if __name__ == "__main__":

@@ -1,9 +1,9 @@
 """Helpers shared by the EDENet tests: non-trivial random weights, and the window
 z-score exactly as the C++ RollingWindow::copyTo computes it."""
-import numpy as np
 import torch
 
 from .model import EDENet
+from .windows import zscore_window  # noqa: F401 (the one implementation, re-exported for tests)
 
 
 @torch.no_grad()
@@ -29,12 +29,3 @@ def randomize_weights(model: EDENet, seed: int) -> EDENet:
     return model
 
 
-def zscore_window(cols: np.ndarray) -> np.ndarray:
-    """cols [L, C, D'] raw -> model input [C, D', L] float32, as RollingWindow::copyTo."""
-    x = cols.astype(np.float64)
-    mean = x.mean()
-    sd = np.sqrt(max(0.0, (x * x).mean() - mean * mean))
-    offset = np.float32(mean)
-    scale = np.float32(1.0 / sd) if sd > 1e-12 else np.float32(1.0)
-    out = (cols.astype(np.float32) - offset) * scale
-    return np.ascontiguousarray(out.transpose(1, 2, 0))

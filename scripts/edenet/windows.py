@@ -10,6 +10,24 @@ import h5py
 import numpy as np
 
 
+def normalize(w, mode="zscore"):
+    """A [C, D', L] window normalised exactly as RollingWindow::copyTo does: z-score over
+    every value (float64 sums, population std, float32 result); a constant window is only
+    shifted."""
+    if mode != "zscore":
+        return w.astype(np.float32)
+    values = w.astype(np.float64)
+    mean = values.mean()
+    std = np.sqrt(max(0.0, (values * values).mean() - mean * mean))
+    scale = np.float32(1.0 / std) if std > 1e-12 else np.float32(1.0)
+    return ((w.astype(np.float32) - np.float32(mean)) * scale).astype(np.float32)
+
+
+def zscore_window(cols):
+    """Raw columns [L, C, D'] (as RollingWindow holds them) -> the model input [C, D', L]."""
+    return normalize(np.ascontiguousarray(cols.transpose(1, 2, 0)))
+
+
 class WindowFile:
     """Columns [M, C, D'] with their labels, loaded into memory."""
 
@@ -51,10 +69,4 @@ class WindowFile:
         if end < L - 1 or self.segment[end] != self.segment[end - L + 1]:
             raise IndexError(f"no full window ends at column {end}")
         w = np.ascontiguousarray(self.columns[end - L + 1:end + 1].transpose(1, 2, 0))
-        if self.normalization == "zscore":
-            values = w.astype(np.float64)
-            mean = values.mean()
-            std = np.sqrt(max(0.0, (values * values).mean() - mean * mean))
-            scale = np.float32(1.0 / std) if std > 1e-12 else np.float32(1.0)
-            w = (w - np.float32(mean)) * scale
-        return w.astype(np.float32)
+        return normalize(w, self.normalization)

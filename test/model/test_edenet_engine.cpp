@@ -7,6 +7,7 @@
 #include <random>
 
 #include "edenet_localization/core/rolling_window.hpp"
+#include "edenet_localization/model/batch_forward.hpp"
 #include "edenet_localization/model/edenet.hpp"
 #include "weights_fixture.hpp"
 
@@ -132,4 +133,23 @@ TEST(EdenetMacs, DefaultArchitectureMatchesThePythonCount) {
   EXPECT_EQ(m.window, 7993472);
   EXPECT_EQ(m.column, 1315072);
   EXPECT_EQ(m.lgf_column, 16 * 32 * (15 * 15 + 9 * 9 + 5 * 5));
+}
+
+TEST(ForwardBatch, ThreadsGiveExactlyTheSingleThreadedDescriptors) {
+  const auto a = edenet_test::smallArch();
+  const auto w = edenet::parseWeightsFile("fixture", edenet_test::randomWeightsBytes(a, 21));
+  const edenet::EdenetEngine engine(w, requestFor(a));
+  std::mt19937 rng(5);
+  std::normal_distribution<float> g;
+  const std::size_t n = 7, in = static_cast<std::size_t>(a.channels) * a.depth_bins * a.length;
+  std::vector<float> windows(n * in);
+  for (float& v : windows) v = g(rng);
+  std::vector<float> one(n * a.descriptor_dim), three(n * a.descriptor_dim);
+  edenet::forwardBatch(engine, windows.data(), n, one.data());
+  edenet::forwardBatch(engine, windows.data(), n, three.data(), 3);
+  EXPECT_EQ(one, three);
+  edenet::EdenetEngine direct(w, requestFor(a));
+  std::vector<float> d(a.descriptor_dim);
+  direct.forward(windows.data() + 4 * in, d.data());
+  EXPECT_EQ(std::vector<float>(one.begin() + 4 * a.descriptor_dim, one.begin() + 5 * a.descriptor_dim), d);
 }

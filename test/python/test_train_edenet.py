@@ -1,6 +1,6 @@
-"""train_edenet.py end to end on two tiny surveys of the same road: it trains, validates,
-checkpoints, and writes a weights file that the C++ engine runs to the same descriptors
-as PyTorch."""
+"""train_edenet.py end to end on two tiny surveys of the same road: its loss falls, it
+validates, checkpoints, and writes a weights file that the C++ engine runs to the same
+descriptors as PyTorch."""
 import json
 import os
 import subprocess
@@ -30,12 +30,14 @@ def test_training_writes_weights_the_engine_runs(tmp_path):
     weights = str(tmp_path / "model.edenet")
     r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "train_edenet.py"),
                         "--train", *files, "--val-map", files[0], "--val-query", files[1],
-                        "--out", weights, "--epochs", "2", "--steps-per-epoch", "2", "--batch", "2",
+                        "--out", weights, "--epochs", "3", "--steps-per-epoch", "6", "--batch", "4",
                         "--negatives", "1", "--pool", "40", "--stride", "0.25", "--threads", "1"],
                        capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr[-2000:]
     log = json.load(open(str(tmp_path / "model.json")))
-    assert len(log["history"]) == 2 and "r@1_3m" in log["history"][0]["val"]
+    history = log["history"]
+    assert len(history) == 3 and "r@1_3m" in history[0]["val"]
+    assert history[-1]["loss"] < history[0]["loss"], [h["loss"] for h in history]  # it learns
     assert os.path.exists(str(tmp_path / "model.png")) and os.path.exists(weights + ".ckpt")
 
     model, header = load_model(weights)

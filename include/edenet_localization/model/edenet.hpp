@@ -9,7 +9,8 @@
 //    (one per time-pooling phase) and rescales them for the window's z-score by linearity:
 //    LGF((x - mu) s) = s (LGF(x) - mu LGF(1)). The cheap global part (DAA, shift-invariant
 //    unit, aggregation) is then recomputed over the cached responses.
-// Not thread-safe (scratch buffers): one engine per thread. Single-threaded.
+// Not thread-safe (scratch buffers): one engine per thread; copies are independent.
+// Single-threaded; forwardBatch() (batch_forward.hpp) spreads many windows over threads.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,0 +1,50 @@
+"""The committed default weights: small, consistent with the shipped configuration, and
+run by the C++ engine (full and incremental) to PyTorch's descriptors within 1e-4."""
+import os
+import subprocess
+import sys
+
+import numpy as np
+import torch
+import yaml
+
+from tools import devel_tool
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from edenet.fixtures import zscore_window  # noqa: E402
+from edenet.weights_io import PREPROCESS_KEYS, load_model  # noqa: E402
+
+WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_v1.edenet")
+
+
+def test_default_weights_are_small_and_match_the_shipped_preprocessing():
+    assert os.path.getsize(WEIGHTS) <= 10 * 1024 * 1024
+    _, header = load_model(WEIGHTS)
+    with open(os.path.join(ROOT, "config", "localizer.yaml")) as f:
+        shipped = yaml.safe_load(f)
+    for key in PREPROCESS_KEYS:
+        assert header["preprocess"][key] == shipped[key], key
+    assert header["input_shape"] == [11, 64, shipped["window_length"]]
+    assert header["meta"]["val"]["r@1_3m"] > 0.3  # it was trained, not just initialised
+
+
+def test_engine_runs_the_default_weights_like_pytorch(tmp_path):
+    model, _ = load_model(WEIGHTS)
+    model.eval()
+    cfg = model.cfg
+    rng = np.random.default_rng(3)
+    steps = cfg.length + 5
+    cols = (1.0 + 2.0 * rng.standard_normal((steps, cfg.channels, cfg.depth_bins))).astype(np.float32)
+    windows = np.stack([zscore_window(cols[t - cfg.length + 1:t + 1]) for t in range(cfg.length - 1, steps)])
+    with torch.no_grad():
+        ref = model(torch.from_numpy(windows)).numpy()
+    tool = devel_tool("edenet_forward")
+    windows.astype("<f4").tofile(str(tmp_path / "win.bin"))
+    cols.astype("<f4").tofile(str(tmp_path / "cols.bin"))
+    for mode, src in (("full", "win.bin"), ("stream", "cols.bin")):
+        args = [tool, WEIGHTS, str(tmp_path / src), str(tmp_path / f"{mode}.bin")]
+        r = subprocess.run(args + (["--stream"] if mode == "stream" else []), capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        got = np.fromfile(str(tmp_path / f"{mode}.bin"), "<f4").reshape(ref.shape)
+        assert np.abs(got - ref).max() < 1e-4, mode

@@ -1,5 +1,6 @@
 """Helpers shared by the EDENet tests: non-trivial random weights, and the window
 z-score exactly as the C++ RollingWindow::copyTo computes it."""
+import numpy as np
 import torch
 
 from .model import EDENet

@@ -25,7 +25,7 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES edenet_core edenet_map edenet_localize edenet_ros
+  LIBRARIES edenet_core edenet_geo edenet_map edenet_localize edenet_ros
   CATKIN_DEPENDS roscpp nodelet rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
                  diagnostic_msgs diagnostic_updater tf2 tf2_ros message_runtime
   DEPENDS EIGEN3)
@@ -43,6 +43,13 @@ add_library(edenet_core
   src/core/localizer_config.cpp
   src/core/progress.cpp)
 target_include_directories(edenet_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
+
+# ---- ROS-free geography: UTM <-> lat/lon (GeographicLib), route geometry -------------
+add_library(edenet_geo
+  src/geo/utm.cpp
+  src/geo/polyline.cpp)
+target_include_directories(edenet_geo PUBLIC include ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(edenet_geo ${GeographicLib_LIBRARIES})
 
 # ---- ROS-free map layer: descriptor search (FLANN), map files ------------------------
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -68,7 +75,7 @@ add_library(edenet_ros
   src/ros/survey_bag.cpp
   src/ros/atomic_bag.cpp)
 target_include_directories(edenet_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(edenet_ros edenet_core ${catkin_LIBRARIES})
+target_link_libraries(edenet_ros edenet_core edenet_geo ${catkin_LIBRARIES})
 add_dependencies(edenet_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # ---- Offline tools --------------------------------------------------------------------
@@ -82,7 +89,7 @@ target_link_libraries(localizer_node edenet_ros)
 add_library(edenet_localization_nodelet src/nodelets/localizer_nodelet.cpp)
 target_link_libraries(edenet_localization_nodelet edenet_ros)
 
-install(TARGETS edenet_core edenet_map edenet_localize edenet_ros edenet_localization_nodelet
+install(TARGETS edenet_core edenet_geo edenet_map edenet_localize edenet_ros edenet_localization_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS localizer_node export_windows RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

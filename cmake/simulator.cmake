@@ -1,13 +1,7 @@
 # GPR survey simulator (issue 3): ROS-free libraries, the gpr_simulate tool, tests and a
 # benchmark. Included by CMakeLists.txt after edenet_core / edenet_ros and catkin_package().
 
-# ---- ROS-free: geography (GeographicLib) and the simulator ---------------------------
-add_library(edenet_geo
-  src/geo/utm.cpp
-  src/geo/polyline.cpp)
-target_include_directories(edenet_geo PUBLIC include ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(edenet_geo ${GeographicLib_LIBRARIES})
-
+# ---- ROS-free: the simulator (edenet_geo is in CMakeLists.txt: the bag readers use it too)
 add_library(edenet_sim
   src/sim/random_field.cpp
   src/sim/soil.cpp
@@ -32,7 +26,7 @@ target_include_directories(gpr_simulate PRIVATE src/tools)
 target_link_libraries(gpr_simulate edenet_sim edenet_ros ${catkin_LIBRARIES})
 add_dependencies(gpr_simulate ${PROJECT_NAME}_generate_messages_cpp)
 install(TARGETS gpr_simulate RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS edenet_geo edenet_sim
+install(TARGETS edenet_sim
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 

@@ -4,11 +4,13 @@
 #include <nav_msgs/Odometry.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
+#include <sensor_msgs/NavSatFix.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "edenet_localization/GprScan.h"
+#include "edenet_localization/geo/utm.hpp"
 #include "edenet_localization/ros/conversions.hpp"
 
 namespace edenet_ros {
@@ -53,6 +55,8 @@ SurveyBag::SurveyBag(const std::string& path, const SurveyTopics& topics) : path
     std::vector<std::string> small;
     if (!topics.odom.empty()) small.push_back(topics.odom);
     if (!topics.pose.empty()) small.push_back(topics.pose);
+    if (!topics.fix.empty()) small.push_back(topics.fix);
+    std::vector<TimedPose> from_gps;
     rosbag::View view(bag, rosbag::TopicQuery(small));
     for (const rosbag::MessageInstance& m : view) {
       if (m.getTopic() == topics.odom) {
@@ -65,6 +69,21 @@ SurveyBag::SurveyBag(const std::string& path, const SurveyTopics& topics) : path
         odom_.push_back(distance);
         last_x = x;
         last_y = y;
+      } else if (m.getTopic() == topics.fix) {
+        const auto f = m.instantiate<sensor_msgs::NavSatFix>();
+        if (!f) throw SurveyBagError("bag " + path + ": " + topics.fix + " is not sensor_msgs/NavSatFix");
+        const double t = f->header.stamp.toSec();
+        if (f->status.status < sensor_msgs::NavSatStatus::STATUS_FIX || !std::isfinite(f->latitude) ||
+            !std::isfinite(f->longitude) || (!from_gps.empty() && t <= from_gps.back().stamp)) {
+          ++fixes_skipped_;
+          continue;
+        }
+        const edenet::geo::Utm u = edenet::geo::toUtm({f->latitude, f->longitude}, utm_zone_);
+        if (utm_zone_ == 0) {
+          utm_zone_ = u.zone;
+          utm_north_ = u.north;
+        }
+        from_gps.push_back({t, u.easting, u.northing, 0.0});
       } else {
         const auto p = m.instantiate<geometry_msgs::PoseStamped>();
         if (!p) throw SurveyBagError("bag " + path + ": " + topics.pose + " is not geometry_msgs/PoseStamped");
@@ -73,6 +92,18 @@ SurveyBag::SurveyBag(const std::string& path, const SurveyTopics& topics) : path
         pose_frame_ = p->header.frame_id;
         poses_.push_back({t, p->pose.position.x, p->pose.position.y, yawOf(p->pose.orientation)});
       }
+    }
+    if (poses_.empty() && from_gps.size() >= 2) {
+      // Heading from the direction of travel between neighbouring fixes.
+      for (size_t i = 0; i < from_gps.size(); ++i) {
+        const TimedPose& a = from_gps[i == 0 ? 0 : i - 1];
+        const TimedPose& b = from_gps[i + 1 < from_gps.size() ? i + 1 : i];
+        from_gps[i].yaw = std::atan2(b.y - a.y, b.x - a.x);
+      }
+      poses_ = std::move(from_gps);
+      pose_frame_ = "utm_" + std::to_string(utm_zone_) + (utm_north_ ? "N" : "S");
+    } else {
+      utm_zone_ = 0;
     }
   } catch (const rosbag::BagException& e) {
     throw SurveyBagError("bag " + path + ": unreadable (truncated?): " + e.what());

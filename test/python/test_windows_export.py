@@ -10,6 +10,7 @@ import rosbag
 import rospy
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Odometry
+from sensor_msgs.msg import NavSatFix, NavSatStatus
 
 from edenet_localization.msg import GprScan
 from tools import devel_tool
@@ -19,8 +20,12 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from edenet.windows import WindowFile  # noqa: E402
 
 
-def write_survey(path, speed=2.0, seconds=6.0, gap_at=None):
-    """An 11 x 369 survey at 126 Hz driving east at `speed`; ground varies with x."""
+M_PER_DEG_LAT_42 = 111061.0  # metres per degree of latitude at 42 deg (WGS84 meridian arc)
+
+
+def write_survey(path, speed=2.0, seconds=6.0, gap_at=None, gps_only=False):
+    """An 11 x 369 survey at 126 Hz driving east at `speed` (ground varies with x); with
+    `gps_only`, positions come as GPS fixes driving north near Cambridge, MA instead."""
     rng = np.random.default_rng(0)
     with rosbag.Bag(path, "w") as bag:
         t0 = 1000.0
@@ -47,6 +52,16 @@ def write_survey(path, speed=2.0, seconds=6.0, gap_at=None):
                 o.pose.pose.position.x = x
                 o.pose.pose.orientation.w = 1.0
                 bag.write("/odom", o, o.header.stamp)
+                if gps_only:
+                    fix = NavSatFix()
+                    fix.header.stamp = m.header.stamp
+                    fix.status.status = NavSatStatus.STATUS_NO_FIX if i % 30 == 15 else NavSatStatus.STATUS_FIX
+                    fix.latitude = 42.36 + x / M_PER_DEG_LAT_42
+                    fix.longitude = -71.09
+                    if fix.status.status == NavSatStatus.STATUS_NO_FIX:
+                        fix.latitude, fix.longitude = 42.0, -71.0  # no fix: garbage to be skipped
+                    bag.write("/gps/fix", fix, fix.header.stamp)
+                    continue
                 p = PoseStamped()
                 p.header.stamp = m.header.stamp
                 p.header.frame_id = "utm"
@@ -109,3 +124,17 @@ def test_bad_config_is_named(tmp_path):
     assert r.returncode == 1
     assert "depth_bins = 1" in r.stderr
     assert not (tmp_path / "x.h5").exists()
+
+
+def test_gps_fixes_become_utm_poses_when_there_is_no_pose_topic(tmp_path):
+    bag = str(tmp_path / "survey.bag")
+    write_survey(bag, speed=2.0, seconds=6.0, gps_only=True)
+    wf, _ = export(tmp_path, bag, "window_spacing_m=0.05")
+    assert wf.attrs["pose_frame"] == "utm_19N"  # -71.09 deg lies in UTM zone 19
+    assert np.isfinite(wf.easting).all() and np.isfinite(wf.northing).all()
+    assert 4.69e6 < wf.northing[0] < 4.70e6 and 3.2e5 < wf.easting[0] < 3.4e5
+    # Driving north: northing advances with the travelled distance (UTM scale ~1.0001 here),
+    # easting stays (the meridian is not a grid line: convergence ~1.3 deg).
+    travelled = wf.distance[-1] - wf.distance[0]
+    moved = np.hypot(wf.easting[-1] - wf.easting[0], wf.northing[-1] - wf.northing[0])
+    assert abs(moved - travelled) < 0.005 * travelled

@@ -1,6 +1,10 @@
 // A recorded survey read straight from its rosbag(s) (no playback, no master): the
 // small streams (odometry, metric poses, GPS fixes) are loaded first, then the sweeps
 // are streamed in time order, each with the travelled distance and pose at its stamp.
+// Poses come from the metric pose topic when the bag has one; otherwise from the GPS
+// fixes, projected to UTM (GeographicLib) in the zone of the first good fix for the whole
+// bag (a run crossing a zone boundary stays in one metric frame), fixes without a fix
+// skipped and counted, headings from the direction of travel.
 // Shared by every offline tool: window export for training, map building, evaluation.
 #pragma once
 
@@ -18,6 +22,7 @@ struct SurveyTopics {
   std::string scan = "/gpr/scan";            ///< edenet_localization/GprScan
   std::string odom = "/odom";                ///< nav_msgs/Odometry: travelled distance
   std::string pose = "/ground_truth/pose";   ///< geometry_msgs/PoseStamped in a metric frame
+  std::string fix = "/gps/fix";              ///< sensor_msgs/NavSatFix: used when there is no pose topic
 };
 
 class SurveyBagError : public std::runtime_error {
@@ -40,7 +45,11 @@ class SurveyBag {
   size_t scanCount() const { return scan_count_; }
   bool hasOdometry() const { return odom_.size() >= 2; }
   bool hasPoses() const { return poses_.size() >= 2; }
+  /// "utm" style frame of the poses: the pose topic's frame_id, or "utm_<zone><N|S>" from GPS.
   const std::string& poseFrame() const { return pose_frame_; }
+  int utmZone() const { return utm_zone_; }             ///< 0 unless the poses came from GPS
+  bool utmNorth() const { return utm_north_; }
+  size_t fixesSkipped() const { return fixes_skipped_; }  ///< GPS fixes without a usable fix
 
   /// Travelled distance at `stamp` (m, from odometry), interpolated; false outside.
   bool distanceAt(double stamp, double* distance) const;
@@ -58,6 +67,9 @@ class SurveyBag {
   std::vector<double> odom_t_, odom_;  // stamp, cumulative distance
   std::vector<TimedPose> poses_;
   std::string pose_frame_;
+  int utm_zone_ = 0;
+  bool utm_north_ = true;
+  size_t fixes_skipped_ = 0;
 };
 
 }  // namespace edenet_ros

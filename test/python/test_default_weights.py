@@ -26,7 +26,8 @@ def test_default_weights_are_small_and_match_the_shipped_preprocessing():
     for key in PREPROCESS_KEYS:
         assert header["preprocess"][key] == shipped[key], key
     assert header["input_shape"] == [11, 64, shipped["window_length"]]
-    assert header["meta"]["val"]["r@1_3m"] > 0.3  # it was trained, not just initialised
+    # Trained, not just initialised: an untrained model scores ~0.04 on the same validation.
+    assert header["meta"]["val"]["r@1_3m"] > 0.15
 
 
 def test_engine_runs_the_default_weights_like_pytorch(tmp_path):

@@ -105,6 +105,13 @@ foreach(module ${EDENET_MODULES})
   include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${module}.cmake OPTIONAL)
 endforeach()
 
+# ---- Tools that need the EDENet engine ----------------------------------------------
+if(TARGET edenet_model)
+  add_executable(build_map src/tools/build_map.cpp)
+  target_link_libraries(build_map edenet_ros edenet_map edenet_model)
+  install(TARGETS build_map RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
+
 # ---- Benchmarks (make bench) ---------------------------------------------------------
 if(benchmark_FOUND)
   add_executable(bench_scan_core EXCLUDE_FROM_ALL bench/bench_scan_core.cpp)

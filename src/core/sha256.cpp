@@ -1,6 +1,10 @@
 #include "edenet_localization/core/sha256.hpp"
 
+#include <algorithm>
 #include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
 
 namespace edenet {
 namespace {
@@ -41,26 +45,59 @@ void compress(std::uint32_t h[8], const std::uint8_t* block) {
 
 }  // namespace
 
-Sha256Digest sha256(const void* data, std::size_t size) {
-  std::uint32_t h[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                        0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+Sha256::Sha256() : h_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19} {}
+
+void Sha256::update(const void* data, std::size_t size) {
   const auto* p = static_cast<const std::uint8_t*>(data);
-  std::size_t full = size / 64;
-  for (std::size_t i = 0; i < full; ++i) compress(h, p + 64 * i);
+  total_ += size;
+  if (buffered_ > 0) {  // complete the partial block first
+    const std::size_t take = std::min<std::size_t>(64 - buffered_, size);
+    std::memcpy(buf_ + buffered_, p, take);
+    buffered_ += take;
+    p += take;
+    size -= take;
+    if (buffered_ < 64) return;
+    compress(h_, buf_);
+    buffered_ = 0;
+  }
+  for (; size >= 64; p += 64, size -= 64) compress(h_, p);
+  std::memcpy(buf_, p, size);
+  buffered_ = size;
+}
+
+Sha256Digest Sha256::finish() {
   // Padding: 0x80, zeros, then the bit length big-endian in the last 8 bytes.
   std::uint8_t tail[128] = {0};
-  const std::size_t rest = size - 64 * full;
-  if (rest > 0) std::memcpy(tail, p + 64 * full, rest);
-  tail[rest] = 0x80;
-  const std::size_t tail_len = rest + 9 <= 64 ? 64 : 128;
-  const std::uint64_t bits = static_cast<std::uint64_t>(size) * 8;
+  std::memcpy(tail, buf_, buffered_);
+  tail[buffered_] = 0x80;
+  const std::size_t tail_len = buffered_ + 9 <= 64 ? 64 : 128;
+  const std::uint64_t bits = total_ * 8;
   for (int i = 0; i < 8; ++i) tail[tail_len - 1 - i] = static_cast<std::uint8_t>(bits >> (8 * i));
-  compress(h, tail);
-  if (tail_len == 128) compress(h, tail + 64);
+  compress(h_, tail);
+  if (tail_len == 128) compress(h_, tail + 64);
   Sha256Digest out;
   for (int i = 0; i < 8; ++i)
-    for (int j = 0; j < 4; ++j) out[4 * i + j] = static_cast<std::uint8_t>(h[i] >> (24 - 8 * j));
+    for (int j = 0; j < 4; ++j) out[4 * i + j] = static_cast<std::uint8_t>(h_[i] >> (24 - 8 * j));
   return out;
+}
+
+Sha256Digest sha256(const void* data, std::size_t size) {
+  Sha256 s;
+  s.update(data, size);
+  return s.finish();
+}
+
+Sha256Digest sha256File(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path + " to checksum it");
+  Sha256 s;
+  std::vector<char> chunk(1 << 20);
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    s.update(chunk.data(), static_cast<std::size_t>(in.gcount()));
+  }
+  if (in.bad()) throw std::runtime_error("read error while checksumming " + path);
+  return s.finish();
 }
 
 std::string toHex(const Sha256Digest& digest) {

@@ -5,8 +5,7 @@
 // the C++ EDENet engine's incremental forward; every --stride-m of travel (measured on the
 // poses) the window's descriptor becomes a map entry labelled with the ground-truth / GPS
 // pose of its newest column. The map is written atomically with its FLANN index.
-// Not yet (issue 5): the validation pass before building, bag checksums (sources record
-// the size), a launch wrapper.
+// Not yet (issue 5): the validation pass before building, a launch wrapper.
 //
 // Usage: rosrun edenet_localization build_map --bag run.bag [--bag run2.bag]... --weights W
 //          --out map.h5 [--utm-zone 19N] [--config config/localizer.yaml] [--set key=value]...
@@ -14,7 +13,6 @@
 //          [--scan-topic T] [--odom-topic T] [--pose-topic T] [--fix-topic T] [--quiet]
 #include <ros/package.h>
 #include <ros/time.h>
-#include <sys/stat.h>
 
 #include <cmath>
 #include <cstdio>
@@ -158,9 +156,7 @@ int run(const Args& args) {
       throw std::runtime_error(args.bags[r] + ": poses come from " + args.topics.pose + " (frame '" + bag.poseFrame() +
                                "'), which does not say its UTM zone: pass --utm-zone (e.g. 19N)");
     }
-    struct stat st {};
-    stat(args.bags[r].c_str(), &st);
-    map.meta.sources.push_back(std::to_string(st.st_size) + " bytes " + args.bags[r]);
+    map.meta.sources.push_back(edenet::toHex(edenet::sha256File(args.bags[r])) + " " + args.bags[r]);
     map.meta.runs.push_back(args.bags[r].substr(args.bags[r].find_last_of('/') + 1));
 
     edenet::ScanPipeline pipeline(config.preprocess, config.window);

@@ -2,6 +2,12 @@
 // boundaries (55/56 bytes: one or two final blocks; 64, 119/120).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
 #include <string>
 
 #include "edenet_localization/core/sha256.hpp"
@@ -26,4 +32,20 @@ TEST(Sha256, PaddingBoundaries) {
   EXPECT_EQ(hex(std::string(64, 'a')), "ffe054fe7ae0cb6dc65c3af9b61d5209f439851db43d0ba5997337df154668eb");
   EXPECT_EQ(hex(std::string(119, 'a')), "31eba51c313a5c08226adf18d4a359cfdfd8d2e816b13f4af952f7ea6584dcfb");
   EXPECT_EQ(hex(std::string(120, 'a')), "2f3d335432c70b580af0e8e1b3674a7c020d683aa5f73aaaedfdc55af904c21c");
+}
+
+TEST(Sha256, IncrementalAndFileEqualOneShot) {
+  std::string data;
+  for (int i = 0; i < 100000; ++i) data += static_cast<char>((i * 7919) & 0xff);
+  const edenet::Sha256Digest once = edenet::sha256(data.data(), data.size());
+  for (size_t chunk : {size_t(1), size_t(63), size_t(64), size_t(65), size_t(4096)}) {
+    edenet::Sha256 s;
+    for (size_t at = 0; at < data.size(); at += chunk) s.update(data.data() + at, std::min(chunk, data.size() - at));
+    EXPECT_EQ(s.finish(), once) << "chunk " << chunk;
+  }
+  const std::string path = "/tmp/edenet_sha256_test_" + std::to_string(getpid());
+  std::ofstream(path, std::ios::binary) << data;
+  EXPECT_EQ(edenet::sha256File(path), once);
+  std::remove(path.c_str());
+  EXPECT_THROW(edenet::sha256File("/nonexistent/file"), std::runtime_error);
 }

@@ -2,6 +2,7 @@
 model computes on the same windows exported by the scan core (map builder, training and
 evaluation see identical windows); the file carries what the localizer will check; bad
 arguments are named and leave no file behind."""
+import hashlib
 import os
 import subprocess
 import sys
@@ -34,6 +35,8 @@ def test_map_descriptors_equal_the_model_on_the_exported_windows(tmp_path):
     with h5py.File(out, "r") as f:
         desc, east, stamp = f["descriptors"][:], f["easting"][:], f["stamp"][:]
         assert f.attrs["utm_zone"] == 19 and f.attrs["window_length"] == 100
+        source = f.attrs["sources"].decode().strip()
+        assert source == hashlib.sha256(open(bag, "rb").read()).hexdigest() + " " + bag
         model, _ = load_model(WEIGHTS)
         assert f.attrs["weights_fingerprint"].decode() == open(WEIGHTS, "rb").read()[-32:].hex()
     # 16 m driven, the first window full after 5 m, an entry every 0.5 m.

@@ -11,7 +11,23 @@ namespace edenet {
 
 using Sha256Digest = std::array<std::uint8_t, 32>;
 
+/// Incremental hashing, for data that does not fit in memory (bags of many GB).
+class Sha256 {
+ public:
+  Sha256();
+  void update(const void* data, std::size_t size);
+  Sha256Digest finish();  ///< once; the object is spent afterwards
+
+ private:
+  std::uint32_t h_[8];
+  std::uint8_t buf_[64] = {};
+  std::size_t buffered_ = 0;
+  std::uint64_t total_ = 0;
+};
+
 Sha256Digest sha256(const void* data, std::size_t size);
+/// The SHA-256 of a whole file, read in 1 MiB chunks; throws std::runtime_error.
+Sha256Digest sha256File(const std::string& path);
 std::string toHex(const Sha256Digest& digest);
 
 }  // namespace edenet

@@ -79,8 +79,10 @@ target_link_libraries(edenet_ros edenet_core edenet_geo ${catkin_LIBRARIES})
 add_dependencies(edenet_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # ---- Offline tools --------------------------------------------------------------------
+add_library(edenet_offline_tool src/tools/offline_tool.cpp)  # what the bag tools share
+target_link_libraries(edenet_offline_tool edenet_ros)
 add_executable(export_windows src/tools/export_windows.cpp)
-target_link_libraries(export_windows edenet_ros edenet_map)
+target_link_libraries(export_windows edenet_offline_tool edenet_map)
 
 # ---- Thin shells: node and nodelet ---------------------------------------------------
 add_executable(localizer_node src/nodes/localizer_node.cpp)
@@ -108,7 +110,7 @@ endforeach()
 # ---- Tools that need the EDENet engine ----------------------------------------------
 if(TARGET edenet_model)
   add_executable(build_map src/tools/build_map.cpp)
-  target_link_libraries(build_map edenet_ros edenet_map edenet_model)
+  target_link_libraries(build_map edenet_offline_tool edenet_map edenet_model)
   install(TARGETS build_map RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 

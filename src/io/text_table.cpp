@@ -6,17 +6,13 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "edenet_localization/core/text.hpp"
 #include "edenet_localization/io/import_error.hpp"
 
 namespace edenet::io {
 
 namespace {
-std::string trim(const std::string& s) {
-  size_t b = 0, e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
-  return s.substr(b, e - b);
-}
+using edenet::trim;
 
 // Any run of separators splits: a CSV here never has empty cells, so "1, 2" and "1\t2"
 // read the same.

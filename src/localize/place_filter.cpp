@@ -100,8 +100,8 @@ void PlaceFilter::resampleIfDegenerate() {
   const double ess = 1.0 / sum_sq;
   if (ess >= 0.5 * particles_.size()) return;
   // Systematic resampling: low variance, keeps the particle count.
-  std::vector<Particle> out;
-  out.reserve(particles_.size());
+  std::vector<Particle>& out = resampled_;
+  out.clear();
   const size_t n = particles_.size();
   const double step = 1.0 / n;
   double u = std::uniform_real_distribution<double>(0.0, step)(rng_);

@@ -8,12 +8,9 @@
 // Not yet (issue 5): the validation pass before building, a launch wrapper.
 //
 // Usage: rosrun edenet_localization build_map --bag run.bag [--bag run2.bag]... --weights W
-//          --out map.h5 [--utm-zone 19N] [--config config/localizer.yaml] [--set key=value]...
-//          [--stride-m 0.5] [--index-type kdtree|kmeans|linear]
+//          --out map.h5 [--utm-zone 19N] [--stride-m 0.5] [--index-type kdtree|kmeans|linear]
+//          [--config config/localizer.yaml] [--set key=value]...
 //          [--scan-topic T] [--odom-topic T] [--pose-topic T] [--fix-topic T] [--quiet]
-#include <ros/package.h>
-#include <ros/time.h>
-
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -21,31 +18,27 @@
 #include <string>
 #include <vector>
 
-#include "edenet_localization/core/flat_yaml.hpp"
-#include "edenet_localization/core/localizer_config.hpp"
-#include "edenet_localization/core/progress.hpp"
 #include "edenet_localization/map/map_file.hpp"
 #include "edenet_localization/model/edenet.hpp"
 #include "edenet_localization/model/json.hpp"
-#include "edenet_localization/ros/survey_bag.hpp"
+#include "offline_tool.hpp"
 
 namespace {
 
+using namespace edenet_tools;
+
 struct Args {
   std::vector<std::string> bags;
-  std::string weights, out, config, utm_zone;
-  std::vector<std::pair<std::string, std::string>> sets;
-  edenet_ros::SurveyTopics topics;
+  std::string weights, out, utm_zone;
+  CommonArgs common;
   double stride_m = 0.5;
   std::string index_type = "kdtree";
-  bool quiet = false;
 };
 
 [[noreturn]] void usage(const std::string& error) {
   std::cerr << "build_map: " << error << "\n"
             << "usage: build_map --bag BAG [--bag BAG]... --weights W --out MAP.h5 [--utm-zone 19N]\n"
-            << "         [--config YAML] [--set key=value]... [--stride-m M] [--index-type kdtree|kmeans|linear]\n"
-            << "         [--scan-topic T] [--odom-topic T] [--pose-topic T] [--fix-topic T] [--quiet]\n";
+            << "         [--stride-m M] [--index-type kdtree|kmeans|linear]\n         " << kCommonUsage << "\n";
   std::exit(2);
 }
 
@@ -57,28 +50,21 @@ Args parse(int argc, char** argv) {
       if (i + 1 >= argc) usage(flag + " needs a value");
       return argv[++i];
     };
+    try {
+      if (parseCommonFlag(flag, value, &a.common)) continue;
+    } catch (const std::invalid_argument& e) {
+      usage(e.what());
+    }
     if (flag == "--bag") a.bags.push_back(value());
     else if (flag == "--weights") a.weights = value();
     else if (flag == "--out") a.out = value();
-    else if (flag == "--config") a.config = value();
     else if (flag == "--utm-zone") a.utm_zone = value();
-    else if (flag == "--set") {
-      const std::string kv = value();
-      const size_t eq = kv.find('=');
-      if (eq == std::string::npos) usage("--set takes key=value, got '" + kv + "'");
-      a.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-    } else if (flag == "--stride-m") a.stride_m = std::stod(value());
+    else if (flag == "--stride-m") a.stride_m = std::stod(value());
     else if (flag == "--index-type") a.index_type = value();
-    else if (flag == "--scan-topic") a.topics.scan = value();
-    else if (flag == "--odom-topic") a.topics.odom = value();
-    else if (flag == "--pose-topic") a.topics.pose = value();
-    else if (flag == "--fix-topic") a.topics.fix = value();
-    else if (flag == "--quiet") a.quiet = true;
     else usage("unknown argument '" + flag + "'");
   }
   if (a.bags.empty() || a.weights.empty() || a.out.empty()) usage("--bag, --weights and --out are required");
   if (!(a.stride_m > 0)) usage("--stride-m must be > 0");
-  if (a.config.empty()) a.config = ros::package::getPath("edenet_localization") + "/config/localizer.yaml";
   return a;
 }
 
@@ -114,11 +100,7 @@ std::string utcNow() {
 }
 
 int run(const Args& args) {
-  edenet::FlatYaml yaml = edenet::FlatYaml::load(args.config);
-  for (const auto& kv : args.sets) yaml.set(kv.first, kv.second);
-  edenet::ParamReader params(yaml);
-  const edenet::LocalizerConfig config = edenet::readLocalizerConfig(params);
-  params.rejectUnknownKeys();
+  const edenet::LocalizerConfig config = loadConfig(args.common);
 
   const edenet::WeightsFile weights = edenet::readWeightsFile(args.weights);
   checkSpacing(weights, config.window.spacing_m);
@@ -142,9 +124,11 @@ int run(const Args& args) {
   std::vector<float> descriptor(map.dim);
 
   for (size_t r = 0; r < args.bags.size(); ++r) {
-    const edenet_ros::SurveyBag bag(args.bags[r], args.topics);
-    if (!bag.hasPoses()) throw std::runtime_error(args.bags[r] + ": no poses (neither " + args.topics.pose + " nor fixes on " + args.topics.fix + ")");
-    if (config.window.spacing_m > 0 && !bag.hasOdometry()) throw std::runtime_error(args.bags[r] + ": window_spacing_m > 0 needs odometry on " + args.topics.odom);
+    const edenet_ros::SurveyTopics& topics = args.common.topics;
+    const edenet_ros::SurveyBag bag(args.bags[r], topics);
+    if (!bag.hasPoses()) {
+      throw std::runtime_error(args.bags[r] + ": no poses (neither " + topics.pose + " nor fixes on " + topics.fix + ")");
+    }
     if (bag.utmZone() != 0) {  // poses from GPS: the bag knows its zone
       if (map.meta.utm_zone != 0 && (bag.utmZone() != map.meta.utm_zone || bag.utmNorth() != map.meta.northern)) {
         throw std::runtime_error(args.bags[r] + " lies in UTM zone " + std::to_string(bag.utmZone()) +
@@ -153,7 +137,7 @@ int run(const Args& args) {
       map.meta.utm_zone = bag.utmZone();
       map.meta.northern = bag.utmNorth();
     } else if (!zone_given) {
-      throw std::runtime_error(args.bags[r] + ": poses come from " + args.topics.pose + " (frame '" + bag.poseFrame() +
+      throw std::runtime_error(args.bags[r] + ": poses come from " + topics.pose + " (frame '" + bag.poseFrame() +
                                "'), which does not say its UTM zone: pass --utm-zone (e.g. 19N)");
     }
     map.meta.sources.push_back(edenet::toHex(edenet::sha256File(args.bags[r])) + " " + args.bags[r]);
@@ -163,14 +147,9 @@ int run(const Args& args) {
     engine.reset();
     bool have_last = false;
     edenet_ros::TimedPose last;  // pose of the previous entry: entries every stride_m of travel
-    size_t sweeps = 0, entries = 0, unposed = 0;
-    edenet::ProgressBar progress("build_map " + map.meta.runs.back(), "sweeps", !args.quiet);
-    bag.forEachSweep([&](const edenet::Sweep& sweep) {
-      ++sweeps;
-      double distance = edenet::ScanPipeline::kNoDistance;
-      if (pipeline.distanceMode() && !bag.distanceAt(sweep.stamp, &distance)) distance = edenet::ScanPipeline::kNoDistance;
-      const edenet::PushResult res = pipeline.push(sweep, distance);
-      if (!res.accepted) return true;
+    size_t entries = 0, unposed = 0;
+    const SurveyRunStats stats = pushSurvey(bag, pipeline, "build_map " + map.meta.runs.back(), args.common.quiet,
+                                            [&](const edenet::Sweep& sweep, const edenet::PushResult& res) {
       if (res.reset != edenet::ResetReason::kNone) engine.reset();  // the window emptied
       if (sweep.channels != weights.arch.channels) {
         throw std::runtime_error(args.bags[r] + ": sweeps have " + std::to_string(sweep.channels) +
@@ -191,12 +170,9 @@ int run(const Args& args) {
         last = pose;
         have_last = true;
       }
-      progress.update(sweeps, bag.scanCount());
-      return true;
     });
-    progress.finish(sweeps);
-    std::printf("build_map: %s: %zu sweeps -> %zu entries (%zu windows without a pose)\n", args.bags[r].c_str(),
-                sweeps, entries, unposed);
+    std::printf("build_map: %s: %zu sweeps -> %zu entries (%zu rejected, %zu resets, %zu windows without a pose)\n",
+                args.bags[r].c_str(), stats.sweeps, entries, stats.rejected, stats.resets, unposed);
   }
   if (map.size() == 0) throw std::runtime_error("no map entry: no full window with a pose in any bag");
   const edenet::DescriptorIndex index(map.descriptors.data(), map.size(), map.dim, map.meta.index);
@@ -211,11 +187,5 @@ int run(const Args& args) {
 
 int main(int argc, char** argv) {
   const Args args = parse(argc, argv);
-  ros::Time::init();
-  try {
-    return run(args);
-  } catch (const std::exception& e) {
-    std::cerr << "build_map: " << e.what() << "\n";
-    return 1;
-  }
+  return runTool("build_map", [&] { return run(args); });
 }

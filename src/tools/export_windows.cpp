@@ -8,11 +8,8 @@
 // can prove it assembles identical windows.
 //
 // Usage: rosrun edenet_localization export_windows --bag run.bag --out run_windows.h5
-//          [--config config/localizer.yaml] [--set key=value]... [--references 8]
-//          [--scan-topic /gpr/scan] [--odom-topic /odom] [--pose-topic /ground_truth/pose] [--quiet]
-#include <ros/package.h>
-#include <ros/time.h>
-
+//          [--references 8] [--config config/localizer.yaml] [--set key=value]...
+//          [--scan-topic T] [--odom-topic T] [--pose-topic T] [--fix-topic T] [--quiet]
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -20,28 +17,24 @@
 #include <string>
 #include <vector>
 
-#include "edenet_localization/core/flat_yaml.hpp"
-#include "edenet_localization/core/localizer_config.hpp"
-#include "edenet_localization/core/progress.hpp"
 #include "edenet_localization/map/h5_file.hpp"
-#include "edenet_localization/ros/survey_bag.hpp"
+#include "offline_tool.hpp"
 
 namespace {
+
+using namespace edenet_tools;
 
 constexpr int kWindowsFormatVersion = 1;
 
 struct Args {
-  std::string bag, out, config;
-  std::vector<std::pair<std::string, std::string>> sets;
-  edenet_ros::SurveyTopics topics;
+  std::string bag, out;
+  CommonArgs common;
   int references = 8;
-  bool quiet = false;
 };
 
 [[noreturn]] void usage(const std::string& error) {
   std::cerr << "export_windows: " << error << "\n"
-            << "usage: export_windows --bag BAG --out OUT.h5 [--config YAML] [--set key=value]...\n"
-            << "         [--references N] [--scan-topic T] [--odom-topic T] [--pose-topic T] [--quiet]\n";
+            << "usage: export_windows --bag BAG --out OUT.h5 [--references N]\n         " << kCommonUsage << "\n";
   std::exit(2);
 }
 
@@ -53,23 +46,17 @@ Args parse(int argc, char** argv) {
       if (i + 1 >= argc) usage(flag + " needs a value");
       return argv[++i];
     };
+    try {
+      if (parseCommonFlag(flag, value, &a.common)) continue;
+    } catch (const std::invalid_argument& e) {
+      usage(e.what());
+    }
     if (flag == "--bag") a.bag = value();
     else if (flag == "--out") a.out = value();
-    else if (flag == "--config") a.config = value();
-    else if (flag == "--set") {
-      const std::string kv = value();
-      const size_t eq = kv.find('=');
-      if (eq == std::string::npos) usage("--set takes key=value, got '" + kv + "'");
-      a.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-    } else if (flag == "--references") a.references = std::stoi(value());
-    else if (flag == "--scan-topic") a.topics.scan = value();
-    else if (flag == "--odom-topic") a.topics.odom = value();
-    else if (flag == "--pose-topic") a.topics.pose = value();
-    else if (flag == "--quiet") a.quiet = true;
+    else if (flag == "--references") a.references = std::stoi(value());
     else usage("unknown argument '" + flag + "'");
   }
   if (a.bag.empty() || a.out.empty()) usage("--bag and --out are required");
-  if (a.config.empty()) a.config = ros::package::getPath("edenet_localization") + "/config/localizer.yaml";
   return a;
 }
 
@@ -84,41 +71,20 @@ struct Columns {
 };
 
 int run(const Args& args) {
-  edenet::FlatYaml yaml = edenet::FlatYaml::load(args.config);
-  for (const auto& kv : args.sets) yaml.set(kv.first, kv.second);
-  edenet::ParamReader params(yaml);
-  const edenet::LocalizerConfig config = edenet::readLocalizerConfig(params);
-  params.rejectUnknownKeys();
-
-  const edenet_ros::SurveyBag bag(args.bag, args.topics);
-  if (config.window.spacing_m > 0 && !bag.hasOdometry()) {
-    throw std::runtime_error("window_spacing_m > 0 needs odometry, but " + args.bag + " has none on " + args.topics.odom);
-  }
+  const edenet::LocalizerConfig config = loadConfig(args.common);
+  const edenet_ros::SurveyBag bag(args.bag, args.common.topics);
   edenet::ScanPipeline pipeline(config.preprocess, config.window);
   Columns out;
   int segment = 0, channels = 0;
-  size_t sweeps = 0, rejected = 0, resets = 0, unposed = 0;
-  std::map<std::string, size_t> why;  // rejections and resets by reason
+  size_t accepted = 0, unposed = 0;
   const size_t reference_every = args.references > 0 ? std::max<size_t>(1, bag.scanCount() / (args.references + 1)) : 0;
   size_t next_reference = reference_every;
   const int L = config.window.length, bins = config.preprocess.depth_bins;
-  edenet::ProgressBar progress("export_windows", "sweeps", !args.quiet);
 
-  bag.forEachSweep([&](const edenet::Sweep& sweep) {
-    ++sweeps;
-    double distance = edenet::ScanPipeline::kNoDistance;
-    if (pipeline.distanceMode() && !bag.distanceAt(sweep.stamp, &distance)) distance = edenet::ScanPipeline::kNoDistance;
-    const edenet::PushResult r = pipeline.push(sweep, distance);
-    if (!r.accepted) {
-      ++rejected;
-      ++why[std::string("rejected ") + edenet::faultName(r.fault)];
-      return true;
-    }
-    if (r.reset != edenet::ResetReason::kNone) {
-      ++resets;
-      ++segment;
-      ++why[std::string("reset ") + edenet::resetReasonName(r.reset)];
-    }
+  const SurveyRunStats stats = pushSurvey(bag, pipeline, "export_windows", args.common.quiet,
+                                          [&](const edenet::Sweep& sweep, const edenet::PushResult& r) {
+    ++accepted;
+    if (r.reset != edenet::ResetReason::kNone) ++segment;
     if (channels && channels != sweep.channels) {
       throw std::runtime_error("channel count changed from " + std::to_string(channels) + " to " +
                                std::to_string(sweep.channels) + " within " + args.bag + ": export one array per file");
@@ -140,18 +106,15 @@ int run(const Args& args) {
       out.heading.push_back(posed ? static_cast<float>(pose.yaw) : NAN);
     }
     // Reference windows at the first new column after every reference_every sweeps.
-    if (reference_every && sweeps >= next_reference && pipeline.ready() && r.columns_added > 0 &&
+    if (reference_every && accepted >= next_reference && pipeline.ready() && r.columns_added > 0 &&
         static_cast<int>(out.reference_end.size()) < args.references) {
-      next_reference = sweeps + reference_every;
+      next_reference = accepted + reference_every;
       out.reference_end.push_back(static_cast<int32_t>(out.stamp.size() - 1));
       const size_t at = out.reference_windows.size();
       out.reference_windows.resize(at + static_cast<size_t>(channels) * bins * L);
       pipeline.copyWindow(out.reference_windows.data() + at);
     }
-    progress.update(sweeps, bag.scanCount());
-    return true;
   });
-  progress.finish(sweeps);
   if (out.stamp.empty()) throw std::runtime_error("no sweep of " + args.bag + " passed validation");
 
   edenet::H5Writer file(args.out);
@@ -175,14 +138,15 @@ int run(const Args& args) {
   file.attr("window_sweep_stride", config.window.sweep_stride);
   file.attr("source_bag", args.bag);
   file.attr("pose_frame", bag.poseFrame());
-  file.attr("sweeps", static_cast<double>(sweeps));
-  file.attr("rejected_sweeps", static_cast<double>(rejected));
-  file.attr("window_resets", static_cast<double>(resets));
+  file.attr("sweeps", static_cast<double>(stats.sweeps));
+  file.attr("rejected_sweeps", static_cast<double>(stats.rejected));
+  file.attr("window_resets", static_cast<double>(stats.resets));
   file.commit();
   std::printf("export_windows: %zu sweeps -> %zu columns (%zu rejected, %zu resets, %zu without pose), "
               "%zu reference windows -> %s\n",
-              sweeps, out.stamp.size(), rejected, resets, unposed, out.reference_end.size(), args.out.c_str());
-  for (const auto& kv : why) std::printf("  %s: %zu\n", kv.first.c_str(), kv.second);
+              stats.sweeps, out.stamp.size(), stats.rejected, stats.resets, unposed, out.reference_end.size(),
+              args.out.c_str());
+  for (const auto& kv : stats.why) std::printf("  %s: %zu\n", kv.first.c_str(), kv.second);
   return 0;
 }
 
@@ -190,11 +154,5 @@ int run(const Args& args) {
 
 int main(int argc, char** argv) {
   const Args args = parse(argc, argv);
-  ros::Time::init();
-  try {
-    return run(args);
-  } catch (const std::exception& e) {
-    std::cerr << "export_windows: " << e.what() << "\n";
-    return 1;
-  }
+  return runTool("export_windows", [&] { return run(args); });
 }

@@ -86,7 +86,7 @@ class PlaceFilter {
 
   const MapTrack& track_;
   FilterConfig config_;
-  std::vector<Particle> particles_;
+  std::vector<Particle> particles_, resampled_;  // resampled_: scratch, no per-update allocation
   mutable std::vector<double> x_, y_;  // scratch for estimate()
   std::mt19937 rng_;
 };

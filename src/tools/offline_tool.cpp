@@ -1,0 +1,89 @@
+#include "offline_tool.hpp"
+
+#include <ros/package.h>
+#include <ros/time.h>
+
+#include <iostream>
+#include <stdexcept>
+
+#include "edenet_localization/core/flat_yaml.hpp"
+#include "edenet_localization/core/progress.hpp"
+
+namespace edenet_tools {
+
+bool parseCommonFlag(const std::string& flag, const std::function<std::string()>& value, CommonArgs* a) {
+  if (flag == "--config") {
+    a->config = value();
+  } else if (flag == "--set") {
+    const std::string kv = value();
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--set takes key=value, got '" + kv + "'");
+    a->sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  } else if (flag == "--scan-topic") {
+    a->topics.scan = value();
+  } else if (flag == "--odom-topic") {
+    a->topics.odom = value();
+  } else if (flag == "--pose-topic") {
+    a->topics.pose = value();
+  } else if (flag == "--fix-topic") {
+    a->topics.fix = value();
+  } else if (flag == "--quiet") {
+    a->quiet = true;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+edenet::LocalizerConfig loadConfig(const CommonArgs& args) {
+  const std::string path =
+      args.config.empty() ? ros::package::getPath("edenet_localization") + "/config/localizer.yaml" : args.config;
+  edenet::FlatYaml yaml = edenet::FlatYaml::load(path);
+  for (const auto& kv : args.sets) yaml.set(kv.first, kv.second);
+  edenet::ParamReader params(yaml);
+  const edenet::LocalizerConfig config = edenet::readLocalizerConfig(params);
+  params.rejectUnknownKeys();
+  return config;
+}
+
+SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, edenet::ScanPipeline& pipeline, const std::string& label,
+                          bool quiet, const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push) {
+  if (pipeline.distanceMode() && !bag.hasOdometry()) {
+    throw std::runtime_error("window_spacing_m > 0 resamples by travelled distance, but " + bag.path() +
+                             " has no odometry");
+  }
+  SurveyRunStats stats;
+  edenet::ProgressBar progress(label, "sweeps", !quiet);
+  bag.forEachSweep([&](const edenet::Sweep& sweep) {
+    ++stats.sweeps;
+    double distance = edenet::ScanPipeline::kNoDistance;
+    if (pipeline.distanceMode() && !bag.distanceAt(sweep.stamp, &distance)) distance = edenet::ScanPipeline::kNoDistance;
+    const edenet::PushResult r = pipeline.push(sweep, distance);
+    if (!r.accepted) {
+      ++stats.rejected;
+      ++stats.why[std::string("rejected ") + edenet::faultName(r.fault)];
+    } else {
+      if (r.reset != edenet::ResetReason::kNone) {
+        ++stats.resets;
+        ++stats.why[std::string("reset ") + edenet::resetReasonName(r.reset)];
+      }
+      on_push(sweep, r);
+    }
+    progress.update(stats.sweeps, bag.scanCount());
+    return true;
+  });
+  progress.finish(stats.sweeps);
+  return stats;
+}
+
+int runTool(const char* tool, const std::function<int()>& body) {
+  ros::Time::init();
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    std::cerr << tool << ": " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace edenet_tools

@@ -1,0 +1,50 @@
+// What every offline tool over survey bags shares (export_windows, build_map): the common
+// flags, the configuration (the shipped config/localizer.yaml or --config, with --set
+// overrides, validated whole), and the loop that streams a bag through the scan core with
+// travelled distance from odometry, counting rejections and resets by reason.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "edenet_localization/core/localizer_config.hpp"
+#include "edenet_localization/core/scan_pipeline.hpp"
+#include "edenet_localization/ros/survey_bag.hpp"
+
+namespace edenet_tools {
+
+/// --config YAML, --set key=value, --scan-topic/--odom-topic/--pose-topic/--fix-topic T, --quiet.
+struct CommonArgs {
+  std::string config;  ///< empty: the package's config/localizer.yaml
+  std::vector<std::pair<std::string, std::string>> sets;
+  edenet_ros::SurveyTopics topics;
+  bool quiet = false;
+};
+constexpr char kCommonUsage[] =
+    "[--config YAML] [--set key=value]... [--scan-topic T] [--odom-topic T] [--pose-topic T] [--fix-topic T] [--quiet]";
+
+/// Takes `flag` (reading its value through `value`) when it is a common flag; false if not.
+/// Throws std::invalid_argument on a malformed --set.
+bool parseCommonFlag(const std::string& flag, const std::function<std::string()>& value, CommonArgs* args);
+
+/// The configuration the tool runs with; throws edenet::ConfigError naming the key.
+edenet::LocalizerConfig loadConfig(const CommonArgs& args);
+
+struct SurveyRunStats {
+  size_t sweeps = 0, rejected = 0, resets = 0;
+  std::map<std::string, size_t> why;  ///< "rejected <fault>" / "reset <reason>" -> count
+};
+
+/// Pushes every sweep of `bag` into `pipeline` (with the travelled distance when it
+/// resamples by distance; throws when the bag has no odometry then) and calls `on_push`
+/// after each accepted push. A progress bar named `label` unless quiet.
+SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, edenet::ScanPipeline& pipeline, const std::string& label,
+                          bool quiet, const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push);
+
+/// A tool's main(): runs `body`, and on an exception prints "<tool>: <what>" and returns 1.
+int runTool(const char* tool, const std::function<int()>& body);
+
+}  // namespace edenet_tools

@@ -20,11 +20,48 @@ normalization: zscore        # per-window: none | zscore
 
 # --- Rolling window (src/core/scan_pipeline.cpp) ---------------------------------------
 window_length: 100           # L: columns per window (the paper's 100-sweep sequence)
-window_spacing_m: 0.0        # > 0: a column every window_spacing_m of travelled distance,
-                             #   from nav_msgs/Odometry on `odom`; 0: one column per sweep
+window_spacing_m: 0.05       # > 0: a column every window_spacing_m of travelled distance,
+                             #   from nav_msgs/Odometry on `odom`; 0: one column per sweep.
+                             #   Must equal what the weights were trained with (checked)
 window_sweep_stride: 1       # time mode: keep every n-th sweep
 window_max_gap_s: 0.5        # longer silence between sweeps empties the window
 window_max_distance_jump_m: 2.0  # larger travelled-distance step empties the window
+
+# --- Model and map (the launch file sets both; checked against each other at start) ---
+weights: ""                  # EDENet weights file (launch arg `weights`, default the shipped one)
+map: ""                      # map file from build_map (launch arg `map`, required)
+
+# --- Map search (src/localize/localizer.cpp) -------------------------------------------
+search_k: 10                 # neighbours per window: the top-k output and the filter's seeds
+search_prior_radius_m: 30.0  # tracking: search only map entries this close (along the runs)
+                             #   to the filter's hypotheses (exact search among them)
+search_global_interval: 20   # tracking: every n-th window searches the whole map anyway, so
+                             #   a kidnapped vehicle is found again; 1 = always global
+search_checks: 0             # FLANN leaves visited per whole-map query; 0 = as stored in the map
+
+# --- Place filter (src/localize/place_filter.cpp): particles on the map's runs ---------
+filter_particles: 400
+filter_likelihood_sigma: 0.25      # descriptor-distance scale of a good match
+filter_outlier_distance: 0.75      # matches worse than this carry no information (floor)
+filter_evidence_length_m: 1.0     # travel (m) that makes one independent observation: the
+                                   #   likelihood is tempered by moved / this (windows overlap)
+filter_motion_noise: 0.05          # 1-sigma odometry scale error (fraction of distance)
+filter_motion_noise_floor_m: 0.02  # 1-sigma diffusion per update (m)
+filter_injection_fraction: 0.05    # particles re-seeded at the retrievals per update
+filter_injection_weight: 0.1       # their weight, relative to the mean weight
+filter_cluster_radius_m: 3.0       # particles this close form one place
+filter_confidence_radius_m: 2.0    # confidence = posterior mass this close to the estimate
+filter_tracking_confidence: 0.5    # status TRACKING at or above this confidence
+filter_lost_confidence: 0.2        # status LOST below (RELOCALIZING in between)
+filter_seed: 1                     # random seed: a replay gives the same answers
+
+# --- Outputs (REP-105) ------------------------------------------------------------------
+map_frame: utm               # frame of localization/pose (UTM of the map)
+odom_frame: odom             # with odometry: tf map_frame -> odom_frame
+base_frame: base_link        # without odometry: tf map_frame -> base_frame
+publish_tf: true
+confidence_warn: 0.5         # diagnostics WARN below this confidence
+confidence_error: 0.2        # diagnostics ERROR below
 
 # --- Diagnostics ------------------------------------------------------------------------
 expected_rate_hz: 126.0      # input rate the array should deliver

@@ -41,6 +41,12 @@ size_t MapTrack::indexAt(const Run& run, double s) const {
 
 uint32_t MapTrack::entryAt(int r, double s) const { return runs_[r].entries[indexAt(runs_[r], s)]; }
 
+void MapTrack::entriesBetween(int r, double s0, double s1, std::vector<uint32_t>* out) const {
+  const Run& run = runs_[r];
+  auto k = std::lower_bound(run.arc.begin(), run.arc.end(), s0) - run.arc.begin();
+  for (; k < static_cast<long>(run.arc.size()) && run.arc[k] <= s1; ++k) out->push_back(run.entries[k]);
+}
+
 void MapTrack::positionAt(int r, double s, double* easting, double* northing) const {
   const Run& run = runs_[r];
   const auto it = std::lower_bound(run.arc.begin(), run.arc.end(), s);

@@ -17,6 +17,7 @@ std::string FilterConfig::validate() const {
   if (particles < 10 || particles > 100000) return bad("filter_particles", particles, "must be in [10, 100000]");
   if (!(likelihood_sigma > 0)) return bad("filter_likelihood_sigma", likelihood_sigma, "must be > 0");
   if (!(outlier_distance > 0)) return bad("filter_outlier_distance", outlier_distance, "must be > 0");
+  if (!(evidence_length_m > 0)) return bad("filter_evidence_length_m", evidence_length_m, "must be > 0");
   if (!(motion_noise >= 0 && motion_noise < 1)) return bad("filter_motion_noise", motion_noise, "must be in [0, 1)");
   if (!(motion_noise_floor_m >= 0)) return bad("filter_motion_noise_floor_m", motion_noise_floor_m, "must be >= 0");
   if (!(injection_fraction > 0 && injection_fraction <= 0.5))
@@ -60,14 +61,15 @@ void PlaceFilter::predict(double distance_m) {
   }
 }
 
-double PlaceFilter::likelihood(const float* query, const Particle& p) const {
+double PlaceFilter::likelihood(const float* query, const Particle& p, double evidence) const {
   const DescriptorMap& map = track_.map();
   const float* d = map.descriptor(track_.entryAt(p.run, p.arc));
   double sq = 0.0;
   for (int j = 0; j < map.dim; ++j) sq += (query[j] - d[j]) * static_cast<double>(query[j] - d[j]);
   const double two_s2 = 2.0 * config_.likelihood_sigma * config_.likelihood_sigma;
   // The floor: beyond outlier_distance a match carries no information.
-  return std::exp(-sq / two_s2) + std::exp(-config_.outlier_distance * config_.outlier_distance / two_s2);
+  const double l = std::exp(-sq / two_s2) + std::exp(-config_.outlier_distance * config_.outlier_distance / two_s2);
+  return evidence == 1.0 ? l : std::pow(l, evidence);
 }
 
 void PlaceFilter::inject(const std::vector<Neighbor>& retrieved, double weight, size_t count) {
@@ -114,7 +116,7 @@ void PlaceFilter::resampleIfDegenerate() {
   particles_.swap(out);
 }
 
-void PlaceFilter::update(const float* query, const std::vector<Neighbor>& retrieved) {
+void PlaceFilter::update(const float* query, const std::vector<Neighbor>& retrieved, double evidence) {
   if (particles_.empty()) {
     // First evidence: every particle starts at a retrieval.
     inject(retrieved, 1.0, static_cast<size_t>(config_.particles));
@@ -123,7 +125,7 @@ void PlaceFilter::update(const float* query, const std::vector<Neighbor>& retrie
     inject(retrieved, config_.injection_weight / particles_.size(), count);
   }
   if (particles_.empty()) return;
-  for (Particle& p : particles_) p.weight *= likelihood(query, p);
+  for (Particle& p : particles_) p.weight *= likelihood(query, p, evidence);
   normalize();
   resampleIfDegenerate();
 }
@@ -184,14 +186,34 @@ FilterEstimate PlaceFilter::estimate() const {
 
 void PlaceFilter::entriesNear(double radius_m, std::vector<uint32_t>* out) const {
   out->clear();
-  for (const Particle& p : particles_) {
-    const double step = 0.5;  // visit entries along the run around the particle
-    for (double s = p.arc - radius_m; s <= p.arc + radius_m; s += step) {
-      out->push_back(track_.entryAt(p.run, std::clamp(s, 0.0, track_.length(p.run))));
+  // Merge the particles' [arc - r, arc + r] intervals per run, then collect each merged
+  // interval's entries once: O(particles log particles + entries found).
+  places_.clear();
+  for (const Particle& p : particles_) places_.emplace_back(p.run, p.arc);
+  std::sort(places_.begin(), places_.end());
+  for (size_t i = 0; i < places_.size();) {
+    const int run = places_[i].first;
+    const double lo = places_[i].second - radius_m;
+    double hi = places_[i].second + radius_m;
+    size_t j = i + 1;
+    while (j < places_.size() && places_[j].first == run && places_[j].second - radius_m <= hi) {
+      hi = std::max(hi, places_[j].second + radius_m);
+      ++j;
     }
+    track_.entriesBetween(run, lo, hi, out);
+    i = j;
   }
   std::sort(out->begin(), out->end());
-  out->erase(std::unique(out->begin(), out->end()), out->end());
+}
+
+double PlaceFilter::massNear(double easting, double northing, double radius_m) const {
+  double mass = 0.0;
+  const double r2 = radius_m * radius_m;
+  for (size_t j = 0; j < x_.size() && j < particles_.size(); ++j) {
+    const double dx = x_[j] - easting, dy = y_[j] - northing;
+    if (dx * dx + dy * dy <= r2) mass += particles_[j].weight;
+  }
+  return mass;
 }
 
 }  // namespace edenet

@@ -152,7 +152,8 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
   meta.index.checks = static_cast<int>(r.number("index_checks"));
   meta.index.seed = static_cast<unsigned>(r.number("index_seed"));
 
-  if (checksum(m) != r.text("checksum")) r.fail("checksum mismatch: the file is corrupt or was edited");
+  m.checksum = r.text("checksum");
+  if (checksum(m) != m.checksum) r.fail("checksum mismatch: the file is corrupt or was edited");
   try {
     checkShape(m);
   } catch (const MapFileError& e) {

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <set>
 
 #include "edenet_localization/model/json.hpp"
@@ -286,6 +287,13 @@ WeightsFile readWeightsFile(const std::string& path) {
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) fail(path, "read error");
   return parseWeightsFile(path, bytes);
+}
+
+double trainedWindowSpacing(const WeightsFile& weights) {
+  const JsonValue header = parseJson(weights.header_json);
+  const JsonValue* meta = header.find("meta");
+  const JsonValue* spacing = meta ? meta->find("window_spacing_m") : nullptr;
+  return spacing && spacing->isNumber() ? spacing->number : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace edenet

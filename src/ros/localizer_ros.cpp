@@ -1,12 +1,23 @@
 #include "edenet_localization/ros/localizer_ros.hpp"
 
+#include <chrono>
 #include <cmath>
-#include <sstream>
+
+#include <tf2/utils.h>
 
 #include "edenet_localization/ros/conversions.hpp"
 #include "edenet_localization/ros/param_reader.hpp"
 
 namespace edenet_ros {
+namespace {
+
+std::unique_ptr<edenet::Localizer> makeLocalizer(const edenet::LocalizerConfig& params, std::string* weights_id) {
+  edenet::LocalizerModel model = edenet::loadLocalizerModel(params);
+  *weights_id = edenet::toHex(model.weights.fingerprint);
+  return std::make_unique<edenet::Localizer>(params, model.weights, std::move(model.map));
+}
+
+}  // namespace
 
 edenet::LocalizerConfig readLocalizerParams(const ros::NodeHandle& private_nh) {
   const RosParamSource source(private_nh);
@@ -20,36 +31,52 @@ edenet::LocalizerConfig readLocalizerParams(const ros::NodeHandle& private_nh) {
 LocalizerRos::LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const std::string& name)
     : name_(name),
       params_(readLocalizerParams(private_nh)),
-      pipeline_(params_.preprocess, params_.window),
+      localizer_(makeLocalizer(params_, &weights_id_)),
       travelled_(5.0, params_.odom_max_extrapolation_s),
       updater_(nh, private_nh, name) {
   updater_.setHardwareID("gpr");
   updater_.add("GPR input", this, &LocalizerRos::diagnoseInput);
   updater_.add("Rolling window", this, &LocalizerRos::diagnoseWindow);
-  last_diag_wall_ = ros::WallTime::now().toSec();
+  updater_.add("Localization", this, &LocalizerRos::diagnoseLocalization);
+  last_input_diag_wall_ = last_output_diag_wall_ = ros::WallTime::now().toSec();
 
+  localization_pub_ = nh.advertise<edenet_localization::Localization>("localization", 20);
+  pose_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("localization/pose", 20);
+  fix_pub_ = nh.advertise<sensor_msgs::NavSatFix>("localization/fix", 20);
   scan_sub_ = nh.subscribe("gpr/scan", 200, &LocalizerRos::scanCallback, this);
-  if (pipeline_.distanceMode()) {
-    odom_sub_ = nh.subscribe("odom", 200, &LocalizerRos::odomCallback, this);
-  }
+  odom_sub_ = nh.subscribe("odom", 200, &LocalizerRos::odomCallback, this);
   // The timer fires even when no scan arrives, so silence shows up as an error.
   diagnostics_timer_ = private_nh.createTimer(ros::Duration(params_.diagnostics_period_s),
                                               [this](const ros::TimerEvent&) { updater_.force_update(); });
-  ROS_INFO_STREAM(name_ << ": listening on " << scan_sub_.getTopic() << ", window "
-                        << params_.window.length << " sweeps x " << params_.preprocess.depth_bins
-                        << " depth bins");
+  const edenet::DescriptorMap& map = localizer_->map();
+  ROS_INFO_STREAM(name_ << ": map " << params_.map << " (" << map.size() << " entries, " << map.meta.runs.size()
+                        << " runs, UTM zone " << map.meta.utm_zone << (map.meta.northern ? "N" : "S")
+                        << "), weights " << params_.weights << "; listening on " << scan_sub_.getTopic()
+                        << (localizer_->pipeline().distanceMode() ? " and " + odom_sub_.getTopic() : std::string()));
 }
 
 void LocalizerRos::scanCallback(const edenet_localization::GprScanConstPtr& msg) {
+  const auto start = std::chrono::steady_clock::now();
   ++received_;
   last_receipt_wall_ = ros::WallTime::now().toSec();
   fromMsg(*msg, &sweep_);
   double distance = edenet::ScanPipeline::kNoDistance;
-  if (pipeline_.distanceMode()) {
+  if (localizer_->pipeline().distanceMode()) {
     std::lock_guard<std::mutex> lock(odom_mutex_);
     if (!travelled_.at(sweep_.stamp, &distance)) distance = edenet::ScanPipeline::kNoDistance;
   }
-  const edenet::PushResult result = pipeline_.push(sweep_, distance);
+  bool produced = false;
+  const edenet::PushResult result = localizer_->push(sweep_, distance, &output_, &produced);
+  countPush(result);
+  if (produced) publish(output_);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::lock_guard<std::mutex> lock(messages_mutex_);
+  busy_max_ms_ = std::max(busy_max_ms_, ms);
+  busy_sum_ms_ += ms;
+  ++busy_count_;
+}
+
+void LocalizerRos::countPush(const edenet::PushResult& result) {
   if (!result.accepted) {
     ++rejected_[static_cast<size_t>(result.fault)];
     ROS_WARN_STREAM_THROTTLE(2.0, name_ << ": rejected GprScan (" << edenet::faultName(result.fault)
@@ -60,6 +87,7 @@ void LocalizerRos::scanCallback(const edenet_localization::GprScanConstPtr& msg)
   }
   ++accepted_;
   last_stamp_ = sweep_.stamp;
+  window_fill_ = localizer_->pipeline().window().fill();
   if (result.reset != edenet::ResetReason::kNone) {
     ++resets_[static_cast<size_t>(result.reset)];
     ROS_WARN_STREAM_THROTTLE(2.0, name_ << ": window reset (" << edenet::resetReasonName(result.reset)
@@ -67,13 +95,37 @@ void LocalizerRos::scanCallback(const edenet_localization::GprScanConstPtr& msg)
     std::lock_guard<std::mutex> lock(messages_mutex_);
     last_reset_message_ = result.message;
   }
-  window_fill_ = pipeline_.window().fill();
+}
+
+void LocalizerRos::publish(const edenet::LocalizerOutput& out) {
+  ++outputs_;
+  confidence_ = out.estimate.confidence;
+  status_ = static_cast<int>(out.estimate.status);
+  const edenet::DescriptorMap& map = localizer_->map();
+  const edenet::OutputConfig& o = params_.output;
+  localization_pub_.publish(toLocalizationMsg(out, map, o.map_frame));
+  const edenet::FilterStatus s = out.estimate.status;
+  if (s != edenet::FilterStatus::kTracking && s != edenet::FilterStatus::kRelocalizing) return;
+  pose_pub_.publish(toPoseMsg(out, o.map_frame));
+  fix_pub_.publish(toNavSatFix(out, map.meta.utm_zone, map.meta.northern, o.base_frame));
+  if (!o.publish_tf) return;
+  OdomPoses::Pose odom;
+  bool have_odom = false;
+  {
+    std::lock_guard<std::mutex> lock(odom_mutex_);
+    have_odom = odom_poses_.at(out.stamp, &odom);
+  }
+  tf_.sendTransform(have_odom ? mapToOdom(out, odom, o.map_frame, o.odom_frame)
+                              : mapToBase(out, o.map_frame, o.base_frame));
 }
 
 void LocalizerRos::odomCallback(const nav_msgs::OdometryConstPtr& msg) {
   ++odom_received_;
+  const double stamp = msg->header.stamp.toSec();
+  const geometry_msgs::Point& p = msg->pose.pose.position;
   std::lock_guard<std::mutex> lock(odom_mutex_);
-  if (!travelled_.add(msg->header.stamp.toSec(), msg->pose.pose.position.x, msg->pose.pose.position.y)) {
+  odom_poses_.add({stamp, p.x, p.y, tf2::getYaw(msg->pose.pose.orientation)});
+  if (!travelled_.add(stamp, p.x, p.y)) {
     ROS_WARN_STREAM_THROTTLE(2.0, name_ << ": odometry stamp went backwards; travelled distance restarts");
   }
 }
@@ -81,10 +133,10 @@ void LocalizerRos::odomCallback(const nav_msgs::OdometryConstPtr& msg) {
 void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status) {
   const double now = ros::WallTime::now().toSec();
   const uint64_t received = received_;
-  const double elapsed = now - last_diag_wall_;
+  const double elapsed = now - last_input_diag_wall_;
   const double rate = elapsed > 0 ? (received - received_at_last_diag_) / elapsed : 0.0;
   received_at_last_diag_ = received;
-  last_diag_wall_ = now;
+  last_input_diag_wall_ = now;
 
   uint64_t rejected_total = 0;
   for (size_t f = 1; f < rejected_.size(); ++f) {
@@ -97,7 +149,7 @@ void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("rejected", rejected_total);
   status.add("input rate (Hz)", rate);
   status.add("expected rate (Hz)", params_.expected_rate_hz);
-  if (pipeline_.distanceMode()) status.add("odometry messages", static_cast<uint64_t>(odom_received_));
+  status.add("odometry messages", static_cast<uint64_t>(odom_received_));
   const double silence = received > 0 ? now - last_receipt_wall_ : INFINITY;
   status.add("seconds since last sweep", silence);
   if (received > 0) status.add("last sweep age (s)", ros::Time::now().toSec() - last_stamp_);
@@ -111,6 +163,9 @@ void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& st
   if (silence > params_.input_timeout_s) {
     status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "no GprScan on %s for %.1f s",
                     scan_sub_.getTopic().c_str(), silence);
+  } else if (localizer_->pipeline().distanceMode() && odom_received_ == 0) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "no odometry on %s (window_spacing_m > 0 needs it)",
+                    odom_sub_.getTopic().c_str());
   } else if (rate < low || rate > high) {
     status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "input rate %.1f Hz, expected %.1f Hz",
                     rate, params_.expected_rate_hz);
@@ -142,6 +197,49 @@ void LocalizerRos::diagnoseWindow(diagnostic_updater::DiagnosticStatusWrapper& s
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, "window full");
   } else {
     status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "window filling (%.0f%%)", 100.0 * fill);
+  }
+}
+
+void LocalizerRos::diagnoseLocalization(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  const double now = ros::WallTime::now().toSec();
+  const uint64_t outputs = outputs_;
+  const double elapsed = now - last_output_diag_wall_;
+  const double rate = elapsed > 0 ? (outputs - outputs_at_last_diag_) / elapsed : 0.0;
+  outputs_at_last_diag_ = outputs;
+  last_output_diag_wall_ = now;
+  const auto filter_status = static_cast<edenet::FilterStatus>(status_.load());
+  const double confidence = confidence_;
+  const edenet::DescriptorMap& map = localizer_->map();
+  status.add("status", outputs > 0 ? edenet::filterStatusName(filter_status) : "initializing");
+  status.add("confidence", confidence);
+  status.add("outputs", outputs);
+  status.add("output rate (Hz)", rate);
+  status.add("global searches", localizer_->globalSearches());
+  {
+    std::lock_guard<std::mutex> lock(messages_mutex_);
+    status.add("processing mean (ms)", busy_count_ ? busy_sum_ms_ / busy_count_ : 0.0);
+    status.add("processing max (ms)", busy_max_ms_);
+    busy_sum_ms_ = busy_max_ms_ = 0.0;
+    busy_count_ = 0;
+  }
+  status.add("map", params_.map);
+  status.add("map checksum", map.checksum);
+  status.add("map entries", map.size());
+  status.add("map runs", map.meta.runs.size());
+  status.add("weights", params_.weights);
+  status.add("weights fingerprint", weights_id_);
+  const edenet::OutputConfig& o = params_.output;
+  if (outputs == 0) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no estimate yet (window filling)");
+  } else if (confidence < o.confidence_error) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "%s, confidence %.2f < %.2f",
+                    edenet::filterStatusName(filter_status), confidence, o.confidence_error);
+  } else if (confidence < o.confidence_warn) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%s, confidence %.2f < %.2f",
+                    edenet::filterStatusName(filter_status), confidence, o.confidence_warn);
+  } else {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "%s, confidence %.2f",
+                    edenet::filterStatusName(filter_status), confidence);
   }
 }
 

@@ -46,9 +46,10 @@ edenet::LocalizerConfig loadConfig(const CommonArgs& args) {
   return config;
 }
 
-SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, edenet::ScanPipeline& pipeline, const std::string& label,
-                          bool quiet, const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push) {
-  if (pipeline.distanceMode() && !bag.hasOdometry()) {
+SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, bool distance_mode, const std::string& label, bool quiet,
+                          const std::function<edenet::PushResult(const edenet::Sweep&, double)>& push,
+                          const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push) {
+  if (distance_mode && !bag.hasOdometry()) {
     throw std::runtime_error("window_spacing_m > 0 resamples by travelled distance, but " + bag.path() +
                              " has no odometry");
   }
@@ -57,8 +58,8 @@ SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, edenet::ScanPipeline
   bag.forEachSweep([&](const edenet::Sweep& sweep) {
     ++stats.sweeps;
     double distance = edenet::ScanPipeline::kNoDistance;
-    if (pipeline.distanceMode() && !bag.distanceAt(sweep.stamp, &distance)) distance = edenet::ScanPipeline::kNoDistance;
-    const edenet::PushResult r = pipeline.push(sweep, distance);
+    if (distance_mode && !bag.distanceAt(sweep.stamp, &distance)) distance = edenet::ScanPipeline::kNoDistance;
+    const edenet::PushResult r = push(sweep, distance);
     if (!r.accepted) {
       ++stats.rejected;
       ++stats.why[std::string("rejected ") + edenet::faultName(r.fault)];
@@ -74,6 +75,13 @@ SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, edenet::ScanPipeline
   });
   progress.finish(stats.sweeps);
   return stats;
+}
+
+SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, edenet::ScanPipeline& pipeline, const std::string& label,
+                          bool quiet, const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push) {
+  return pushSurvey(
+      bag, pipeline.distanceMode(), label, quiet,
+      [&pipeline](const edenet::Sweep& sweep, double distance) { return pipeline.push(sweep, distance); }, on_push);
 }
 
 int runTool(const char* tool, const std::function<int()>& body) {

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "edenet_localization/core/localizer_config.hpp"
+#include "edenet_localization/localize/localizer_config.hpp"
 #include "edenet_localization/core/scan_pipeline.hpp"
 #include "edenet_localization/ros/survey_bag.hpp"
 
@@ -43,6 +43,12 @@ struct SurveyRunStats {
 /// after each accepted push. A progress bar named `label` unless quiet.
 SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, edenet::ScanPipeline& pipeline, const std::string& label,
                           bool quiet, const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push);
+
+/// The same loop for anything that pushes sweeps (e.g. the whole localizer): `push`
+/// gets each sweep with its travelled distance (NaN unless distance_mode).
+SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, bool distance_mode, const std::string& label, bool quiet,
+                          const std::function<edenet::PushResult(const edenet::Sweep&, double)>& push,
+                          const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push);
 
 /// A tool's main(): runs `body`, and on an exception prints "<tool>: <what>" and returns 1.
 int runTool(const char* tool, const std::function<int()>& body);

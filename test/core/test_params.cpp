@@ -5,7 +5,7 @@
 #include <string>
 
 #include "edenet_localization/core/flat_yaml.hpp"
-#include "edenet_localization/core/localizer_config.hpp"
+#include "edenet_localization/localize/localizer_config.hpp"
 
 using edenet::ConfigError;
 using edenet::FlatYaml;

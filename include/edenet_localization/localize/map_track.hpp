@@ -22,6 +22,8 @@ class MapTrack {
   uint32_t entryAt(int r, double s) const;
   /// Easting/northing at arc length s of run r, interpolated between entries.
   void positionAt(int r, double s, double* easting, double* northing) const;
+  /// Appends the entries of run r with arc length in [s0, s1], in time order.
+  void entriesBetween(int r, double s0, double s1, std::vector<uint32_t>* out) const;
   /// Where entry i sits: its run and arc length.
   int runOf(uint32_t entry) const { return run_of_[entry]; }
   double arcOf(uint32_t entry) const { return arc_of_[entry]; }

@@ -26,6 +26,7 @@ struct FilterConfig {
   int particles = 400;
   double likelihood_sigma = 0.25;     ///< descriptor-distance scale of a match
   double outlier_distance = 0.75;     ///< matches worse than this all count the same
+  double evidence_length_m = 1.0;     ///< travel that makes one independent observation
   double motion_noise = 0.05;         ///< 1-sigma odometry scale error (fraction of distance)
   double motion_noise_floor_m = 0.02; ///< 1-sigma diffusion per prediction
   double injection_fraction = 0.05;   ///< particles re-seeded at the retrievals per update
@@ -63,12 +64,19 @@ class PlaceFilter {
   /// Moves every hypothesis `distance_m` along its run (>= 0; odometry or a prior).
   void predict(double distance_m);
   /// Weighs the hypotheses by `query` (the window's descriptor) and re-seeds some at
-  /// `retrieved` (k-NN results for the same query, best first).
-  void update(const float* query, const std::vector<Neighbor>& retrieved);
+  /// `retrieved` (k-NN results for the same query, best first). `evidence` in (0, 1]
+  /// tempers the likelihood (L^evidence): consecutive windows overlap almost entirely, so
+  /// each carries only a fraction of an independent observation (the localizer passes
+  /// the distance moved over evidence_length_m).
+  void update(const float* query, const std::vector<Neighbor>& retrieved, double evidence = 1.0);
   /// The current answer (computed on demand: O(particles^2)).
   FilterEstimate estimate() const;
-  /// Map entries within `radius_m` of the particles' places (for a prior-bounded search).
+  /// Map entries within `radius_m` along the runs of the particles' places (for a
+  /// prior-bounded search), sorted, each once.
   void entriesNear(double radius_m, std::vector<uint32_t>* out) const;
+  /// Posterior mass within `radius_m` of a position; uses the particle positions of the
+  /// last estimate() call.
+  double massNear(double easting, double northing, double radius_m) const;
 
   bool initialized() const { return !particles_.empty(); }
   const FilterConfig& config() const { return config_; }
@@ -79,7 +87,7 @@ class PlaceFilter {
     double arc;
     double weight;
   };
-  double likelihood(const float* query, const Particle& p) const;
+  double likelihood(const float* query, const Particle& p, double evidence) const;
   void inject(const std::vector<Neighbor>& retrieved, double weight, size_t count);
   void normalize();
   void resampleIfDegenerate();
@@ -87,6 +95,7 @@ class PlaceFilter {
   const MapTrack& track_;
   FilterConfig config_;
   std::vector<Particle> particles_, resampled_;  // resampled_: scratch, no per-update allocation
+  mutable std::vector<std::pair<int, double>> places_;  // scratch for entriesNear()
   mutable std::vector<double> x_, y_;  // scratch for estimate()
   std::mt19937 rng_;
 };

@@ -34,6 +34,7 @@ struct DescriptorMap {
   std::vector<uint16_t> run;         ///< index into meta.runs
   std::vector<double> stamp;         ///< newest sweep of the window (s)
   std::vector<uint8_t> index_blob;   ///< DescriptorIndex::serialize(), empty for linear
+  std::string checksum;              ///< the file's verified checksum (set by readMapFile): the map's identity
 
   size_t size() const { return easting.size(); }
   const float* descriptor(size_t i) const { return descriptors.data() + i * static_cast<size_t>(dim); }

@@ -65,6 +65,11 @@ struct WeightsFile {
   const Tensor& tensor(const std::string& name) const;
 };
 
+/// The along-track window spacing (m) the weights were trained with (header
+/// meta.window_spacing_m; 0 = one column per sweep), or NaN when the file does not say.
+/// Windows of another spacing describe other ground per window: callers refuse them.
+double trainedWindowSpacing(const WeightsFile& weights);
+
 /// The tensors (name -> shape) that `arch` needs, in file order.
 std::vector<std::pair<std::string, std::vector<int>>> expectedTensors(const EdenetArch& arch);
 

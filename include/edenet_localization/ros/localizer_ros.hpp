@@ -1,28 +1,32 @@
 // The one ROS wrapper behind both the localizer nodelet and the standalone node: holds
-// every subscription, parameter and diagnostic; the algorithms live in the core library.
+// every subscription, publisher, parameter and diagnostic; the algorithm is the ROS-free
+// edenet::Localizer (scan core -> EDENet -> map search -> place filter).
 //
-// This release runs the front end of the localizer: each GprScan is validated,
-// preprocessed and pushed into the rolling window (resampled by the travelled distance
-// from `odom` when window_spacing_m > 0), and window fill, resets and rejected sweeps are
-// reported on /diagnostics. EDENet retrieval, the pose filter and the pose
-// outputs are added by later releases (see README, "Status").
+// In:  gpr/scan (GprScan), odom (nav_msgs/Odometry; distance resampling, motion, tf).
+// Out: localization (Localization), localization/pose (PoseWithCovarianceStamped in
+//      map_frame), localization/fix (NavSatFix), tf map_frame -> odom_frame (with
+//      odometry) or map_frame -> base_frame (without), /diagnostics.
+// Pose, fix and tf are published while the filter is TRACKING or RELOCALIZING; the
+// Localization message for every estimate (LOST included).
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
 
 #include <array>
 #include <atomic>
-#include <mutex>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include <nav_msgs/Odometry.h>
 
 #include "edenet_localization/GprScan.h"
-#include "edenet_localization/core/localizer_config.hpp"
-#include "edenet_localization/core/scan_pipeline.hpp"
 #include "edenet_localization/core/travelled_distance.hpp"
+#include "edenet_localization/localize/localizer.hpp"
+#include "edenet_localization/localize/localizer_config.hpp"
+#include "edenet_localization/ros/localization_outputs.hpp"
 
 namespace edenet_ros {
 
@@ -32,38 +36,52 @@ edenet::LocalizerConfig readLocalizerParams(const ros::NodeHandle& private_nh);
 
 class LocalizerRos {
  public:
-  /// Throws ConfigError (bad parameter) or std::exception on a structural problem.
+  /// Throws ConfigError (bad parameter) or std::exception on a weights/map problem.
   LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const std::string& name);
 
  private:
   void scanCallback(const edenet_localization::GprScanConstPtr& msg);
   void odomCallback(const nav_msgs::OdometryConstPtr& msg);
+  void publish(const edenet::LocalizerOutput& out);
+  void countPush(const edenet::PushResult& result);
   void diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status);
   void diagnoseWindow(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void diagnoseLocalization(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::string name_;
   edenet::LocalizerConfig params_;
-  edenet::ScanPipeline pipeline_;
+  std::unique_ptr<edenet::Localizer> localizer_;
+  std::string weights_id_;
   edenet::Sweep sweep_;  // reused per callback
+  edenet::LocalizerOutput output_;
 
   ros::Subscriber scan_sub_, odom_sub_;
+  ros::Publisher localization_pub_, pose_pub_, fix_pub_;
+  tf2_ros::TransformBroadcaster tf_;
   edenet::TravelledDistance travelled_;  // guarded by odom_mutex_
+  OdomPoses odom_poses_;                 // guarded by odom_mutex_
   std::mutex odom_mutex_;
   std::atomic<uint64_t> odom_received_{0};
   diagnostic_updater::Updater updater_;
   ros::Timer diagnostics_timer_;
 
-  // Counters (callbacks and the diagnostics timer share one spinner thread in both the
-  // node and a single-threaded manager; atomics keep a multi-threaded manager safe).
-  std::atomic<uint64_t> received_{0}, accepted_{0};
+  // Counters (the scan callback is never concurrent with itself; the diagnostics timer
+  // and odometry may run on other threads of a multi-threaded manager).
+  std::atomic<uint64_t> received_{0}, accepted_{0}, outputs_{0};
   std::array<std::atomic<uint64_t>, static_cast<size_t>(edenet::SweepFault::kCount)> rejected_{};
   std::array<std::atomic<uint64_t>, static_cast<size_t>(edenet::ResetReason::kCount)> resets_{};
   std::atomic<double> last_receipt_wall_{0.0};
   std::atomic<double> last_stamp_{0.0};
   std::atomic<double> window_fill_{0.0};
-  uint64_t received_at_last_diag_ = 0;
-  double last_diag_wall_ = 0.0;
+  std::atomic<double> confidence_{0.0};
+  std::atomic<int> status_{0};
+  uint64_t received_at_last_diag_ = 0, outputs_at_last_diag_ = 0;
+  double last_input_diag_wall_ = 0.0, last_output_diag_wall_ = 0.0;
+  // Guarded by messages_mutex_: the last fault texts, per-sweep processing time since the
+  // last diagnostics.
   std::string last_reset_message_, last_reject_message_;
+  double busy_max_ms_ = 0.0, busy_sum_ms_ = 0.0;
+  uint64_t busy_count_ = 0;
   std::mutex messages_mutex_;
 };
 

@@ -1,0 +1,85 @@
+// The online localizer, ROS-free: sweep -> scan core (validation, preprocessing, rolling
+// window) -> EDENet incremental descriptor -> map search (prior-bounded while tracking,
+// whole map when lost and every search_global_interval-th update) -> place filter ->
+// estimate. The nodelet/node (ros/localizer_ros) and the offline replay (localize_bag)
+// both drive this class, so a bag replayed offline and live give the same answers.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "edenet_localization/core/scan_pipeline.hpp"
+#include "edenet_localization/localize/localizer_config.hpp"
+#include "edenet_localization/localize/map_track.hpp"
+#include "edenet_localization/localize/place_filter.hpp"
+#include "edenet_localization/map/descriptor_index.hpp"
+#include "edenet_localization/map/descriptor_map.hpp"
+#include "edenet_localization/model/edenet.hpp"
+#include "edenet_localization/model/weights_file.hpp"
+
+namespace edenet {
+
+/// The weights and the map, read and checked against each other and the configuration.
+struct LocalizerModel {
+  WeightsFile weights;
+  DescriptorMap map;
+};
+/// Throws std::runtime_error naming the file and the mismatch (other weights, other
+/// preprocessing, window length or spacing, descriptor size).
+LocalizerModel loadLocalizerModel(const LocalizerConfig& config);
+
+struct LocalizerCandidate {
+  uint32_t entry = 0;
+  float distance = 0.0f;  ///< descriptor distance to the query
+  float score = 0.0f;     ///< filter's posterior mass near the entry
+};
+
+struct LocalizerOutput {
+  double stamp = 0.0;                      ///< newest sweep of the window
+  FilterEstimate estimate;
+  float descriptor_distance = 0.0f;        ///< query to the estimate's map entry
+  bool global_search = false;              ///< this update searched the whole map
+  std::vector<LocalizerCandidate> candidates;  ///< top-k retrievals, best first
+};
+
+class Localizer {
+ public:
+  /// Takes the map; throws std::invalid_argument / WeightsFileError on a bad combination.
+  Localizer(const LocalizerConfig& config, const WeightsFile& weights, DescriptorMap map);
+
+  /// Pushes one sweep (`distance_m`: travelled distance at its stamp, needed in distance
+  /// mode). When the window produced a new estimate, fills *out and sets *produced.
+  PushResult push(const Sweep& sweep, double distance_m, LocalizerOutput* out, bool* produced);
+  /// Empties the window and forgets every hypothesis (the vehicle was moved).
+  void reset();
+
+  const DescriptorMap& map() const { return map_; }
+  const ScanPipeline& pipeline() const { return pipeline_; }
+  const LocalizerConfig& config() const { return config_; }
+  uint64_t globalSearches() const { return global_searches_; }
+  uint64_t updates() const { return updates_; }
+
+ private:
+  void search(const float* query, LocalizerOutput* out);
+
+  LocalizerConfig config_;
+  DescriptorMap map_;
+  DescriptorIndex index_;
+  MapTrack track_;
+  PlaceFilter filter_;
+  EdenetEngine engine_;
+  ScanPipeline pipeline_;
+
+  std::vector<float> descriptor_;
+  std::vector<Neighbor> neighbors_;
+  std::vector<uint32_t> near_;
+  bool have_descriptor_ = false;
+  double distance_at_update_ = 0.0;  // travelled distance of the last filter update
+  bool have_update_distance_ = false;
+  FilterStatus last_status_ = FilterStatus::kInitializing;  // of the previous update
+  uint64_t updates_ = 0, global_searches_ = 0, since_global_ = 0;
+};
+
+}  // namespace edenet

@@ -1,0 +1,52 @@
+// Everything config/localizer.yaml holds, as one validated struct. The localizer node
+// reads it from its private namespace; offline tools (window export, map builder,
+// replay, evaluation) read the same file, so every path uses the same preprocessing,
+// window, search and filter.
+#pragma once
+
+#include <string>
+
+#include "edenet_localization/core/params.hpp"
+#include "edenet_localization/localize/place_filter.hpp"
+
+namespace edenet {
+
+/// How the map is searched for each new window.
+struct SearchConfig {
+  int k = 10;                     ///< neighbours per query (top-k, filter re-seeding)
+  double prior_radius_m = 30.0;   ///< tracking: search only entries this close (along the
+                                  ///< map's runs) to the filter's hypotheses
+  int global_interval = 20;       ///< tracking: a whole-map search every n-th update, so a
+                                  ///< kidnapped vehicle is found again; 1 = always global
+  int checks = 0;                 ///< FLANN leaves visited per query; 0 = as stored in the map
+};
+
+/// Frames and topics of the outputs (REP-105).
+struct OutputConfig {
+  std::string map_frame = "utm";        ///< frame of the pose output (UTM of the map)
+  std::string odom_frame = "odom";      ///< odometry's frame (map_frame -> odom_frame on tf)
+  std::string base_frame = "base_link"; ///< the vehicle (the GPR array's reference point)
+  bool publish_tf = true;
+  double confidence_warn = 0.5;         ///< diagnostics: WARN below
+  double confidence_error = 0.2;        ///< diagnostics: ERROR below
+};
+
+struct LocalizerConfig {
+  PreprocessConfig preprocess;
+  WindowConfig window;
+  SearchConfig search;
+  FilterConfig filter;
+  OutputConfig output;
+  std::string weights;                    ///< EDENet weights file (required by the localizer)
+  std::string map;                        ///< map file from build_map (required by the localizer)
+  double expected_rate_hz = 126.0;        ///< input rate diagnostics compare against
+  double rate_tolerance = 0.5;            ///< accepted fraction below/above expected_rate_hz
+  double input_timeout_s = 1.0;           ///< no sweep for this long is an error
+  double diagnostics_period_s = 1.0;
+  double odom_max_extrapolation_s = 0.1;  ///< distance mode: lookups past the newest odometry
+};
+
+/// Reads and validates every key; the caller then calls params.rejectUnknownKeys().
+LocalizerConfig readLocalizerConfig(ParamReader& params);
+
+}  // namespace edenet

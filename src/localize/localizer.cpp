@@ -1,0 +1,178 @@
+#include "edenet_localization/localize/localizer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "edenet_localization/map/map_file.hpp"
+
+namespace edenet {
+namespace {
+
+std::string number(double v) {
+  std::string s = std::to_string(v);
+  s.erase(s.find_last_not_of('0') + 1);
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
+// The map's index with the search-time parameters of the configuration.
+IndexConfig searchIndexConfig(const DescriptorMap& map, const SearchConfig& search) {
+  IndexConfig c = map.meta.index;
+  if (search.checks > 0) c.checks = search.checks;
+  return c;
+}
+
+DescriptorIndex makeIndex(const DescriptorMap& map, const SearchConfig& search) {
+  const IndexConfig c = searchIndexConfig(map, search);
+  if (c.type == "linear" || map.index_blob.empty()) return DescriptorIndex(map.descriptors.data(), map.size(), map.dim, c);
+  return DescriptorIndex(map.descriptors.data(), map.size(), map.dim, c, map.index_blob);
+}
+
+EngineRequest engineRequest(const LocalizerConfig& config, const WeightsFile& weights) {
+  EngineRequest r;
+  r.channels = weights.arch.channels;
+  r.depth_bins = config.preprocess.depth_bins;
+  r.length = config.window.length;
+  r.preprocess = &config.preprocess;  // refused, naming the key, if training used other preprocessing
+  return r;
+}
+
+}  // namespace
+
+LocalizerModel loadLocalizerModel(const LocalizerConfig& config) {
+  if (config.weights.empty()) throw std::runtime_error("parameter weights is empty: name an EDENet weights file");
+  if (config.map.empty()) throw std::runtime_error("parameter map is empty: name a map file built by build_map");
+  LocalizerModel m;
+  m.weights = readWeightsFile(config.weights);
+  const double trained = trainedWindowSpacing(m.weights);
+  if (std::isfinite(trained) && std::fabs(trained - config.window.spacing_m) > 1e-9) {
+    throw std::runtime_error("window_spacing_m = " + number(config.window.spacing_m) + " but " + config.weights +
+                             " was trained with window_spacing_m = " + number(trained));
+  }
+  MapExpectations expect;
+  expect.weights_fingerprint = toHex(m.weights.fingerprint);
+  expect.preprocessing = config.preprocess.canonical();
+  expect.dim = m.weights.arch.descriptor_dim;
+  m.map = readMapFile(config.map, expect);
+  if (m.map.meta.window_length != config.window.length) {
+    throw std::runtime_error(config.map + ": built with window_length " + std::to_string(m.map.meta.window_length) +
+                             ", the localizer uses " + std::to_string(config.window.length));
+  }
+  if (std::fabs(m.map.meta.window_spacing_m - config.window.spacing_m) > 1e-9) {
+    throw std::runtime_error(config.map + ": built with window_spacing_m " + number(m.map.meta.window_spacing_m) +
+                             ", the localizer uses " + number(config.window.spacing_m));
+  }
+  if (m.map.size() == 0) throw std::runtime_error(config.map + ": the map has no entries");
+  return m;
+}
+
+Localizer::Localizer(const LocalizerConfig& config, const WeightsFile& weights, DescriptorMap map)
+    : config_(config),
+      map_(std::move(map)),
+      index_(makeIndex(map_, config.search)),
+      track_(map_),
+      filter_(track_, config.filter),
+      engine_(weights, engineRequest(config, weights)),
+      pipeline_(config.preprocess, config.window),
+      descriptor_(engine_.descriptorDim()) {
+  if (map_.dim != engine_.descriptorDim()) {
+    throw std::invalid_argument("map descriptors have dimension " + std::to_string(map_.dim) + ", the engine produces " +
+                                std::to_string(engine_.descriptorDim()));
+  }
+}
+
+void Localizer::reset() {
+  pipeline_.reset();
+  engine_.reset();
+  filter_.reset();
+  have_update_distance_ = false;
+  since_global_ = 0;
+  last_status_ = FilterStatus::kInitializing;
+}
+
+PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutput* out, bool* produced) {
+  *produced = false;
+  const PushResult result = pipeline_.push(sweep, distance_m);
+  if (!result.accepted) return result;
+  switch (result.reset) {
+    case ResetReason::kNone:
+      break;
+    case ResetReason::kTimeGap:
+    case ResetReason::kDistanceJump:
+      // The same drive continues: keep the hypotheses, move them by the odometry later.
+      engine_.reset();
+      break;
+    default:
+      // A looped bag, an odometry restart, a new sensor: the past says nothing any more.
+      engine_.reset();
+      filter_.reset();
+      have_update_distance_ = false;
+      last_status_ = FilterStatus::kInitializing;
+      break;
+  }
+  const RollingWindow& w = pipeline_.window();
+  have_descriptor_ = false;
+  for (int k = result.columns_added; k > 0; --k) {
+    if (engine_.pushColumn(w.column(w.size() - k), descriptor_.data())) have_descriptor_ = true;
+  }
+  if (!have_descriptor_ || !pipeline_.ready()) return result;
+
+  // Motion since the last update: the travelled distance in distance mode; without
+  // odometry the filter only diffuses.
+  // Evidence: consecutive windows share all but a few columns, so a window counts as the
+  // fraction moved / evidence_length_m of an independent observation (time mode: the
+  // fraction of the window that is new).
+  double evidence = static_cast<double>(result.columns_added) / config_.window.length;
+  if (pipeline_.distanceMode() && std::isfinite(distance_m)) {
+    const double moved = have_update_distance_ ? std::max(0.0, distance_m - distance_at_update_) : 0.0;
+    if (have_update_distance_) filter_.predict(moved);
+    distance_at_update_ = distance_m;
+    have_update_distance_ = true;
+    evidence = moved / config_.filter.evidence_length_m;
+  } else {
+    filter_.predict(0.0);
+  }
+  evidence = std::clamp(evidence, 1e-3, 1.0);
+  search(descriptor_.data(), out);
+  filter_.update(descriptor_.data(), neighbors_, evidence);
+  ++updates_;
+
+  out->stamp = w.stamp(w.size() - 1);
+  out->estimate = filter_.estimate();
+  last_status_ = out->estimate.status;
+  const float* matched = map_.descriptor(out->estimate.entry);
+  double sq = 0.0;
+  for (int j = 0; j < map_.dim; ++j) sq += (descriptor_[j] - matched[j]) * static_cast<double>(descriptor_[j] - matched[j]);
+  out->descriptor_distance = static_cast<float>(std::sqrt(sq));
+  out->candidates.clear();
+  for (const Neighbor& n : neighbors_) {
+    LocalizerCandidate c;
+    c.entry = n.index;
+    c.distance = n.distance;
+    c.score = static_cast<float>(
+        filter_.massNear(map_.easting[n.index], map_.northing[n.index], config_.filter.cluster_radius_m));
+    out->candidates.push_back(c);
+  }
+  *produced = true;
+  return result;
+}
+
+void Localizer::search(const float* query, LocalizerOutput* out) {
+  // Whole map: before the first fix, when lost, and every global_interval-th update so a
+  // vehicle moved elsewhere is seen. Otherwise only the neighbourhood of the hypotheses
+  // (exact search over those entries: cheaper and never misses the true neighbour there).
+  const bool tracking = filter_.initialized() && last_status_ != FilterStatus::kLost;
+  const bool global = !tracking || ++since_global_ >= static_cast<uint64_t>(config_.search.global_interval);
+  if (global) {
+    since_global_ = 0;
+    ++global_searches_;
+    index_.knn(query, config_.search.k, &neighbors_);
+  } else {
+    filter_.entriesNear(config_.search.prior_radius_m, &near_);
+    index_.knnAmong(query, config_.search.k, near_, &neighbors_);
+  }
+  out->global_search = global;
+}
+
+}  // namespace edenet

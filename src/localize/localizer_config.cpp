@@ -1,0 +1,82 @@
+#include "edenet_localization/localize/localizer_config.hpp"
+
+#include <utility>
+
+namespace edenet {
+namespace {
+
+SearchConfig readSearchConfig(ParamReader& p) {
+  SearchConfig c;
+  c.k = p.get("search_k", c.k);
+  c.prior_radius_m = p.get("search_prior_radius_m", c.prior_radius_m);
+  c.global_interval = p.get("search_global_interval", c.global_interval);
+  c.checks = p.get("search_checks", c.checks);
+  p.requireRange("search_k", c.k, 1, 1000);
+  p.requireRange("search_prior_radius_m", c.prior_radius_m, 1.0, 1e6);
+  p.requireRange("search_global_interval", c.global_interval, 1, 1000000);
+  p.requireRange("search_checks", c.checks, 0, 1e7);
+  return c;
+}
+
+FilterConfig readFilterConfig(ParamReader& p) {
+  FilterConfig c;  // member initialisers are the defaults; validate() names a bad key
+  c.particles = p.get("filter_particles", c.particles);
+  c.likelihood_sigma = p.get("filter_likelihood_sigma", c.likelihood_sigma);
+  c.outlier_distance = p.get("filter_outlier_distance", c.outlier_distance);
+  c.evidence_length_m = p.get("filter_evidence_length_m", c.evidence_length_m);
+  c.motion_noise = p.get("filter_motion_noise", c.motion_noise);
+  c.motion_noise_floor_m = p.get("filter_motion_noise_floor_m", c.motion_noise_floor_m);
+  c.injection_fraction = p.get("filter_injection_fraction", c.injection_fraction);
+  c.injection_weight = p.get("filter_injection_weight", c.injection_weight);
+  c.cluster_radius_m = p.get("filter_cluster_radius_m", c.cluster_radius_m);
+  c.confidence_radius_m = p.get("filter_confidence_radius_m", c.confidence_radius_m);
+  c.tracking_confidence = p.get("filter_tracking_confidence", c.tracking_confidence);
+  c.lost_confidence = p.get("filter_lost_confidence", c.lost_confidence);
+  c.seed = static_cast<unsigned>(p.get("filter_seed", static_cast<int>(c.seed)));
+  const std::string error = c.validate();
+  if (!error.empty()) throw ConfigError("parameter " + p.name(error));
+  return c;
+}
+
+OutputConfig readOutputConfig(ParamReader& p) {
+  OutputConfig c;
+  c.map_frame = p.get("map_frame", c.map_frame);
+  c.odom_frame = p.get("odom_frame", c.odom_frame);
+  c.base_frame = p.get("base_frame", c.base_frame);
+  c.publish_tf = p.get("publish_tf", c.publish_tf);
+  c.confidence_warn = p.get("confidence_warn", c.confidence_warn);
+  c.confidence_error = p.get("confidence_error", c.confidence_error);
+  for (const auto& [key, value] : {std::pair<const char*, const std::string&>{"map_frame", c.map_frame},
+                                    {"odom_frame", c.odom_frame}, {"base_frame", c.base_frame}}) {
+    if (value.empty()) throw ConfigError("parameter " + p.name(key) + " = '': must name a frame");
+  }
+  p.requireRange("confidence_error", c.confidence_error, 0.0, 1.0);
+  p.requireRange("confidence_warn", c.confidence_warn, c.confidence_error, 1.0);
+  return c;
+}
+
+}  // namespace
+
+LocalizerConfig readLocalizerConfig(ParamReader& p) {
+  LocalizerConfig c;
+  c.preprocess = readPreprocessConfig(p);
+  c.window = readWindowConfig(p);
+  c.search = readSearchConfig(p);
+  c.filter = readFilterConfig(p);
+  c.output = readOutputConfig(p);
+  c.weights = p.get("weights", c.weights);
+  c.map = p.get("map", c.map);
+  c.expected_rate_hz = p.get("expected_rate_hz", c.expected_rate_hz);
+  c.rate_tolerance = p.get("rate_tolerance", c.rate_tolerance);
+  c.input_timeout_s = p.get("input_timeout_s", c.input_timeout_s);
+  c.diagnostics_period_s = p.get("diagnostics_period_s", c.diagnostics_period_s);
+  c.odom_max_extrapolation_s = p.get("odom_max_extrapolation_s", c.odom_max_extrapolation_s);
+  p.requireRange("expected_rate_hz", c.expected_rate_hz, 0.1, 10000.0);
+  p.requireRange("rate_tolerance", c.rate_tolerance, 0.0, 1.0);
+  p.requireRange("input_timeout_s", c.input_timeout_s, 0.01, 3600.0);
+  p.requireRange("diagnostics_period_s", c.diagnostics_period_s, 0.01, 60.0);
+  p.requireRange("odom_max_extrapolation_s", c.odom_max_extrapolation_s, 0.0, 5.0);
+  return c;
+}
+
+}  // namespace edenet

@@ -73,6 +73,7 @@ add_library(edenet_ros
   src/ros/param_reader.cpp
   src/ros/localizer_ros.cpp
   src/ros/survey_bag.cpp
+  src/ros/bag_validator.cpp
   src/ros/atomic_bag.cpp)
 target_include_directories(edenet_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(edenet_ros edenet_core edenet_geo ${catkin_LIBRARIES})
@@ -106,13 +107,7 @@ set(EDENET_MODULES "simulator;importers;edenet" CACHE STRING "Optional modules t
 foreach(module ${EDENET_MODULES})
   include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${module}.cmake OPTIONAL)
 endforeach()
-
-# ---- Tools that need the EDENet engine ----------------------------------------------
-if(TARGET edenet_model)
-  add_executable(build_map src/tools/build_map.cpp)
-  target_link_libraries(build_map edenet_offline_tool edenet_map edenet_model)
-  install(TARGETS build_map RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-endif()
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/map_builder.cmake)  # build_map: needs the EDENet module
 
 # ---- Benchmarks (make bench) ---------------------------------------------------------
 if(benchmark_FOUND)

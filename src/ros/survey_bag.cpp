@@ -31,9 +31,27 @@ long before(const std::vector<Stamp>& v, double t, double (*stampOf)(const Stamp
 double plain(const double& t) { return t; }
 double poseStamp(const TimedPose& p) { return p.stamp; }
 
+// The fix in UTM zone `zone` (forced) and hemisphere `north`: GeographicLib projects into
+// any zone while the easting stays within its limits (about 9 deg of longitude from the
+// central meridian at mid latitudes); the hemisphere only moves the false northing.
+edenet::geo::Utm projectInto(const sensor_msgs::NavSatFix& f, int zone, bool north, const std::string& path) {
+  edenet::geo::Utm u;
+  try {
+    u = edenet::geo::toUtm({f.latitude, f.longitude}, zone);
+  } catch (const std::exception& e) {
+    throw SurveyBagError("bag " + path + ": fix at lat " + std::to_string(f.latitude) + ", lon " +
+                         std::to_string(f.longitude) + " lies too far outside UTM zone " + std::to_string(zone) +
+                         " to project into it: " + e.what());
+  }
+  if (u.north != north) u.northing += north ? -1e7 : 1e7;  // southern false northing 10 000 km
+  u.north = north;
+  return u;
+}
+
 }  // namespace
 
-SurveyBag::SurveyBag(const std::string& path, const SurveyTopics& topics) : path_(path), topics_(topics) {
+SurveyBag::SurveyBag(const std::string& path, const SurveyTopics& topics, const UtmZone& zone)
+    : path_(path), topics_(topics), utm_zone_(zone.zone), utm_north_(zone.north) {
   rosbag::Bag bag;
   try {
     bag.open(path, rosbag::bagmode::Read);
@@ -78,11 +96,14 @@ SurveyBag::SurveyBag(const std::string& path, const SurveyTopics& topics) : path
           ++fixes_skipped_;
           continue;
         }
-        const edenet::geo::Utm u = edenet::geo::toUtm({f->latitude, f->longitude}, utm_zone_);
+        const int standard = edenet::geo::standardZone({f->latitude, f->longitude});
+        const bool north = f->latitude >= 0.0;
         if (utm_zone_ == 0) {
-          utm_zone_ = u.zone;
-          utm_north_ = u.north;
+          utm_zone_ = standard;
+          utm_north_ = north;
         }
+        if (standard != utm_zone_ || north != utm_north_) ++fixes_outside_zone_;
+        const edenet::geo::Utm u = projectInto(*f, utm_zone_, utm_north_, path);
         from_gps.push_back({t, u.easting, u.northing, 0.0});
       } else {
         const auto p = m.instantiate<geometry_msgs::PoseStamped>();

@@ -1,16 +1,17 @@
-// build_map: mapping-run bags -> a descriptor map file (issue 5, first version).
+// build_map: mapping-run bags -> a descriptor map file (issue 5).
 //
-// Each bag is read directly (no master, no playback); its sweeps go through the scan core
-// (the same validation, preprocessing and distance-resampled window as the localizer) and
-// the C++ EDENet engine's incremental forward; every --stride-m of travel (measured on the
-// poses) the window's descriptor becomes a map entry labelled with the ground-truth / GPS
-// pose of its newest column. The map is written atomically with its FLANN index.
-// Not yet (issue 5): the validation pass before building, a launch wrapper.
+// Every bag is validated first (one pass over its topics; a fatal problem in any bag
+// stops the build before anything is computed). Each bag is then read directly (no
+// master, no playback); its sweeps go through the scan core (the same validation,
+// preprocessing and distance-resampled window as the localizer) and the C++ EDENet
+// engine's incremental forward; every --stride-m of travel (measured on the poses) the
+// window's descriptor becomes a map entry labelled with the ground-truth / GPS pose of its
+// newest column. GPS fixes are projected into the map's one UTM zone (--utm-zone, else the
+// zone of the first GPS bag; with --extend the map's own). --extend appends the bags as new
+// runs to an existing map, keeping its entries as they are. The map is written atomically
+// with its FLANN index.
 //
-// Usage: rosrun edenet_localization build_map --bag run.bag [--bag run2.bag]... --weights W
-//          --out map.h5 [--utm-zone 19N] [--stride-m 0.5] [--index-type kdtree|kmeans|linear]
-//          [--config config/localizer.yaml] [--set key=value]...
-//          [--scan-topic T] [--odom-topic T] [--pose-topic T] [--fix-topic T] [--quiet]
+// Usage: see kBuildMapUsage (build_map_args.hpp) or `build_map --help`.
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -18,65 +19,33 @@
 #include <string>
 #include <vector>
 
+#include "build_map_args.hpp"
 #include "edenet_localization/map/map_file.hpp"
 #include "edenet_localization/model/edenet.hpp"
 #include "edenet_localization/model/json.hpp"
-#include "offline_tool.hpp"
+#include "edenet_localization/ros/bag_validator.hpp"
+#include "map_extension.hpp"
 
 namespace {
 
 using namespace edenet_tools;
 
-struct Args {
-  std::vector<std::string> bags;
-  std::string weights, out, utm_zone;
-  CommonArgs common;
-  double stride_m = 0.5;
-  std::string index_type = "kdtree";
-};
-
-[[noreturn]] void usage(const std::string& error) {
-  std::cerr << "build_map: " << error << "\n"
-            << "usage: build_map --bag BAG [--bag BAG]... --weights W --out MAP.h5 [--utm-zone 19N]\n"
-            << "         [--stride-m M] [--index-type kdtree|kmeans|linear]\n         " << kCommonUsage << "\n";
-  std::exit(2);
-}
-
-Args parse(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(flag + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (parseCommonFlag(flag, value, &a.common)) continue;
-    } catch (const std::invalid_argument& e) {
-      usage(e.what());
-    }
-    if (flag == "--bag") a.bags.push_back(value());
-    else if (flag == "--weights") a.weights = value();
-    else if (flag == "--out") a.out = value();
-    else if (flag == "--utm-zone") a.utm_zone = value();
-    else if (flag == "--stride-m") a.stride_m = std::stod(value());
-    else if (flag == "--index-type") a.index_type = value();
-    else usage("unknown argument '" + flag + "'");
-  }
-  if (a.bags.empty() || a.weights.empty() || a.out.empty()) usage("--bag, --weights and --out are required");
-  if (!(a.stride_m > 0)) usage("--stride-m must be > 0");
-  return a;
-}
-
-// "19N" -> zone 19, north. Empty: unknown (then the poses must come from GPS).
-bool parseZone(const std::string& text, int* zone, bool* north) {
-  if (text.empty()) return false;
+// "19N" -> zone 19, north. Empty: not given.
+edenet_ros::UtmZone parseZone(const std::string& text) {
+  edenet_ros::UtmZone z;
+  if (text.empty()) return z;
   const char hemi = text.back();
-  if (hemi != 'N' && hemi != 'S') throw std::runtime_error("--utm-zone '" + text + "': expected e.g. 19N or 33S");
-  *zone = std::stoi(text.substr(0, text.size() - 1));
-  *north = hemi == 'N';
-  if (*zone < 1 || *zone > 60) throw std::runtime_error("--utm-zone '" + text + "': zone must be 1..60");
-  return true;
+  size_t used = 0;
+  try {
+    z.zone = std::stoi(text.substr(0, text.size() - 1), &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if ((hemi != 'N' && hemi != 'S') || used == 0 || used != text.size() - 1 || z.zone < 1 || z.zone > 60) {
+    throw std::runtime_error("--utm-zone '" + text + "': expected a zone 1..60 and N or S, e.g. 19N or 33S");
+  }
+  z.north = hemi == 'N';
+  return z;
 }
 
 // The weights were trained on windows of a given along-track spacing (meta.window_spacing_m);
@@ -99,60 +68,57 @@ std::string utcNow() {
   return buf;
 }
 
-int run(const Args& args) {
-  const edenet::LocalizerConfig config = loadConfig(args.common);
+std::string baseName(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
 
-  const edenet::WeightsFile weights = edenet::readWeightsFile(args.weights);
-  checkSpacing(weights, config.window.spacing_m);
-  edenet::EngineRequest request;
-  request.channels = weights.arch.channels;
-  request.depth_bins = config.preprocess.depth_bins;
-  request.length = config.window.length;
-  request.preprocess = &config.preprocess;  // refused, naming the key, if training used other preprocessing
-  edenet::EdenetEngine engine(weights, request);
+// The validation pass over every bag: prints each report (with --validate-only, or
+// unless --quiet). A fatal problem in any bag: false with --validate-only, otherwise
+// throws listing each bag's first fatal problem.
+bool validateAll(const BuildMapArgs& args, const edenet_ros::ValidationOptions& options) {
+  std::string fatal;
+  for (const std::string& path : args.bags) {
+    const edenet_ros::BagReport report = edenet_ros::validateBag(path, args.common.topics, options);
+    if (args.validate_only || !args.common.quiet) std::cout << report.text();
+    if (report.fatal()) fatal += "\n  " + report.firstFatal();
+  }
+  if (fatal.empty()) return true;
+  if (args.validate_only) return false;
+  throw std::runtime_error("validation failed, nothing built:" + fatal);
+}
 
-  edenet::DescriptorMap map;
-  map.dim = engine.descriptorDim();
-  map.meta.weights_fingerprint = edenet::toHex(weights.fingerprint);
-  map.meta.preprocessing = config.preprocess.canonical();
-  map.meta.window_length = config.window.length;
-  map.meta.window_spacing_m = config.window.spacing_m;
-  map.meta.build_time = utcNow();
-  map.meta.builder = "edenet_localization build_map 0.1";
-  map.meta.index.type = args.index_type;
-  const bool zone_given = parseZone(args.utm_zone, &map.meta.utm_zone, &map.meta.northern);
-  std::vector<float> descriptor(map.dim);
+// Entries of one bag, appended to `map` as run `run_id`.
+struct Builder {
+  const BuildMapArgs& args;
+  const edenet::LocalizerConfig& config;
+  const edenet::WeightsFile& weights;
+  edenet::EdenetEngine& engine;
 
-  for (size_t r = 0; r < args.bags.size(); ++r) {
+  void addRun(const std::string& path, const edenet_ros::UtmZone& zone, bool zone_given, edenet::DescriptorMap* map) {
     const edenet_ros::SurveyTopics& topics = args.common.topics;
-    const edenet_ros::SurveyBag bag(args.bags[r], topics);
-    if (!bag.hasPoses()) {
-      throw std::runtime_error(args.bags[r] + ": no poses (neither " + topics.pose + " nor fixes on " + topics.fix + ")");
-    }
-    if (bag.utmZone() != 0) {  // poses from GPS: the bag knows its zone
-      if (map.meta.utm_zone != 0 && (bag.utmZone() != map.meta.utm_zone || bag.utmNorth() != map.meta.northern)) {
-        throw std::runtime_error(args.bags[r] + " lies in UTM zone " + std::to_string(bag.utmZone()) +
-                                 ", the map in zone " + std::to_string(map.meta.utm_zone) + ": one zone per map");
+    const edenet_ros::SurveyBag bag(path, topics, zone);
+    if (bag.utmZone() != 0) {  // poses from GPS: projected into `zone`, or the bag's own fixes' zone
+      map->meta.utm_zone = bag.utmZone();
+      map->meta.northern = bag.utmNorth();
+      if (bag.fixesOutsideZone() > 0) {
+        std::printf("build_map: %s: %zu fixes lay outside UTM zone %d%s and were projected into it\n", path.c_str(),
+                    bag.fixesOutsideZone(), bag.utmZone(), bag.utmNorth() ? "N" : "S");
       }
-      map.meta.utm_zone = bag.utmZone();
-      map.meta.northern = bag.utmNorth();
     } else if (!zone_given) {
-      throw std::runtime_error(args.bags[r] + ": poses come from " + topics.pose + " (frame '" + bag.poseFrame() +
+      throw std::runtime_error(path + ": poses come from " + topics.pose + " (frame '" + bag.poseFrame() +
                                "'), which does not say its UTM zone: pass --utm-zone (e.g. 19N)");
     }
-    map.meta.sources.push_back(edenet::toHex(edenet::sha256File(args.bags[r])) + " " + args.bags[r]);
-    map.meta.runs.push_back(args.bags[r].substr(args.bags[r].find_last_of('/') + 1));
+    const uint16_t run_id = static_cast<uint16_t>(map->meta.runs.size() - 1);
 
     edenet::ScanPipeline pipeline(config.preprocess, config.window);
     engine.reset();
+    std::vector<float> descriptor(map->dim);
     bool have_last = false;
     edenet_ros::TimedPose last;  // pose of the previous entry: entries every stride_m of travel
     size_t entries = 0, unposed = 0;
-    const SurveyRunStats stats = pushSurvey(bag, pipeline, "build_map " + map.meta.runs.back(), args.common.quiet,
+    const SurveyRunStats stats = pushSurvey(bag, pipeline, "build_map " + map->meta.runs.back(), args.common.quiet,
                                             [&](const edenet::Sweep& sweep, const edenet::PushResult& res) {
       if (res.reset != edenet::ResetReason::kNone) engine.reset();  // the window emptied
-      if (sweep.channels != weights.arch.channels) {
-        throw std::runtime_error(args.bags[r] + ": sweeps have " + std::to_string(sweep.channels) +
+      if (sweep.channels != weights.arch.channels) {  // the validator refuses this first; kept as a guard
+        throw std::runtime_error(path + ": sweeps have " + std::to_string(sweep.channels) +
                                  " channels, the weights expect " + std::to_string(weights.arch.channels));
       }
       const edenet::RollingWindow& w = pipeline.window();
@@ -165,27 +131,97 @@ int run(const Args& args) {
           continue;
         }
         if (have_last && std::hypot(pose.x - last.x, pose.y - last.y) < args.stride_m - 1e-6) continue;
-        map.add(descriptor.data(), pose.x, pose.y, static_cast<float>(pose.yaw), static_cast<uint16_t>(r), w.stamp(i));
+        map->add(descriptor.data(), pose.x, pose.y, static_cast<float>(pose.yaw), run_id, w.stamp(i));
         ++entries;
         last = pose;
         have_last = true;
       }
     });
-    std::printf("build_map: %s: %zu sweeps -> %zu entries (%zu rejected, %zu resets, %zu windows without a pose)\n",
-                args.bags[r].c_str(), stats.sweeps, entries, stats.rejected, stats.resets, unposed);
+    std::printf("build_map: %s: %zu sweeps -> %zu entries (%zu rejected, %zu resets, %zu windows without a pose, "
+                "%zu fixes skipped)\n",
+                path.c_str(), stats.sweeps, entries, stats.rejected, stats.resets, unposed, bag.fixesSkipped());
   }
-  if (map.size() == 0) throw std::runtime_error("no map entry: no full window with a pose in any bag");
+};
+
+int run(const BuildMapArgs& args) {
+  const edenet::LocalizerConfig config = loadConfig(args.common);
+  edenet_ros::ValidationOptions options;
+  options.max_scan_gap_s = args.max_scan_gap_s >= 0 ? args.max_scan_gap_s : config.window.max_gap_s;
+  options.max_fix_gap_s = args.max_fix_gap_s;
+  options.need_odometry = config.window.spacing_m > 0;
+  if (args.validate_only && args.weights.empty()) return validateAll(args, options) ? 0 : 1;
+
+  const edenet::WeightsFile weights = edenet::readWeightsFile(args.weights);
+  options.expected_channels = weights.arch.channels;
+  if (args.validate_only) return validateAll(args, options) ? 0 : 1;
+
+  checkSpacing(weights, config.window.spacing_m);
+  edenet::EngineRequest request;
+  request.channels = weights.arch.channels;
+  request.depth_bins = config.preprocess.depth_bins;
+  request.length = config.window.length;
+  request.preprocess = &config.preprocess;  // refused, naming the key, if training used other preprocessing
+  edenet::EdenetEngine engine(weights, request);
+
+  // What this build would write: compared with the map being extended, if any.
+  edenet::MapMetadata build;
+  build.weights_fingerprint = edenet::toHex(weights.fingerprint);
+  build.preprocessing = config.preprocess.canonical();
+  build.window_length = config.window.length;
+  build.window_spacing_m = config.window.spacing_m;
+  const edenet_ros::UtmZone given = parseZone(args.utm_zone);
+  build.utm_zone = given.zone;
+  build.northern = given.north;
+
+  edenet::DescriptorMap map;
+  if (!args.extend.empty()) {
+    map = edenet::readMapFile(args.extend);  // verified: version, sizes, checksum
+    const std::string why = extensionMismatch(map.meta, map.dim, build, engine.descriptorDim());
+    if (!why.empty()) throw std::runtime_error("cannot extend map " + args.extend + ": " + why);
+  } else {
+    map.dim = engine.descriptorDim();
+    map.meta = build;
+  }
+  map.meta.index = indexConfig(args.extend.empty() ? edenet::IndexConfig{} : map.meta.index, args.index_flags);
+  map.meta.build_time = utcNow();
+  map.meta.builder = "edenet_localization build_map 0.2";
+  const size_t old_entries = map.size();
+
+  // Checksums first: a bag already in the map (or given twice) is refused before any building.
+  std::vector<std::string> checksums;
+  for (const std::string& path : args.bags) {
+    const std::string sha = edenet::toHex(edenet::sha256File(path));
+    std::string already = sourceWithChecksum(map.meta, sha);
+    for (size_t j = 0; j < checksums.size() && already.empty(); ++j) {
+      if (checksums[j] == sha) already = sha + " " + args.bags[j];
+    }
+    if (!already.empty()) throw std::runtime_error("bag " + path + " is already in the map (source " + already + ")");
+    checksums.push_back(sha);
+  }
+  if (map.meta.runs.size() + args.bags.size() > 65536) throw std::runtime_error("more than 65536 runs in one map");
+
+  validateAll(args, options);  // throws on a fatal problem in any bag
+
+  Builder builder{args, config, weights, engine};
+  for (size_t r = 0; r < args.bags.size(); ++r) {
+    map.meta.sources.push_back(checksums[r] + " " + args.bags[r]);
+    map.meta.runs.push_back(baseName(args.bags[r]));
+    const edenet_ros::UtmZone zone{map.meta.utm_zone, map.meta.northern};  // zone 0 until a bag fixes it
+    builder.addRun(args.bags[r], zone, given.zone != 0, &map);
+  }
+  if (map.size() == old_entries) throw std::runtime_error("no map entry: no full window with a pose in any bag");
   const edenet::DescriptorIndex index(map.descriptors.data(), map.size(), map.dim, map.meta.index);
   map.index_blob = index.serialize();
   edenet::writeMapFile(args.out, map);
-  std::printf("build_map: %zu entries, %d-dim, UTM zone %d%s, %s index -> %s\n", map.size(), map.dim,
-              map.meta.utm_zone, map.meta.northern ? "N" : "S", map.meta.index.type.c_str(), args.out.c_str());
+  std::printf("build_map: %zu entries (%zu new) in %zu runs, %d-dim, UTM zone %d%s, %s index -> %s\n", map.size(),
+              map.size() - old_entries, map.meta.runs.size(), map.dim, map.meta.utm_zone, map.meta.northern ? "N" : "S",
+              map.meta.index.type.c_str(), args.out.c_str());
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Args args = parse(argc, argv);
+  const BuildMapArgs args = parseBuildMapArgs(argc, argv);
   return runTool("build_map", [&] { return run(args); });
 }

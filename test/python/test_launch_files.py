@@ -9,6 +9,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 EXPECTED = {
     "localizer.launch": {"/gpr_manager", "/localizer"},
     "simulator.launch": {"/gpr_simulate"},
+    "build_map.launch": {"/build_map"},
 }
 
 

@@ -2,9 +2,11 @@
 // small streams (odometry, metric poses, GPS fixes) are loaded first, then the sweeps
 // are streamed in time order, each with the travelled distance and pose at its stamp.
 // Poses come from the metric pose topic when the bag has one; otherwise from the GPS
-// fixes, projected to UTM (GeographicLib) in the zone of the first good fix for the whole
-// bag (a run crossing a zone boundary stays in one metric frame), fixes without a fix
-// skipped and counted, headings from the direction of travel.
+// fixes, projected to UTM (GeographicLib) in one zone for the whole bag: the caller's
+// (a map's zone is fixed by its first bag) or that of the bag's first usable fix. A run
+// that crosses a zone boundary thus stays in one metric frame (transverse Mercator is
+// accurate well past a zone's edge); the fixes outside the zone are counted. Fixes
+// without a fix are skipped and counted; headings from the direction of travel.
 // Shared by every offline tool: window export for training, map building, evaluation.
 #pragma once
 
@@ -30,6 +32,12 @@ class SurveyBagError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The UTM zone GPS fixes are projected into; zone 0: that of the bag's first usable fix.
+struct UtmZone {
+  int zone = 0;  ///< 1..60
+  bool north = true;
+};
+
 /// A metric pose (UTM or local frame), ENU yaw.
 struct TimedPose {
   double stamp = 0.0, x = 0.0, y = 0.0, yaw = 0.0;
@@ -38,8 +46,9 @@ struct TimedPose {
 class SurveyBag {
  public:
   /// Opens `path` and loads odometry and poses. Throws SurveyBagError naming the bag and
-  /// the problem (unreadable, no scans on the topic, wrong message type).
-  SurveyBag(const std::string& path, const SurveyTopics& topics);
+  /// the problem (unreadable, no scans on the topic, wrong message type, a fix too far
+  /// from `zone` to project into it).
+  SurveyBag(const std::string& path, const SurveyTopics& topics, const UtmZone& zone = {});
 
   const std::string& path() const { return path_; }
   size_t scanCount() const { return scan_count_; }
@@ -50,6 +59,8 @@ class SurveyBag {
   int utmZone() const { return utm_zone_; }             ///< 0 unless the poses came from GPS
   bool utmNorth() const { return utm_north_; }
   size_t fixesSkipped() const { return fixes_skipped_; }  ///< GPS fixes without a usable fix
+  /// Usable fixes whose standard UTM zone (or hemisphere) is not the one they were projected into.
+  size_t fixesOutsideZone() const { return fixes_outside_zone_; }
 
   /// Travelled distance at `stamp` (m, from odometry), interpolated; false outside.
   bool distanceAt(double stamp, double* distance) const;
@@ -69,7 +80,7 @@ class SurveyBag {
   std::string pose_frame_;
   int utm_zone_ = 0;
   bool utm_north_ = true;
-  size_t fixes_skipped_ = 0;
+  size_t fixes_skipped_ = 0, fixes_outside_zone_ = 0;
 };
 
 }  // namespace edenet_ros

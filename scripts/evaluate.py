@@ -1,0 +1,285 @@
+#!/usr/bin/python3
+"""Replay evaluation: single-window retrieval recall@N of several methods (EDENet and its
+ablations, DEC, raw NCC) on the scan core's windows, plus the online localizer's numbers
+(localize_bag) when that tool is built; results JSON + CSV, PNG plots, the Markdown table.
+
+  scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --out docs/results/grounded_v1 \
+      --set window_spacing_m=0.05 --utm-zone 19N [--methods ncc,dec,edenet] [--weights LABEL=W.edenet]
+  scripts/evaluate.py --map MAP.bag [MAP2.bag] --query Q.bag [...] --out DIR      # own bags
+  scripts/evaluate.py --map-file MAP.h5 --query Q.bag --out DIR   # a build_map file: its source bags
+
+Bags are exported with export_windows (the same scan core and windows as build_map and
+the localizer) into --cache; an export_windows .h5 may be given instead of a bag. A
+retrieval is correct when the retrieved map window's true position is within R of the
+query's (R = 3 m, the paper's radius, and 1 m). Decisions: docs/evaluation.md.
+"""
+import argparse
+import os
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from edenet.training_data import WindowSet, run_name  # noqa: E402
+from evaluation import data, metrics, online, plots, report  # noqa: E402
+from evaluation.methods import make, retrieve  # noqa: E402
+
+DEFAULT_WEIGHTS = os.path.join(data.ROOT, "config", "weights", "edenet_grounded_v1.edenet")
+LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)", "edenet": "EDENet (default weights)"}
+
+
+def parse(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    src = p.add_argument_group("inputs (a suite, or map + queries)")
+    src.add_argument("--suite", help="a generate_suite.py folder (<cache>/<suite>) with manifest.yaml")
+    src.add_argument("--subset", default="test", help="suite set to evaluate [test]")
+    src.add_argument("--worlds", default="", help="comma-separated world seeds of the suite (default all)")
+    src.add_argument("--map", nargs="+", default=[], help="map bag(s) or export_windows .h5")
+    src.add_argument("--map-file", help="a build_map file: its source bags are the map")
+    src.add_argument("--query", nargs="+", default=[], help="query bag(s) (with ground truth) or .h5")
+    p.add_argument("--out", required=True, help="output folder")
+    p.add_argument("--methods", default="ncc,dec,edenet", help="comma list: ncc, dec and EDENet labels")
+    p.add_argument("--weights", action="append", default=[], metavar="LABEL=W.edenet",
+                   help=f"an EDENet method (default edenet={os.path.relpath(DEFAULT_WEIGHTS, data.ROOT)})")
+    p.add_argument("--radii", type=float, nargs="+", default=[3.0, 1.0], help="m [3 1]")
+    p.add_argument("--stride", type=float, default=0.5, help="m between map windows [0.5]")
+    p.add_argument("--query-stride", type=float, default=1.0, help="m between evaluated query windows [1]")
+    p.add_argument("--top", type=int, default=25, help="recall@N curves up to this N")
+    p.add_argument("--cache", default=os.path.expanduser("~/.cache/edenet/eval_windows"), help="window exports")
+    p.add_argument("--build", default=os.path.join(data.ROOT, "build"))
+    p.add_argument("--config", default=os.path.join(data.ROOT, "config", "localizer.yaml"))
+    p.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE",
+                   help="config override for export_windows / build_map / localize_bag")
+    p.add_argument("--online", choices=["auto", "on", "off"], default="auto",
+                   help="run localize_bag for the online numbers (auto: when it is built)")
+    p.add_argument("--online-method", default="edenet", help="EDENet label whose weights the localizer runs")
+    p.add_argument("--utm-zone", default=None, help="build_map --utm-zone (19N for the simulator)")
+    p.add_argument("--confidence-threshold", type=float, default=0.5, help="confident false fix threshold")
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--title", default=None, help="name of the data in the table header")
+    a = p.parse_args(argv)
+    if not a.suite and not ((a.map or a.map_file) and a.query):
+        p.error("give --suite, or --map/--map-file and --query")
+    return a
+
+
+class Progress:
+    """One status line (rewritten on a terminal, a line every 5 s otherwise)."""
+
+    def __init__(self):
+        self.t0, self.tty, self.last = time.time(), sys.stderr.isatty(), 0.0
+
+    def __call__(self, text, done=None, total=None, force=False):
+        now = time.time()
+        if not force and now - self.last < (0.2 if self.tty else 5.0) and done != total:
+            return
+        self.last = now
+        bar = ""
+        if total:
+            n = int(30 * done / total)
+            bar = f" [{'#' * n}{'.' * (30 - n)}] {done}/{total}"
+        line = f"[{now - self.t0:6.0f} s] {text}{bar}"
+        sys.stderr.write(("\r" + line + "\033[K") if self.tty else line + "\n")
+        if self.tty and (done is None or done == total):
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+
+def groups_of(a):
+    """[(world, [map path], [(query path, condition)])] and the suite manifest (or None)."""
+    if a.suite:
+        manifest, groups = data.suite_groups(a.suite, a.subset)
+        if a.worlds:
+            keep = {f"world_{w}" for w in a.worlds.split(",")}
+            groups = [g for g in groups if g[0] in keep]
+        return groups, manifest
+    maps = data.map_sources(a.map_file) if a.map_file else a.map
+    queries = [(q, data.condition_of({"run": os.path.basename(q).rsplit(".", 1)[0]})) for q in a.query]
+    return [("own", maps, queries)], None
+
+
+def method_specs(a):
+    weights = dict(kv.split("=", 1) for kv in a.weights)
+    weights.setdefault("edenet", DEFAULT_WEIGHTS)
+    specs = []
+    for name in [m for m in a.methods.split(",") if m]:
+        if name in ("ncc", "dec"):
+            specs.append((name, name, None))
+        elif name in weights:
+            specs.append((name, "edenet", weights[name]))
+        else:
+            raise SystemExit(f"method {name!r}: not ncc/dec and no --weights {name}=FILE")
+    return specs
+
+
+def query_windows(ws, run, a):
+    """Window indices of one query run, every --query-stride metres."""
+    idx = np.flatnonzero(ws.run == run)
+    return idx[::max(1, int(round(a.query_stride / a.stride)))]
+
+
+def evaluate_group(a, world, maps, queries, specs, progress, keep):
+    """Rows (one per method x query run) of one map and its queries; keeps per-query data
+    for the plots in `keep`."""
+    paths = [data.windows_of(p, a.cache, a.build, a.config, a.sets) for p in maps]
+    qpaths = []
+    for i, (q, _) in enumerate(queries):
+        progress(f"{world}: exporting windows", i, len(queries), force=True)
+        qpaths.append(data.windows_of(q, a.cache, a.build, a.config, a.sets))
+    ws = WindowSet(paths + qpaths, a.stride)
+    map_idx = np.flatnonzero(ws.run < len(paths))
+    map_xy = ws.xy[map_idx]
+    rows = []
+    chance = {}
+    for r, (q, cond) in enumerate(queries):
+        q_idx = query_windows(ws, len(paths) + r, a)
+        foot = metrics.route_reference(ws.xy[q_idx], map_xy)
+        chance[r] = {f"{pre}chance_r@{k}_{rad:g}m": metrics.chance_recall(ref, map_xy, rad, k)
+                     for pre, ref in (("", ws.xy[q_idx]), ("route_", foot)) for rad in a.radii for k in report.KS}
+        chance[r]["reachable_3m"] = float((np.hypot(*(foot - ws.xy[q_idx]).T) <= 3.0).mean())
+        chance[r]["lateral_offset_p50_m"] = float(np.median(np.hypot(*(foot - ws.xy[q_idx]).T)))
+        chance[r]["_foot"] = foot
+    for label, kind, weights in specs:
+        method = make(kind, weights, a.threads)
+        if kind == "edenet":
+            method.check_input(ws)
+        t0 = time.time()
+        progress(f"{world} {label}: map features ({len(map_idx)} windows)", force=True)
+        fm = method.features(ws, map_idx)
+        for r, (q, cond) in enumerate(queries):
+            q_idx = query_windows(ws, len(paths) + r, a)
+            name = run_name(ws.files[len(paths) + r])
+            top, score = retrieve(method, ws, fm, q_idx, a.top,
+                                  progress=lambda d, n=len(q_idx), t=f"{world} {label} {name}": progress(t, d, n))
+            err = metrics.retrieval_errors(ws.xy[q_idx], map_xy, top)
+            row = {"world": world, "query": name, "condition": cond, "method": label, "queries": int(len(q_idx))}
+            row.update(metrics.recall_at(err, a.radii, report.KS))
+            route_err = metrics.retrieval_errors(chance[r]["_foot"], map_xy, top)
+            row.update({"route_" + key: v for key, v in metrics.recall_at(route_err, a.radii, report.KS).items()})
+            row.update({key: v for key, v in chance[r].items() if not key.startswith("_")})
+            if cond in report.ROUTE_CONDITIONS:
+                err = route_err  # the plots of this condition use the footpoint too
+            rows.append(row)
+            k = keep.setdefault(label, {}).setdefault(cond, {"xy": [], "err": [], "score": [], "curves": {}, "n": 0})
+            for rad in a.radii:
+                c = metrics.recall_curve(err, rad, a.top) * len(q_idx)
+                k["curves"][rad] = k["curves"].get(rad, 0) + c
+            k["n"] += len(q_idx)
+            k["err"].append(err[:, 0])
+            k["score"].append(score[:, 0])
+            k["xy"].append(ws.xy[q_idx])
+            k.setdefault("map_xy", map_xy)
+        rows_m = [x for x in rows if x["method"] == label]
+        progress(f"{world} {label}: done in {time.time() - t0:.0f} s; R@1 (3 m) " +
+                 ", ".join(f"{x['condition']} {x['r@1_3m']:.2f}" for x in rows_m if x["world"] == world), force=True)
+    return rows
+
+
+def run_online(a, groups, specs, progress):
+    weights = dict((lbl, w) for lbl, kind, w in specs if kind == "edenet").get(a.online_method, DEFAULT_WEIGHTS)
+    rows, series = [], {}
+    for world, maps, queries in groups:
+        bags = [m for m in maps if m.endswith(".bag")]
+        if len(bags) != len(maps) or not all(q.endswith(".bag") for q, _ in queries):
+            progress(f"{world}: online skipped (needs bags, not window files)", force=True)
+            continue
+        map_file = os.path.join(a.cache, "maps", world, os.path.basename(weights) + ".map.h5")
+        progress(f"{world}: build_map", force=True)
+        online.build_map(a.build, bags, weights, map_file, a.config, a.sets, a.utm_zone)
+        for i, (q, cond) in enumerate(queries):
+            progress(f"{world}: localize_bag {os.path.basename(q)}", i, len(queries), force=True)
+            out = os.path.join(a.out, "online", world, os.path.basename(q)[:-4] + ".csv")
+            online.localize(a.build, map_file, weights, q, out, a.config, a.sets)
+            cols = metrics.read_online_csv(out)
+            m = metrics.online_metrics(cols, a.confidence_threshold)
+            rows.append({"world": world, "query": os.path.basename(q)[:-4], "condition": cond, **m})
+            s = series.setdefault(cond, {"err": [], "conf": []})
+            s["err"].append(cols["error_m"][cols["status"] == metrics.LOCALIZED])
+            s["conf"].append(cols["confidence"])
+            s.setdefault("all_err", []).append(cols["error_m"])
+    return rows, series
+
+
+def pooled_online(rows):
+    out = {}
+    for c in dict.fromkeys(r["condition"] for r in rows):
+        rs = [r for r in rows if r["condition"] == c]
+        n = sum(r["outputs"] for r in rs)
+        out[c] = {"outputs": n, "query_runs": len(rs),
+                  "fraction_localized": sum(r["fraction_localized"] * r["outputs"] for r in rs) / max(n, 1),
+                  # percentiles do not pool: the worst run's value is reported
+                  "error_p50_m": max(r["error_p50_m"] for r in rs), "error_p95_m": max(r["error_p95_m"] for r in rs),
+                  "error_p99_m": max(r["error_p99_m"] for r in rs),
+                  "confident_false_fixes": sum(r["confident_false_fixes"] for r in rs)}
+    return out
+
+
+def make_plots(a, keep, online_series):
+    cat = np.concatenate
+    main_radius = a.radii[0]
+    for rad in a.radii:
+        curves = {}
+        for label, per in keep.items():
+            for cond, k in per.items():
+                curves.setdefault(cond, {})[label] = k["curves"][rad] / k["n"]
+        plots.recall_curves(os.path.join(a.out, f"recall_curves_{rad:g}m.png"), curves, rad)
+    for label, per in keep.items():
+        panels = {c: (k["xy"][0], k["err"][0]) for c, k in per.items()}  # first world's runs
+        map_xy = next(iter(per.values()))["map_xy"]
+        plots.trajectory(os.path.join(a.out, f"trajectory_{label}.png"), map_xy, panels,
+                         f"{LABELS.get(label, label)}: queries over the map (first world)")
+    series = {f"{label} {c}": (cat(k["score"]), cat(k["err"])) for label, per in keep.items()
+              for c, k in per.items() if label == a.online_method or len(keep) == 1}
+    if series:
+        plots.confidence_vs_error(os.path.join(a.out, "retrieval_score_vs_error.png"), series,
+                                  xlabel="top-1 similarity (dot product of unit descriptors)",
+                                  title=f"offline top-1: score vs. error (R = {main_radius:g} m)")
+    if online_series:
+        plots.error_cdf(os.path.join(a.out, "online_error_cdf.png"),
+                        {c: cat(s["err"]) for c, s in online_series.items()})
+        plots.confidence_vs_error(os.path.join(a.out, "online_confidence_vs_error.png"),
+                                  {c: (cat(s["conf"]), cat(s["all_err"])) for c, s in online_series.items()})
+
+
+def main(argv=None):
+    a = parse(argv)
+    os.makedirs(a.out, exist_ok=True)
+    progress = Progress()
+    groups, manifest = groups_of(a)
+    specs = method_specs(a)
+    keep, rows = {}, []
+    for world, maps, queries in groups:
+        rows += evaluate_group(a, world, maps, queries, specs, progress, keep)
+    pooled = report.pooled(rows)
+    use_online = a.online == "on" or (a.online == "auto" and online.available(a.build))
+    online_rows, online_series = run_online(a, groups, specs, progress) if use_online else ([], {})
+    online_pooled = pooled_online(online_rows) if online_rows else {}
+    make_plots(a, keep, online_series)
+    title = a.title or (f"{manifest['suite']} (version {manifest['version']}, {a.subset} worlds "
+                        f"{', '.join(g[0] for g in groups)})" if manifest else "own bags")
+    labels = {lbl: LABELS.get(lbl, lbl) for lbl, _, _ in specs}
+    tables = {f"{rad:g}m": report.table(pooled, rad, labels, online_pooled) for rad in a.radii}
+    results = {
+        "data": title, "suite": manifest and {k: manifest[k] for k in ("suite", "version", "sensor")},
+        "command": " ".join([os.path.relpath(sys.argv[0], data.ROOT) if sys.argv[0] else "evaluate.py"]
+                            + (argv if argv is not None else sys.argv[1:])),
+        "map_stride_m": a.stride, "query_stride_m": a.query_stride, "radii_m": a.radii, "sets": a.sets,
+        "methods": {lbl: {"kind": kind, "weights": w and os.path.relpath(w, data.ROOT)} for lbl, kind, w in specs},
+        "per_query_run": rows, "pooled": pooled, "online_per_query_run": online_rows, "online_pooled": online_pooled,
+        "online": "localize_bag" if use_online else "not run (localize_bag not built)" if a.online == "auto" else "off",
+    }
+    report.write_json(os.path.join(a.out, "results.json"), results)
+    report.write_csv(os.path.join(a.out, "results.csv"), rows)
+    report.write_csv(os.path.join(a.out, "online.csv"), [{k: v for k, v in r.items() if k != "calibration"}
+                                                         for r in online_rows])
+    with open(os.path.join(a.out, "table.md"), "w") as f:
+        f.write(f"Data: {title}; single-window retrieval, exhaustive search, cells recall@1/5/10.\n\n")
+        for rad, t in tables.items():
+            f.write(f"R = {rad}:\n\n{t}\n\n")
+    print(open(os.path.join(a.out, "table.md")).read())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,85 @@
+"""Inputs of the harness: bags go through the C++ export_windows (the scan core the map
+builder and the localizer run, so every method sees the same windows); an export_windows
+file (.h5) is taken as it is. Suites (scripts/generate_suite.py) are read from their
+manifest."""
+import os
+import subprocess
+
+import h5py
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+TOOLS = os.path.join("devel", "lib", "edenet_localization")
+
+# Table columns, the paper's layout: map run sunny at the lane centre.
+CONDITIONS = ("sunny/sunny", "sunny/rainy", "sunny/snowy", "multi-lane")
+
+
+def tool(build, name):
+    return os.path.join(build, TOOLS, name)
+
+
+def run_tool(build, name, args):
+    """Runs a package tool through the devel space's env.sh; raises with its stderr."""
+    cmd = [os.path.join(build, "devel", "env.sh"), tool(build, name)] + args
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError(f"{name} failed ({r.returncode}): {' '.join(cmd)}\n{r.stderr.strip()}")
+    return r.stdout
+
+
+def export_bag(bag, cache, build, config, sets):
+    """The window file of `bag` in `cache` (<cache>/<world folder>/<run>.h5), exported again
+    when the bag or the settings are newer."""
+    bag = os.path.abspath(bag)
+    out = os.path.join(cache, os.path.basename(os.path.dirname(bag)), os.path.basename(bag)[:-4] + ".h5")
+    stamp = out + ".settings"
+    settings = f"config={os.path.abspath(config)} mtime={os.path.getmtime(config)} set={' '.join(sets)}\n"
+    fresh = (os.path.exists(out) and os.path.getmtime(out) > os.path.getmtime(bag)
+             and os.path.exists(stamp) and open(stamp).read() == settings)
+    if not fresh:
+        os.makedirs(os.path.dirname(out), exist_ok=True)
+        args = ["--bag", bag, "--out", out, "--config", config, "--quiet"]
+        for kv in sets:
+            args += ["--set", kv]
+        run_tool(build, "export_windows", args)
+        with open(stamp, "w") as f:
+            f.write(settings)
+    return out
+
+
+def windows_of(path, cache, build, config, sets):
+    return path if path.endswith(".h5") else export_bag(path, cache, build, config, sets)
+
+
+def map_sources(map_file):
+    """The bags a build_map file came from (its `sources` attribute: 'sha256 path' lines)."""
+    with h5py.File(map_file, "r") as f:
+        text = f.attrs["sources"]
+    text = text.decode() if isinstance(text, bytes) else text
+    return [line.split(" ", 1)[1] for line in text.splitlines() if " " in line]
+
+
+def condition_of(run):
+    """Table column of a query run (a manifest entry or a bare name)."""
+    name = run.get("run", "")
+    if abs(float(run.get("lane_offset_m", 0.0))) >= 1.5 or "multilane" in name:
+        return "multi-lane"
+    cond = run.get("condition") or next((c for c in ("sunny", "rainy", "snowy") if c in name), None)
+    return f"sunny/{cond}" if cond else name
+
+
+def suite_groups(suite_dir, subset="test"):
+    """[(world, map bag, [(query bag, condition), ...]), ...] of a generated suite."""
+    with open(os.path.join(suite_dir, "manifest.yaml")) as f:
+        manifest = yaml.safe_load(f)
+    worlds = {}
+    for b in manifest["bags"]:
+        if b["set"] == subset:
+            worlds.setdefault(b["world_seed"], []).append(b)
+    groups = []
+    for w, bags in sorted(worlds.items()):
+        maps = [os.path.join(suite_dir, b["path"]) for b in bags if b["role"] == "map"]
+        queries = [(os.path.join(suite_dir, b["path"]), condition_of(b)) for b in bags if b["role"] == "query"]
+        groups.append((f"world_{w}", maps, queries))
+    return manifest, groups

@@ -1,0 +1,63 @@
+"""Retrieval methods. Each turns windows of a WindowSet (the scan core's normalised
+[C, D', L] windows) into unit-norm feature rows; retrieval is then the same for every
+method: the map windows with the largest dot product (for unit vectors: the smallest L2
+distance; for NCC: the largest correlation), exhaustive over the whole map."""
+import numpy as np
+import torch
+
+
+def make(name, weights=None, threads=2):
+    """A method by name: ncc | dec | edenet (with a weights file)."""
+    if name == "ncc":
+        from .ncc import NCC
+        return NCC()
+    if name == "dec":
+        from .dec import DEC
+        return DEC()
+    if name.startswith("edenet"):
+        from .edenet import EDENetMethod
+        return EDENetMethod(weights, threads=threads)
+    raise ValueError(f"unknown method {name!r} (ncc | dec | edenet*)")
+
+
+def unit_rows(x):
+    x = np.asarray(x, dtype=np.float32)
+    n = np.linalg.norm(x, axis=1, keepdims=True)
+    return x / np.maximum(n, 1e-12)
+
+
+class Similarity:
+    """Dot products of query rows with every map row. Debian's numpy and torch matmul run
+    on the reference BLAS (~1 GMAC/s here); a 1x1 convolution goes through oneDNN instead
+    (~17 GMAC/s), which is what makes the exhaustive NCC search affordable."""
+
+    def __init__(self, map_features):
+        m = torch.from_numpy(np.ascontiguousarray(map_features, dtype=np.float32))
+        self.n = len(m)
+        self.map = m.T.contiguous().view(1, m.shape[1], self.n, 1)
+
+    def __call__(self, queries):
+        q = torch.from_numpy(np.ascontiguousarray(queries, dtype=np.float32))
+        with torch.no_grad():
+            out = torch.nn.functional.conv2d(self.map, q.view(len(q), q.shape[1], 1, 1))
+        return out[0, :, :, 0].numpy()
+
+
+def retrieve(method, ws, map_features, query_idx, k=25, chunk=512, progress=None):
+    """[Q, k] indices into the map's feature rows (best first) and their scores, chunked
+    over the queries so a method with wide features (NCC: every value of the window)
+    fits in memory."""
+    k = min(k, len(map_features))
+    similarity = Similarity(map_features)
+    top = np.zeros((len(query_idx), k), dtype=np.int64)
+    score = np.zeros((len(query_idx), k), dtype=np.float32)
+    for s in range(0, len(query_idx), chunk):
+        sim = similarity(method.features(ws, query_idx[s:s + chunk]))
+        part = np.argpartition(-sim, k - 1, axis=1)[:, :k]
+        ps = np.take_along_axis(sim, part, axis=1)
+        order = np.argsort(-ps, axis=1, kind="stable")
+        top[s:s + chunk] = np.take_along_axis(part, order, axis=1)
+        score[s:s + chunk] = np.take_along_axis(ps, order, axis=1)
+        if progress:
+            progress(min(s + chunk, len(query_idx)))
+    return top, score

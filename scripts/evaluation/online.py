@@ -1,0 +1,35 @@
+"""The online numbers: build_map makes the map file from the map bags, localize_bag (the
+localizer core the nodelet runs, driven from a bag) writes one CSV row per output, and
+metrics.online_metrics scores it."""
+import os
+
+from .data import run_tool, tool
+
+
+def available(build):
+    return os.access(tool(build, "localize_bag"), os.X_OK)
+
+
+def _common(config, sets):
+    args = ["--config", config]
+    for kv in sets:
+        args += ["--set", kv]
+    return args + ["--quiet"]
+
+
+def build_map(build, bags, weights, out, config, sets, utm_zone=None):
+    if os.path.exists(out) and all(os.path.getmtime(out) > os.path.getmtime(p) for p in list(bags) + [weights]):
+        return out
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    args = sum((["--bag", b] for b in bags), []) + ["--weights", weights, "--out", out]
+    if utm_zone:
+        args += ["--utm-zone", utm_zone]
+    run_tool(build, "build_map", args + _common(config, sets))
+    return out
+
+
+def localize(build, map_file, weights, bag, out_csv, config, sets):
+    os.makedirs(os.path.dirname(os.path.abspath(out_csv)), exist_ok=True)
+    run_tool(build, "localize_bag", ["--map", map_file, "--weights", weights, "--bag", bag, "--out", out_csv]
+             + _common(config, sets))
+    return out_csv

@@ -1,0 +1,84 @@
+"""Results files: JSON (everything), CSV (one row per method x query run), and the
+Markdown table in the paper's layout (rows methods, columns conditions, cells R@1/5/10)."""
+import csv
+import json
+import os
+
+from .data import CONDITIONS
+
+KS = (1, 5, 10)
+
+
+def pool(rows, keys):
+    """Query-weighted mean of `keys` over rows (query runs of several worlds)."""
+    n = sum(r["queries"] for r in rows)
+    out = {k: (sum(r[k] * r["queries"] for r in rows) / n if n else float("nan")) for k in keys}
+    out["queries"] = n
+    out["query_runs"] = len(rows)
+    return out
+
+
+def pooled(per_run):
+    """{method: {condition: pooled recall}} from the per-query-run rows."""
+    keys = [k for k in per_run[0] if "r@" in k or k in ("reachable_3m", "lateral_offset_p50_m")] if per_run else []
+    out = {}
+    for m in dict.fromkeys(r["method"] for r in per_run):
+        out[m] = {}
+        for c in dict.fromkeys(r["condition"] for r in per_run):
+            rows = [r for r in per_run if r["method"] == m and r["condition"] == c]
+            if rows:
+                out[m][c] = pool(rows, keys)
+    return out
+
+
+def write_json(path, data):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        json.dump(data, f, indent=1, sort_keys=False)
+        f.write("\n")
+    os.replace(tmp, path)
+
+
+def write_csv(path, rows):
+    if not rows:
+        return
+    cols = list(dict.fromkeys(k for r in rows for k in r))
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=cols)
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(tmp, path)
+
+
+ROUTE_CONDITIONS = ("multi-lane",)  # measured from the footpoint on the map route
+
+
+def key(cond, name):
+    return ("route_" + name) if cond in ROUTE_CONDITIONS else name
+
+
+def cell(row, radius, cond=""):
+    return "/".join(f"{row[key(cond, f'r@{k}_{radius:g}m')]:.2f}" for k in KS) if row else "–"
+
+
+def table(pooled_rows, radius, labels=None, online=None):
+    """Markdown: rows = methods, columns = the conditions present (paper order first)."""
+    conds = [c for c in CONDITIONS if any(c in v for v in pooled_rows.values())]
+    conds += [c for v in pooled_rows.values() for c in v if c not in conds]
+    conds = list(dict.fromkeys(conds))
+    head = "| method | " + " | ".join(conds) + " |"
+    lines = [head, "|" + "---|" * (len(conds) + 1)]
+    for m, per_cond in pooled_rows.items():
+        name = (labels or {}).get(m, m)
+        lines.append(f"| {name} | " + " | ".join(cell(per_cond.get(c), radius, c) for c in conds) + " |")
+    chance = next(iter(pooled_rows.values()), {})
+    if chance and all(key(c, f"chance_r@1_{radius:g}m") in chance[c] for c in chance):
+        lines.append("| chance (random map windows) | " + " | ".join(
+            "/".join(f"{chance[c][key(c, f'chance_r@{k}_{radius:g}m')]:.3f}" for k in KS) if c in chance else "–"
+            for c in conds) + " |")
+    if online:
+        lines.append("| online filter (EDENet): localized / error p50 / p95 (m) | " + " | ".join(
+            (f"{online[c]['fraction_localized']:.2f} / {online[c]['error_p50_m']:.2f} / "
+             f"{online[c]['error_p95_m']:.2f}") if c in online else "–" for c in conds) + " |")
+    return "\n".join(lines)

@@ -1,0 +1,89 @@
+"""scripts/evaluate.py end to end on a tiny suite with known answers: a query that is the
+map run itself with 1 % noise added is retrieved perfectly by NCC and EDENet (recall@1 = 1),
+and a query from another world (its radar and odometry, labelled with the map run's poses)
+is retrieved no better than chance."""
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import rosbag
+
+from tools import devel_tool
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SCAN = "/gpr/scan"
+POSE = "/ground_truth/pose"
+
+
+def simulate(out, world, start=50):
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    subprocess.run([devel_tool("gpr_simulate"), "--quiet", "--world-seed", str(world), "--route-length", "1000",
+                    "--run-seed", str(world * 1000 + 1), "--start", str(start), "--length", "200", "--out", out], check=True)
+
+
+def rewrite(src, out, topic, replace):
+    """A copy of bag `src` whose messages on `topic` are replace(index, msg) (None: drop)."""
+    i = 0
+    with rosbag.Bag(src) as inp, rosbag.Bag(out, "w") as dst:
+        for t, msg, stamp in inp.read_messages():
+            if t == topic:
+                msg = replace(i, msg)
+                i += 1
+                if msg is None:
+                    continue
+            dst.write(t, msg, stamp)
+
+
+def messages(bag, topic):
+    with rosbag.Bag(bag) as b:
+        return [m for _, m, _ in b.read_messages(topics=[topic])]
+
+
+def add_noise(rng, sigma):
+    def f(i, msg):
+        d = np.asarray(msg.data, dtype=np.float32)
+        msg.data = (d + rng.normal(0, sigma, d.shape).astype(np.float32)).tolist()
+        return msg
+    return f
+
+
+def test_copy_with_noise_is_found_and_another_world_is_chance(tmp_path):
+    world = tmp_path / "world_11"
+    map_bag = str(world / "map_sunny.bag")
+    simulate(map_bag, 11)
+    other = str(tmp_path / "world_12" / "map_sunny.bag")
+    simulate(other, 12, start=600)
+    rng = np.random.default_rng(0)
+    scale = float(np.std(messages(map_bag, SCAN)[0].data))
+    noisy = str(world / "query_sunny.bag")
+    rewrite(map_bag, noisy, SCAN, add_noise(rng, 0.01 * scale))
+    # Another world's run (its radar and odometry) labelled with the map run's poses, in order.
+    poses = messages(map_bag, POSE)
+    foreign = str(world / "query_foreign.bag")
+    rewrite(other, foreign, POSE, lambda i, msg: poses[i] if i < len(poses) else None)
+
+    out = tmp_path / "out"
+    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "evaluate.py"), "--map", map_bag,
+                        "--query", noisy, foreign, "--methods", "ncc,dec,edenet", "--out", str(out),
+                        "--cache", str(tmp_path / "cache"), "--set", "window_spacing_m=0.05",
+                        "--query-stride", "1.0", "--online", "off", "--threads", "1"],
+                       capture_output=True, text=True, timeout=300, env=env)
+    assert r.returncode == 0, r.stderr[-3000:]
+    res = json.load(open(str(out / "results.json")))
+    rows = {(x["method"], x["query"]): x for x in res["per_query_run"]}
+    for method in ("ncc", "edenet"):
+        assert rows[(method, "query_sunny")]["r@1_3m"] == 1.0, rows[(method, "query_sunny")]
+    assert rows[("ncc", "query_sunny")]["r@1_1m"] == 1.0  # EDENet: neighbours 0.5-1.5 m off score alike
+    for method in ("ncc", "dec", "edenet"):
+        row = rows[(method, "query_foreign")]
+        assert row["queries"] > 150
+        # no better than chance, with room for the sampling noise of ~200 queries whose
+        # neighbours overlap (a window is 5 m of road, queries are 1 m apart)
+        assert row["r@1_3m"] <= row["chance_r@1_3m"] + 0.1, row
+        assert row["r@10_3m"] <= row["chance_r@10_3m"] + 0.15, row
+    for f in ("results.csv", "table.md", "recall_curves_3m.png", "trajectory_edenet.png"):
+        assert os.path.getsize(str(out / f)) > 0
+    assert "| NCC (raw, exhaustive) | 1.00/1.00/1.00 |" in open(str(out / "table.md")).read()

@@ -1,0 +1,129 @@
+"""The evaluation harness's metrics on inputs with known answers (scripts/evaluation)."""
+import csv
+import os
+import sys
+
+import numpy as np
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from evaluation import metrics, report  # noqa: E402
+from evaluation.methods import Similarity, retrieve  # noqa: E402
+from evaluation.methods.dec import dec_descriptor  # noqa: E402
+
+
+def test_recall_at_radius_and_rank():
+    # 4 queries; retrieved errors per rank (m)
+    err = np.array([[0.5, 9, 9], [9, 2.0, 9], [9, 9, 0.9], [9, 9, 9]])
+    r = metrics.recall_at(err, radii=(3.0, 1.0), ks=(1, 2, 3))
+    assert r["r@1_3m"] == 0.25 and r["r@2_3m"] == 0.5 and r["r@3_3m"] == 0.75
+    assert r["r@1_1m"] == 0.25 and r["r@2_1m"] == 0.25 and r["r@3_1m"] == 0.5
+    np.testing.assert_allclose(metrics.recall_curve(err, 3.0), [0.25, 0.5, 0.75])
+
+
+def test_retrieval_errors_and_footpoint():
+    map_xy = np.array([[0.0, 0.0], [10.0, 0.0], [20.0, 0.0]])
+    q = np.array([[10.0, 3.5], [19.0, 0.0]])
+    top = np.array([[1, 0], [0, 2]])
+    np.testing.assert_allclose(metrics.retrieval_errors(q, map_xy, top), [[3.5, np.hypot(10, 3.5)], [19, 1]])
+    np.testing.assert_allclose(metrics.route_reference(q, map_xy), [[10, 0], [20, 0]])
+
+
+def test_chance_recall_by_hand():
+    map_xy = np.array([[float(i), 0.0] for i in range(10)])
+    q = np.array([[0.0, 0.0]])        # one good map window (itself) within 0.5 m
+    assert metrics.chance_recall(q, map_xy, 0.5, 1) == pytest.approx(0.1)
+    assert metrics.chance_recall(q, map_xy, 0.5, 5) == pytest.approx(0.5)
+    assert metrics.chance_recall(q, map_xy, 1.5, 2) == pytest.approx(1 - (8 / 10) * (7 / 9))
+    assert metrics.chance_recall(q, map_xy, 100, 1) == 1.0
+
+
+def test_retrieve_ranks_by_dot_product_like_numpy():
+    rng = np.random.default_rng(1)
+    m = rng.normal(size=(50, 7)).astype(np.float32)
+    q = rng.normal(size=(13, 7)).astype(np.float32)
+    np.testing.assert_allclose(Similarity(m)(q), q @ m.T, rtol=1e-5, atol=1e-5)
+
+    class Rows:
+        def features(self, ws, idx):
+            return q[idx]
+    top, score = retrieve(Rows(), None, m, np.arange(13), k=5, chunk=4)
+    np.testing.assert_array_equal(top, np.argsort(-(q @ m.T), axis=1)[:, :5])
+    assert (np.diff(score, axis=1) <= 0).all()
+
+
+def test_dec_descriptor_is_unit_and_gain_invariant():
+    rng = np.random.default_rng(2)
+    w = rng.normal(size=(3, 11, 64, 100)).astype(np.float32)
+    d = dec_descriptor(w)
+    assert d.shape == (3, 400)
+    np.testing.assert_allclose(np.linalg.norm(d, axis=1), 1, rtol=1e-5)
+    # energy concentrated in the first depth band shows in that band's curve
+    w2 = w.copy()
+    w2[:, :, :8] *= 10
+    assert dec_descriptor(w2)[:, :50].mean() > dec_descriptor(w)[:, :50].mean()
+
+
+HEADER = list(metrics.ONLINE_COLUMNS)
+
+
+def write_rows(path, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(HEADER)
+        for r in rows:
+            w.writerow(r)
+
+
+def test_online_metrics_known_answers(tmp_path):
+    rows = []
+    # 10 outputs at 1 s spacing: 2 initialising, then tracking with errors 1..8 m
+    for i in range(10):
+        t = 100.0 + i
+        if i < 2:
+            rows.append([t, "INITIALIZING", "nan", "nan", 0.0, "nan", -1, "nan", 0, 0, "nan", 2.0])
+            continue
+        e = float(i - 1)                      # 1, 2, ..., 8
+        conf = 0.9 if i in (8, 9) else 0.2    # errors 7 and 8 m are confident -> false fixes
+        rows.append([t, "TRACKING", e, 0.0, conf, 1.0, i, 0.1, 0.0, 0.0, e, 2.0 + i])
+    path = str(tmp_path / "out.csv")
+    write_rows(path, rows)
+    m = metrics.online_metrics(metrics.read_online_csv(path), confidence_threshold=0.5, false_fix_m=5.0,
+                               correct_m=3.0, bins=2)
+    assert m["outputs"] == 10 and m["fraction_localized"] == 0.8
+    assert m["time_to_first_fix_s"] == 2.0
+    assert m["error_p50_m"] == pytest.approx(4.5) and m["error_p99_m"] == pytest.approx(np.percentile(range(1, 9), 99))
+    assert m["confident_false_fixes"] == 2 and m["confident_false_fix_rate"] == 0.2
+    # calibration: bin [0, 0.5): 6 outputs at 0.2, 3 of them within 3 m; bin [0.5, 1]: 2 at 0.9, none
+    low, high = m["calibration"]
+    assert low["count"] == 6 and low["fraction_within_m"] == 0.5 and low["mean_confidence"] == pytest.approx(0.2)
+    assert high["count"] == 2 and high["fraction_within_m"] == 0.0
+    assert m["expected_calibration_error"] == pytest.approx(6 / 8 * 0.3 + 2 / 8 * 0.9)
+    assert m["latency_p50_ms"] == pytest.approx(np.percentile([2, 2] + [2.0 + i for i in range(2, 10)], 50))
+    assert m["status_counts"] == {"INITIALIZING": 2, "TRACKING": 8}
+
+
+def test_online_metrics_never_localized(tmp_path):
+    path = str(tmp_path / "out.csv")
+    write_rows(path, [[1.0 + i, "LOST", "nan", "nan", 0.0, "nan", -1, "nan", 0, 0, "nan", 1.0] for i in range(3)])
+    m = metrics.online_metrics(metrics.read_online_csv(path))
+    assert m["fraction_localized"] == 0.0 and m["time_to_first_fix_s"] is None
+    assert m["confident_false_fixes"] == 0 and np.isnan(m["error_p50_m"])
+
+
+def test_online_csv_missing_column_is_named(tmp_path):
+    path = str(tmp_path / "bad.csv")
+    with open(path, "w") as f:
+        f.write("stamp,status\n1,TRACKING\n")
+    with pytest.raises(ValueError, match="missing columns"):
+        metrics.read_online_csv(path)
+
+
+def test_table_layout():
+    row = {"r@1_3m": 0.5, "r@5_3m": 0.75, "r@10_3m": 1.0, "route_r@1_3m": 0.25, "route_r@5_3m": 0.5,
+           "route_r@10_3m": 0.5, "queries": 4}
+    pooled = report.pooled([dict(row, method="ncc", condition=c, world="w") for c in ("multi-lane", "sunny/rainy")])
+    t = report.table(pooled, 3.0, {"ncc": "NCC"}).splitlines()
+    assert t[0] == "| method | sunny/rainy | multi-lane |"
+    assert t[2] == "| NCC | 0.50/0.75/1.00 | 0.25/0.50/0.50 |"

@@ -1,13 +1,17 @@
 // Map scale (issue 5, point 8), plain timings because each phase runs once:
 //  1. a 1M-entry map of 256-dim descriptors, synthetic but shaped like a real map: a
 //     random walk on the unit sphere along a route (neighbouring places look alike, far
-//     ones do not), mapped in 4 runs with their own noise; queries are a fifth run. (iid
-//     uniform data in 256 dimensions would be the k-d tree's worst case and unlike a map.)
+//     ones do not: 0.5 m strides over 5 m windows overlap by 90 %), mapped in 4 runs with
+//     their own noise; queries are a fifth run in another condition, noisier than the
+//     step between places, so several map entries compete for the nearest neighbour.
+//     (iid uniform data in 256 dimensions would be the k-d tree's worst case and unlike a
+//     map; query noise well below the step would make every index look perfect.)
 //     Index build, map write, map load (file + checksum + stored index), k-NN (k = 10)
 //     per query and recall@10 of the exact nearest neighbour (from the linear index) for
 //     several `checks`.
 //  2. the real pipeline: build_map on a gpr_simulate bag, sweeps/s and x real time (126 Hz).
-// Usage: bench_map [--entries N] [--queries Q] [--sim-length M] [--no-pipeline]
+// Usage: bench_map [--entries N] [--queries Q] [--step S] [--run-noise S] [--query-noise S]
+//                  [--sim-length M] [--no-pipeline]   (S: distances on the unit sphere)
 #include <unistd.h>
 
 #include <chrono>
@@ -21,6 +25,7 @@
 #include <vector>
 
 #include "edenet_localization/core/sha256.hpp"
+#include "edenet_localization/map/h5_file.hpp"
 #include "edenet_localization/map/map_file.hpp"
 
 namespace {
@@ -39,10 +44,10 @@ void normalize(float* v) {
   for (int j = 0; j < kDim; ++j) v[j] *= inv;
 }
 
-// Place descriptors along the route: each step moves ~0.1 on the unit sphere.
-std::vector<float> routePlaces(size_t places, std::mt19937& rng) {
+// Place descriptors along the route: each place ~`distance` from the previous one.
+std::vector<float> routePlaces(size_t places, double distance, std::mt19937& rng) {
   std::normal_distribution<float> g;
-  const float step = 0.1f / std::sqrt(float(kDim));
+  const float step = static_cast<float>(distance / std::sqrt(double(kDim)));
   std::vector<float> p(places * kDim);
   for (int j = 0; j < kDim; ++j) p[j] = g(rng);
   normalize(p.data());
@@ -53,10 +58,10 @@ std::vector<float> routePlaces(size_t places, std::mt19937& rng) {
   return p;
 }
 
-// One run's (or query's) view of place i: the place plus ~0.05 of its own noise.
-void observe(const std::vector<float>& places, size_t i, std::mt19937& rng, float* out) {
+// One run's (or query's) view of place i: the place plus noise of norm ~`distance`.
+void observe(const std::vector<float>& places, size_t i, double distance, std::mt19937& rng, float* out) {
   std::normal_distribution<float> g;
-  const float noise = 0.05f / std::sqrt(float(kDim));
+  const float noise = static_cast<float>(distance / std::sqrt(double(kDim)));
   for (int j = 0; j < kDim; ++j) out[j] = places[i * kDim + j] + noise * g(rng);
   normalize(out);
 }
@@ -64,6 +69,7 @@ void observe(const std::vector<float>& places, size_t i, std::mt19937& rng, floa
 struct Options {
   size_t entries = 1000000;
   int queries = 200;
+  double step = 0.05, run_noise = 0.1, query_noise = 0.2;
   int sim_length_m = 400;
   bool pipeline = true;
 };
@@ -74,10 +80,14 @@ Options parse(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--entries" && i + 1 < argc) o.entries = std::stoul(argv[++i]);
     else if (a == "--queries" && i + 1 < argc) o.queries = std::stoi(argv[++i]);
+    else if (a == "--step" && i + 1 < argc) o.step = std::stod(argv[++i]);
+    else if (a == "--run-noise" && i + 1 < argc) o.run_noise = std::stod(argv[++i]);
+    else if (a == "--query-noise" && i + 1 < argc) o.query_noise = std::stod(argv[++i]);
     else if (a == "--sim-length" && i + 1 < argc) o.sim_length_m = std::stoi(argv[++i]);
     else if (a == "--no-pipeline") o.pipeline = false;
     else {
-      std::fprintf(stderr, "usage: bench_map [--entries N] [--queries Q] [--sim-length M] [--no-pipeline]\n");
+      std::fprintf(stderr, "usage: bench_map [--entries N] [--queries Q] [--step S] [--run-noise S] "
+                           "[--query-noise S] [--sim-length M] [--no-pipeline]\n");
       std::exit(2);
     }
   }
@@ -88,7 +98,7 @@ void benchSynthetic(const Options& o) {
   const size_t places = o.entries / kRuns;
   std::mt19937 rng(7);
   auto t0 = Clock::now();
-  const std::vector<float> route = routePlaces(places, rng);
+  const std::vector<float> route = routePlaces(places, o.step, rng);
   edenet::DescriptorMap map;
   map.dim = kDim;
   map.meta.utm_zone = 19;
@@ -103,12 +113,13 @@ void benchSynthetic(const Options& o) {
   std::vector<float> d(kDim);
   for (int r = 0; r < kRuns; ++r) {
     for (size_t i = 0; i < places; ++i) {
-      observe(route, i, rng, d.data());
+      observe(route, i, o.run_noise, rng, d.data());
       map.add(d.data(), 300000.0 + 0.5 * i, 4650000.0 + 3.5 * r, 0.0f, static_cast<uint16_t>(r), 1e9 + i / 16.0);
     }
   }
-  std::printf("synthetic map: %zu entries x %d dims (%.2f GB of descriptors), generated in %.1f s\n", map.size(), kDim,
-              map.descriptors.size() * 4.0 / 1e9, since(t0));
+  std::printf("synthetic map: %zu entries x %d dims (%.2f GB of descriptors; place step %.2f, run noise %.2f, "
+              "query noise %.2f), generated in %.1f s\n",
+              map.size(), kDim, map.descriptors.size() * 4.0 / 1e9, o.step, o.run_noise, o.query_noise, since(t0));
 
   t0 = Clock::now();
   const edenet::DescriptorIndex kdtree(map.descriptors.data(), map.size(), kDim, map.meta.index);
@@ -128,14 +139,18 @@ void benchSynthetic(const Options& o) {
   const edenet::DescriptorIndex index(loaded.descriptors.data(), loaded.size(), kDim, loaded.meta.index,
                                       loaded.index_blob);
   const double index_load_s = since(t0);
+  // Where the load time goes: the raw HDF5 read of the descriptors, and hashing them.
+  t0 = Clock::now();
+  (void)edenet::H5Reader(path, "map file").floats("descriptors", {loaded.size(), static_cast<hsize_t>(kDim)});
+  const double raw_s = since(t0);
   t0 = Clock::now();
   (void)edenet::sha256(loaded.descriptors.data(), loaded.descriptors.size() * sizeof(float));
   const double sha_s = since(t0);
   std::remove(path.c_str());
-  std::printf("map write: %.2f s; map load: %.2f s = file + checksum %.2f s + stored index %.2f s "
-              "(target <= 2 s: %s; SHA-256 of the descriptors alone %.2f s, %.0f MB/s)\n",
+  std::printf("map write: %.2f s; map load: %.2f s = file + checksum %.2f s + stored index %.2f s (target <= 2 s: %s)\n"
+              "  of which: HDF5 read of the descriptors %.2f s, SHA-256 of them %.2f s (%.0f MB/s)\n",
               write_s, read_s + index_load_s, read_s, index_load_s, read_s + index_load_s <= 2.0 ? "met" : "MISSED",
-              sha_s, loaded.descriptors.size() * 4.0 / 1e6 / sha_s);
+              raw_s, sha_s, loaded.descriptors.size() * 4.0 / 1e6 / sha_s);
 
   // Queries: a fifth run over random places; the exact neighbour from the linear index.
   edenet::IndexConfig linear_config;
@@ -147,7 +162,7 @@ void benchSynthetic(const Options& o) {
   std::vector<edenet::Neighbor> nn;
   t0 = Clock::now();
   for (int q = 0; q < o.queries; ++q) {
-    observe(route, pick(rng), rng, &queries[q * kDim]);
+    observe(route, pick(rng), o.query_noise, rng, &queries[q * kDim]);
     linear.knn(&queries[q * kDim], 1, &nn);
     exact[q] = nn[0].index;
   }
@@ -210,6 +225,7 @@ void benchPipeline(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each figure as soon as it is measured
   const Options o = parse(argc, argv);
   benchSynthetic(o);
   if (o.pipeline) benchPipeline(o);

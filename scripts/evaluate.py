@@ -14,6 +14,7 @@ retrieval is correct when the retrieved map window's true position is within R o
 query's (R = 3 m, the paper's radius, and 1 m). Decisions: docs/evaluation.md.
 """
 import argparse
+import hashlib
 import os
 import sys
 import time
@@ -23,10 +24,13 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from edenet.training_data import WindowSet, run_name  # noqa: E402
 from evaluation import data, metrics, online, plots, report  # noqa: E402
+from evaluation.report import key as key_of  # noqa: E402
 from evaluation.methods import make, retrieve  # noqa: E402
 
 DEFAULT_WEIGHTS = os.path.join(data.ROOT, "config", "weights", "edenet_grounded_v1.edenet")
-LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)", "edenet": "EDENet (default weights)"}
+LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)", "edenet": "EDENet (default weights, 3600 steps)",
+          "edenet_600": "EDENet (600 steps)", "edenet_conv_600": "EDENet, conv instead of Gabor (600 steps)",
+          "edenet_nodaa_600": "EDENet, no DAA (600 steps)"}
 
 
 def parse(argv=None):
@@ -57,6 +61,8 @@ def parse(argv=None):
     p.add_argument("--utm-zone", default=None, help="build_map --utm-zone (19N for the simulator)")
     p.add_argument("--confidence-threshold", type=float, default=0.5, help="confident false fix threshold")
     p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--reuse", action="store_true",
+                   help="keep each method's retrievals in --cache and reuse them when nothing changed")
     p.add_argument("--title", default=None, help="name of the data in the table header")
     a = p.parse_args(argv)
     if not a.suite and not ((a.map or a.map_file) and a.query):
@@ -119,6 +125,34 @@ def query_windows(ws, run, a):
     return idx[::max(1, int(round(a.query_stride / a.stride)))]
 
 
+def cache_key(a, label, weights, map_paths, query_path):
+    """Identity of one method's retrievals for one query run: method, weights content,
+    window files (path, size, mtime), strides and N."""
+    h = hashlib.sha256()
+    for p in [weights] + list(map_paths) + [query_path]:
+        if p:
+            st = os.stat(p)
+            h.update(f"{os.path.abspath(p)} {st.st_size} {st.st_mtime_ns};".encode())
+    h.update(f"{label} {a.stride} {a.query_stride} {a.top} v1".encode())
+    return h.hexdigest()
+
+
+def retrieval_cache(a, key, value=None):
+    """With --reuse: the cached (top, score) of `key`, or stores `value`."""
+    if not a.reuse:
+        return None
+    path = os.path.join(a.cache, "retrievals", key + ".npz")
+    if value is None:
+        if not os.path.exists(path):
+            return None
+        with np.load(path) as f:
+            return f["top"], f["score"]
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    np.savez(path + ".tmp.npz", top=value[0], score=value[1])
+    os.replace(path + ".tmp.npz", path)
+    return None
+
+
 def evaluate_group(a, world, maps, queries, specs, progress, keep):
     """Rows (one per method x query run) of one map and its queries; keeps per-query data
     for the plots in `keep`."""
@@ -129,6 +163,10 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
         qpaths.append(data.windows_of(q, a.cache, a.build, a.config, a.sets))
     ws = WindowSet(paths + qpaths, a.stride)
     map_idx = np.flatnonzero(ws.run < len(paths))
+    for r, p in enumerate(paths + qpaths):
+        if not (ws.run == r).any():
+            raise ValueError(f"{p}: no full window with a position (window_resets "
+                             f"{ws.files[r].attrs.get('window_resets')}; see export_windows' settings)")
     map_xy = ws.xy[map_idx]
     rows = []
     chance = {}
@@ -145,13 +183,22 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
         if kind == "edenet":
             method.check_input(ws)
         t0 = time.time()
-        progress(f"{world} {label}: map features ({len(map_idx)} windows)", force=True)
-        fm = method.features(ws, map_idx)
+        fm = None
         for r, (q, cond) in enumerate(queries):
             q_idx = query_windows(ws, len(paths) + r, a)
             name = run_name(ws.files[len(paths) + r])
-            top, score = retrieve(method, ws, fm, q_idx, a.top,
-                                  progress=lambda d, n=len(q_idx), t=f"{world} {label} {name}": progress(t, d, n))
+            key = cache_key(a, label, weights, paths, qpaths[r])
+            hit = retrieval_cache(a, key)
+            if hit is not None:
+                top, score = hit
+                progress(f"{world} {label} {name}: retrievals from the cache {key[:12]}", force=True)
+            else:
+                if fm is None:
+                    progress(f"{world} {label}: map features ({len(map_idx)} windows)", force=True)
+                    fm = method.features(ws, map_idx)
+                top, score = retrieve(method, ws, fm, q_idx, a.top,
+                                      progress=lambda d, n=len(q_idx), t=f"{world} {label} {name}": progress(t, d, n))
+                retrieval_cache(a, key, (top, score))
             err = metrics.retrieval_errors(ws.xy[q_idx], map_xy, top)
             row = {"world": world, "query": name, "condition": cond, "method": label, "queries": int(len(q_idx))}
             row.update(metrics.recall_at(err, a.radii, report.KS))
@@ -171,8 +218,10 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
             k["xy"].append(ws.xy[q_idx])
             k.setdefault("map_xy", map_xy)
         rows_m = [x for x in rows if x["method"] == label]
-        progress(f"{world} {label}: done in {time.time() - t0:.0f} s; R@1 (3 m) " +
-                 ", ".join(f"{x['condition']} {x['r@1_3m']:.2f}" for x in rows_m if x["world"] == world), force=True)
+        r1 = f"r@1_{a.radii[0]:g}m"
+        progress(f"{world} {label}: done in {time.time() - t0:.0f} s; R@1 ({a.radii[0]:g} m) " +
+                 ", ".join(f"{x['condition']} {x[key_of(x['condition'], r1)]:.2f}" for x in rows_m
+                           if x["world"] == world), force=True)
     return rows
 
 
@@ -282,4 +331,8 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except (RuntimeError, ValueError, OSError) as e:  # a tool's or an input's fault: one message
+        sys.stderr.write(f"\nevaluate: {e}\n")
+        sys.exit(1)

@@ -43,8 +43,8 @@ def recall_at(errors, radii, ks=(1, 5, 10)):
     out = {}
     for r in radii:
         curve = recall_curve(errors, r, max(ks))
-        for k in ks:
-            out[f"r@{k}_{r:g}m"] = float(curve[k - 1])
+        for k in ks:  # a map with fewer than k windows: all of them are retrieved
+            out[f"r@{k}_{r:g}m"] = float(curve[min(k, len(curve)) - 1]) if len(curve) else 0.0
     return out
 
 
@@ -69,7 +69,7 @@ def read_online_csv(path):
     cols = {}
     for c in ONLINE_COLUMNS:
         values = [r[c] for r in rows]
-        cols[c] = np.array(values) if c == "status" else np.array([_num(v) for v in values], dtype=np.float64)
+        cols[c] = np.array([v.strip().upper() for v in values]) if c == "status" else np.array([_num(v) for v in values], dtype=np.float64)
     return cols
 
 

@@ -8,45 +8,19 @@ import subprocess
 import sys
 
 import numpy as np
-import rosbag
 
 from tools import devel_tool
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SCAN = "/gpr/scan"
-POSE = "/ground_truth/pose"
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from evaluation.perturb import POSE, SCAN, messages, perturb_scans, rewrite  # noqa: E402
 
 
 def simulate(out, world, start=50):
     os.makedirs(os.path.dirname(out), exist_ok=True)
     subprocess.run([devel_tool("gpr_simulate"), "--quiet", "--world-seed", str(world), "--route-length", "1000",
-                    "--run-seed", str(world * 1000 + 1), "--start", str(start), "--length", "200", "--out", out], check=True)
-
-
-def rewrite(src, out, topic, replace):
-    """A copy of bag `src` whose messages on `topic` are replace(index, msg) (None: drop)."""
-    i = 0
-    with rosbag.Bag(src) as inp, rosbag.Bag(out, "w") as dst:
-        for t, msg, stamp in inp.read_messages():
-            if t == topic:
-                msg = replace(i, msg)
-                i += 1
-                if msg is None:
-                    continue
-            dst.write(t, msg, stamp)
-
-
-def messages(bag, topic):
-    with rosbag.Bag(bag) as b:
-        return [m for _, m, _ in b.read_messages(topics=[topic])]
-
-
-def add_noise(rng, sigma):
-    def f(i, msg):
-        d = np.asarray(msg.data, dtype=np.float32)
-        msg.data = (d + rng.normal(0, sigma, d.shape).astype(np.float32)).tolist()
-        return msg
-    return f
+                    "--run-seed", str(world * 1000 + 1), "--start", str(start), "--length", "200", "--out", out],
+                   check=True)
 
 
 def test_copy_with_noise_is_found_and_another_world_is_chance(tmp_path):
@@ -58,7 +32,7 @@ def test_copy_with_noise_is_found_and_another_world_is_chance(tmp_path):
     rng = np.random.default_rng(0)
     scale = float(np.std(messages(map_bag, SCAN)[0].data))
     noisy = str(world / "query_sunny.bag")
-    rewrite(map_bag, noisy, SCAN, add_noise(rng, 0.01 * scale))
+    rewrite(map_bag, noisy, SCAN, perturb_scans(rng, 0.01 * scale))
     # Another world's run (its radar and odometry) labelled with the map run's poses, in order.
     poses = messages(map_bag, POSE)
     foreign = str(world / "query_foreign.bag")

@@ -106,10 +106,11 @@ def test_online_metrics_known_answers(tmp_path):
 
 def test_online_metrics_never_localized(tmp_path):
     path = str(tmp_path / "out.csv")
-    write_rows(path, [[1.0 + i, "LOST", "nan", "nan", 0.0, "nan", -1, "nan", 0, 0, "nan", 1.0] for i in range(3)])
+    write_rows(path, [[1.0 + i, "lost", "nan", "nan", 0.0, "nan", -1, "nan", 0, 0, "nan", 1.0] for i in range(3)])
     m = metrics.online_metrics(metrics.read_online_csv(path))
     assert m["fraction_localized"] == 0.0 and m["time_to_first_fix_s"] is None
     assert m["confident_false_fixes"] == 0 and np.isnan(m["error_p50_m"])
+    assert m["status_counts"] == {"LOST": 3}  # status is read case-insensitively
 
 
 def test_online_csv_missing_column_is_named(tmp_path):

@@ -79,6 +79,11 @@ bool validateAll(const BuildMapArgs& args, const edenet_ros::ValidationOptions& 
     const edenet_ros::BagReport report = edenet_ros::validateBag(path, args.common.topics, options);
     if (args.validate_only || !args.common.quiet) std::cout << report.text();
     if (report.fatal()) fatal += "\n  " + report.firstFatal();
+    if (!args.validate_only && !report.fatal() && report.pose_source == args.common.topics.pose &&
+        args.utm_zone.empty()) {  // found before building, not after the bags before it
+      fatal += "\n  bag " + path + ": poses come from " + args.common.topics.pose +
+               ", which does not say its UTM zone: pass --utm-zone (e.g. 19N), or --pose-topic '' for GPS";
+    }
   }
   if (fatal.empty()) return true;
   if (args.validate_only) return false;

@@ -25,7 +25,7 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES edenet_core edenet_geo edenet_map edenet_localize edenet_ros
+  LIBRARIES edenet_core edenet_geo edenet_map edenet_model edenet_localize edenet_ros
   CATKIN_DEPENDS roscpp nodelet rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
                  diagnostic_msgs diagnostic_updater tf2 tf2_ros message_runtime
   DEPENDS EIGEN3)
@@ -40,8 +40,8 @@ add_library(edenet_core
   src/core/sha256.cpp
   src/core/params.cpp
   src/core/flat_yaml.cpp
-  src/core/localizer_config.cpp
-  src/core/progress.cpp)
+  src/core/progress.cpp
+  src/core/atomic_file.cpp)
 target_include_directories(edenet_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
 
 # ---- ROS-free geography: UTM <-> lat/lon (GeographicLib), route geometry -------------
@@ -61,22 +61,26 @@ add_library(edenet_map
 target_include_directories(edenet_map PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(edenet_map edenet_core flann::flann_cpp ${HDF5_C_LIBRARIES})
 
-# ---- ROS-free localization: map trajectories and the place filter ---------------------
+# ---- ROS-free localization: configuration, map trajectories, place filter, localizer --
+# (edenet_model comes from cmake/edenet.cmake, included below: the localizer needs it.)
 add_library(edenet_localize
+  src/localize/localizer_config.cpp
   src/localize/map_track.cpp
-  src/localize/place_filter.cpp)
-target_link_libraries(edenet_localize edenet_map)
+  src/localize/place_filter.cpp
+  src/localize/localizer.cpp)
+target_link_libraries(edenet_localize edenet_map edenet_model)
 
 # ---- ROS wrapper library -------------------------------------------------------------
 add_library(edenet_ros
   src/ros/conversions.cpp
   src/ros/param_reader.cpp
   src/ros/localizer_ros.cpp
+  src/ros/localization_outputs.cpp
   src/ros/survey_bag.cpp
   src/ros/bag_validator.cpp
   src/ros/atomic_bag.cpp)
 target_include_directories(edenet_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(edenet_ros edenet_core edenet_geo ${catkin_LIBRARIES})
+target_link_libraries(edenet_ros edenet_localize edenet_geo ${catkin_LIBRARIES})
 add_dependencies(edenet_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # ---- Offline tools --------------------------------------------------------------------
@@ -84,6 +88,8 @@ add_library(edenet_offline_tool src/tools/offline_tool.cpp)  # what the bag tool
 target_link_libraries(edenet_offline_tool edenet_ros)
 add_executable(export_windows src/tools/export_windows.cpp)
 target_link_libraries(export_windows edenet_offline_tool edenet_map)
+add_executable(localize_bag src/tools/localize_bag.cpp)  # the online localizer, replayed offline
+target_link_libraries(localize_bag edenet_offline_tool edenet_localize)
 
 # ---- Thin shells: node and nodelet ---------------------------------------------------
 add_executable(localizer_node src/nodes/localizer_node.cpp)
@@ -95,7 +101,7 @@ target_link_libraries(edenet_localization_nodelet edenet_ros)
 install(TARGETS edenet_core edenet_geo edenet_map edenet_localize edenet_ros edenet_localization_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS localizer_node export_windows RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS localizer_node export_windows localize_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -127,7 +133,7 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_travelled_distance.cpp
     test/core/test_params.cpp
     test/core/test_sha256.cpp)
-  target_link_libraries(test_scan_core edenet_core ${GTEST_MAIN_LIBRARIES})
+  target_link_libraries(test_scan_core edenet_localize ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_scan_core PRIVATE EDENET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
   catkin_add_gtest(test_map test/map/test_descriptor_index.cpp test/map/test_map_file.cpp)
@@ -143,15 +149,36 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_params test/rostest/params.test test/rostest/test_params.cpp)
   target_link_libraries(test_params edenet_ros ${GTEST_LIBRARIES})
 
+  # Data for the localizer rostests: a map of a sunny simulator run, a rainy query, a
+  # kidnap bag (test/rostest/make_test_data.sh, built with the tests).
+  set(TEST_DATA ${CMAKE_BINARY_DIR}/test_data)
+  add_custom_command(
+    OUTPUT ${TEST_DATA}/map.h5 ${TEST_DATA}/query_rainy.bag ${TEST_DATA}/kidnap.bag
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/make_test_data.sh ${CATKIN_DEVEL_PREFIX} ${TEST_DATA}
+    DEPENDS gpr_simulate build_map test/rostest/make_test_data.sh scripts/splice_bags.py
+            config/localizer.yaml config/weights/edenet_grounded_v1.edenet
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    COMMENT "Simulating the localizer rostests' map and query bags")
+  add_custom_target(localizer_test_data DEPENDS ${TEST_DATA}/map.h5 ${TEST_DATA}/query_rainy.bag ${TEST_DATA}/kidnap.bag)
+  add_dependencies(tests localizer_test_data edenet_localization_nodelet localizer_node)
+  set(TEST_MAP map:=${TEST_DATA}/map.h5)
+
   # The same checker drives the nodelet (in a manager, from the shipped launch file)
   # and the standalone node.
-  add_rostest_gtest(localizer_input_checker test/rostest/localizer_nodelet.test
-                    test/rostest/localizer_input_checker.cpp)
+  # (add_rostest_gtest cannot pass launch arguments: the checkers are built by hand.)
+  add_executable(localizer_input_checker EXCLUDE_FROM_ALL test/rostest/localizer_input_checker.cpp)
   target_link_libraries(localizer_input_checker edenet_ros ${GTEST_LIBRARIES})
-  add_dependencies(localizer_input_checker edenet_localization_nodelet localizer_node)
-  add_rostest(test/rostest/localizer_node.test DEPENDENCIES localizer_input_checker)
-  add_rostest_gtest(localizer_odometry_checker test/rostest/localizer_distance.test
-                    test/rostest/localizer_odometry_checker.cpp)
+  add_dependencies(tests localizer_input_checker)
+  add_rostest(test/rostest/localizer_nodelet.test DEPENDENCIES localizer_input_checker ARGS ${TEST_MAP})
+  add_rostest(test/rostest/localizer_node.test DEPENDENCIES localizer_input_checker ARGS ${TEST_MAP})
+  # Replays of real bags into the nodelet and the node, a kidnap, every kind of bad input.
+  add_rostest(test/rostest/localizer_replay.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
+  add_rostest(test/rostest/localizer_replay.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag standalone:=true)
+  add_rostest(test/rostest/localizer_kidnap.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/kidnap.bag)
+  add_rostest(test/rostest/localizer_faults.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
+
+  add_executable(localizer_odometry_checker EXCLUDE_FROM_ALL test/rostest/localizer_odometry_checker.cpp)
   target_link_libraries(localizer_odometry_checker edenet_ros ${GTEST_LIBRARIES})
-  add_dependencies(localizer_odometry_checker edenet_localization_nodelet)
+  add_dependencies(tests localizer_odometry_checker)
+  add_rostest(test/rostest/localizer_distance.test DEPENDENCIES localizer_odometry_checker ARGS ${TEST_MAP})
 endif()

@@ -45,6 +45,9 @@ filter_likelihood_sigma: 0.25      # descriptor-distance scale of a good match
 filter_outlier_distance: 0.75      # matches worse than this carry no information (floor)
 filter_evidence_length_m: 1.0     # travel (m) that makes one independent observation: the
                                    #   likelihood is tempered by moved / this (windows overlap)
+filter_null_distance: 0.32         # off-map hypothesis: as likely as a match this far; the
+                                   #   filter only trusts places that match better (0 = none)
+filter_null_transition: 0.05       # per observation: chance of driving onto / off the map
 filter_motion_noise: 0.05          # 1-sigma odometry scale error (fraction of distance)
 filter_motion_noise_floor_m: 0.02  # 1-sigma diffusion per update (m)
 filter_injection_fraction: 0.05    # particles re-seeded at the retrievals per update

@@ -1,19 +1,24 @@
 <!-- GPR localizer: as a nodelet (default, in its own or an existing manager) or standalone.
-     roslaunch edenet_localization localizer.launch [standalone:=true] [manager:=name start_manager:=false]
+     roslaunch edenet_localization localizer.launch map:=MAP.h5 [weights:=W.edenet]
+               [standalone:=true] [manager:=name start_manager:=false] [scan_topic:=...] [odom_topic:=...]
 -->
 <launch>
   <arg name="standalone" default="false"/>
   <arg name="manager" default="gpr_manager"/>
   <arg name="start_manager" default="true"/>
   <arg name="name" default="localizer"/>
+  <arg name="map"/>  <!-- map file from build_map (required) -->
+  <arg name="weights" default="$(find edenet_localization)/config/weights/edenet_grounded_v1.edenet"/>
   <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
   <arg name="scan_topic" default="gpr/scan"/>
-  <arg name="odom_topic" default="odom"/>  <!-- used when window_spacing_m > 0 -->
+  <arg name="odom_topic" default="odom"/>  <!-- distance resampling, motion, map -> odom tf -->
   <arg name="bond" default="true"/>
 
   <group if="$(arg standalone)">
     <include file="$(find edenet_localization)/launch/include/localizer_node.launch.xml">
       <arg name="name" value="$(arg name)"/>
+      <arg name="map" value="$(arg map)"/>
+      <arg name="weights" value="$(arg weights)"/>
       <arg name="config" value="$(arg config)"/>
       <arg name="scan_topic" value="$(arg scan_topic)"/>
       <arg name="odom_topic" value="$(arg odom_topic)"/>
@@ -26,6 +31,8 @@
     <include file="$(find edenet_localization)/launch/include/localizer_nodelet.launch.xml">
       <arg name="manager" value="$(arg manager)"/>
       <arg name="name" value="$(arg name)"/>
+      <arg name="map" value="$(arg map)"/>
+      <arg name="weights" value="$(arg weights)"/>
       <arg name="config" value="$(arg config)"/>
       <arg name="scan_topic" value="$(arg scan_topic)"/>
       <arg name="odom_topic" value="$(arg odom_topic)"/>

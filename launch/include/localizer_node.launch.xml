@@ -1,11 +1,15 @@
 <!-- The localizer as a standalone process. -->
 <launch>
   <arg name="name" default="localizer"/>
+  <arg name="map"/>
+  <arg name="weights" default="$(find edenet_localization)/config/weights/edenet_grounded_v1.edenet"/>
   <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
   <arg name="scan_topic" default="gpr/scan"/>
   <arg name="odom_topic" default="odom"/>
   <node pkg="edenet_localization" type="localizer_node" name="$(arg name)" output="screen" required="true">
     <rosparam command="load" file="$(arg config)"/>
+    <param name="map" value="$(arg map)"/>
+    <param name="weights" value="$(arg weights)"/>
     <remap from="gpr/scan" to="$(arg scan_topic)"/>
     <remap from="odom" to="$(arg odom_topic)"/>
   </node>

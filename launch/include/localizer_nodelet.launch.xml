@@ -2,6 +2,8 @@
 <launch>
   <arg name="manager"/>
   <arg name="name" default="localizer"/>
+  <arg name="map"/>
+  <arg name="weights" default="$(find edenet_localization)/config/weights/edenet_grounded_v1.edenet"/>
   <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
   <arg name="scan_topic" default="gpr/scan"/>
   <arg name="odom_topic" default="odom"/>
@@ -11,6 +13,8 @@
   <node pkg="nodelet" type="nodelet" name="$(arg name)" output="screen" required="true"
         args="load edenet_localization/LocalizerNodelet $(arg manager) $(arg bond_flag)">
     <rosparam command="load" file="$(arg config)"/>
+    <param name="map" value="$(arg map)"/>
+    <param name="weights" value="$(arg weights)"/>
     <remap from="gpr/scan" to="$(arg scan_topic)"/>
     <remap from="odom" to="$(arg odom_topic)"/>
   </node>

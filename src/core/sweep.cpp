@@ -16,6 +16,7 @@ const char* faultName(SweepFault fault) {
     case SweepFault::kBadChannelSpacing: return "bad_channel_spacing";
     case SweepFault::kBadStamp: return "bad_stamp";
     case SweepFault::kMissingDistance: return "missing_distance";
+    case SweepFault::kModelChannels: return "model_channels";
     case SweepFault::kCount: break;
   }
   return "unknown";

@@ -93,6 +93,15 @@ void Localizer::reset() {
 
 PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutput* out, bool* produced) {
   *produced = false;
+  if (sweep.channels != engine_.arch().channels && validateSweep(sweep).ok()) {
+    // A valid sweep of another array: the model cannot describe it; the window keeps
+    // the good sweeps and resumes when the array's own shape returns.
+    PushResult rejected;
+    rejected.fault = SweepFault::kModelChannels;
+    rejected.message = "sweep has " + std::to_string(sweep.channels) + " channels, the weights expect " +
+                       std::to_string(engine_.arch().channels);
+    return rejected;
+  }
   const PushResult result = pipeline_.push(sweep, distance_m);
   if (!result.accepted) return result;
   switch (result.reset) {

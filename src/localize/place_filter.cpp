@@ -18,6 +18,9 @@ std::string FilterConfig::validate() const {
   if (!(likelihood_sigma > 0)) return bad("filter_likelihood_sigma", likelihood_sigma, "must be > 0");
   if (!(outlier_distance > 0)) return bad("filter_outlier_distance", outlier_distance, "must be > 0");
   if (!(evidence_length_m > 0)) return bad("filter_evidence_length_m", evidence_length_m, "must be > 0");
+  if (!(null_distance >= 0)) return bad("filter_null_distance", null_distance, "must be >= 0 (0: no off-map hypothesis)");
+  if (!(null_transition >= 0 && null_transition < 0.5))
+    return bad("filter_null_transition", null_transition, "must be in [0, 0.5)");
   if (!(motion_noise >= 0 && motion_noise < 1)) return bad("filter_motion_noise", motion_noise, "must be in [0, 1)");
   if (!(motion_noise_floor_m >= 0)) return bad("filter_motion_noise_floor_m", motion_noise_floor_m, "must be >= 0");
   if (!(injection_fraction > 0 && injection_fraction <= 0.5))
@@ -42,7 +45,7 @@ const char* filterStatusName(FilterStatus status) {
 }
 
 PlaceFilter::PlaceFilter(const MapTrack& track, const FilterConfig& config)
-    : track_(track), config_(config), rng_(config.seed) {
+    : track_(track), config_(config), rng_(config.seed), null_weight_(config.null_distance > 0 ? 0.5 : 0.0) {
   const std::string error = config.validate();
   if (!error.empty()) throw std::invalid_argument("filter parameter " + error);
   if (track.map().size() == 0) throw std::invalid_argument("filter: the map is empty");
@@ -50,6 +53,7 @@ PlaceFilter::PlaceFilter(const MapTrack& track, const FilterConfig& config)
 
 void PlaceFilter::reset() {
   particles_.clear();
+  null_weight_ = config_.null_distance > 0 ? 0.5 : 0.0;
   rng_.seed(config_.seed);
 }
 
@@ -66,9 +70,14 @@ double PlaceFilter::likelihood(const float* query, const Particle& p, double evi
   const float* d = map.descriptor(track_.entryAt(p.run, p.arc));
   double sq = 0.0;
   for (int j = 0; j < map.dim; ++j) sq += (query[j] - d[j]) * static_cast<double>(query[j] - d[j]);
+  // The floor (in matchLikelihood): beyond outlier_distance a match carries no information.
+  return matchLikelihood(sq, evidence);
+}
+
+double PlaceFilter::matchLikelihood(double squared_distance, double evidence) const {
   const double two_s2 = 2.0 * config_.likelihood_sigma * config_.likelihood_sigma;
-  // The floor: beyond outlier_distance a match carries no information.
-  const double l = std::exp(-sq / two_s2) + std::exp(-config_.outlier_distance * config_.outlier_distance / two_s2);
+  const double l = std::exp(-squared_distance / two_s2) +
+                   std::exp(-config_.outlier_distance * config_.outlier_distance / two_s2);
   return evidence == 1.0 ? l : std::pow(l, evidence);
 }
 
@@ -87,25 +96,29 @@ void PlaceFilter::inject(const std::vector<Neighbor>& retrieved, double weight, 
 }
 
 void PlaceFilter::normalize() {
-  double total = 0.0;
+  double total = null_weight_;
   for (const Particle& p : particles_) total += p.weight;
   if (!(total > 0)) {
-    for (Particle& p : particles_) p.weight = 1.0 / particles_.size();
+    null_weight_ = config_.null_distance > 0 ? 0.5 : 0.0;
+    for (Particle& p : particles_) p.weight = (1.0 - null_weight_) / particles_.size();
     return;
   }
   for (Particle& p : particles_) p.weight /= total;
+  // Neither side may reach certainty: both must stay able to win back the mass.
+  null_weight_ = config_.null_distance > 0 ? std::clamp(null_weight_ / total, 1e-9, 1.0 - 1e-9) : 0.0;
 }
 
 void PlaceFilter::resampleIfDegenerate() {
+  const double mass = 1.0 - null_weight_;  // the particles' share of the posterior
   double sum_sq = 0.0;
   for (const Particle& p : particles_) sum_sq += p.weight * p.weight;
-  const double ess = 1.0 / sum_sq;
+  const double ess = mass * mass / sum_sq;
   if (ess >= 0.5 * particles_.size()) return;
   // Systematic resampling: low variance, keeps the particle count.
   std::vector<Particle>& out = resampled_;
   out.clear();
   const size_t n = particles_.size();
-  const double step = 1.0 / n;
+  const double step = mass / n;
   double u = std::uniform_real_distribution<double>(0.0, step)(rng_);
   double cumulative = particles_[0].weight;
   size_t i = 0;
@@ -122,9 +135,18 @@ void PlaceFilter::update(const float* query, const std::vector<Neighbor>& retrie
     inject(retrieved, 1.0, static_cast<size_t>(config_.particles));
   } else {
     const size_t count = std::max<size_t>(1, static_cast<size_t>(config_.injection_fraction * config_.particles));
-    inject(retrieved, config_.injection_weight / particles_.size(), count);
+    inject(retrieved, config_.injection_weight * (1.0 - null_weight_) / particles_.size(), count);
   }
   if (particles_.empty()) return;
+  if (config_.null_distance > 0) {
+    // Transition first (the vehicle may have driven onto or off the mapped road), then
+    // the off-map hypothesis is weighed like a match at null_distance.
+    const double a = config_.null_transition * evidence;
+    const double moved = null_weight_ * (1.0 - a) + (1.0 - null_weight_) * a;
+    const double scale = (1.0 - moved) / std::max(1e-12, 1.0 - null_weight_);
+    for (Particle& p : particles_) p.weight *= scale;
+    null_weight_ = moved * matchLikelihood(config_.null_distance * config_.null_distance, evidence);
+  }
   for (Particle& p : particles_) p.weight *= likelihood(query, p, evidence);
   normalize();
   resampleIfDegenerate();
@@ -173,6 +195,7 @@ FilterEstimate PlaceFilter::estimate() const {
   }
   e.stddev_m = std::sqrt(var / mw);
   e.confidence = std::min(1.0, near);
+  e.off_map = null_weight_;
   const Particle& p = particles_[best];
   e.entry = track_.entryAt(p.run, p.arc);
   const float yaw = track_.map().heading[e.entry];

@@ -11,11 +11,12 @@ EXPECTED = {
     "simulator.launch": {"/gpr_simulate"},
     "build_map.launch": {"/build_map"},
 }
+REQUIRED_ARGS = {"localizer.launch": ["map:=/maps/any.h5"]}  # arguments without a default
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))
 def test_launch_file_resolves(name):
-    r = subprocess.run(["roslaunch", "--nodes", os.path.join(ROOT, "launch", name)],
+    r = subprocess.run(["roslaunch", "--nodes", os.path.join(ROOT, "launch", name), *REQUIRED_ARGS.get(name, [])],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert set(r.stdout.split()) == EXPECTED[name]
@@ -28,6 +29,12 @@ def test_every_launch_file_is_covered():
 
 def test_standalone_localizer_is_one_node():
     r = subprocess.run(["roslaunch", "--nodes", os.path.join(ROOT, "launch", "localizer.launch"),
-                        "standalone:=true"], capture_output=True, text=True)
+                        "standalone:=true", *REQUIRED_ARGS["localizer.launch"]], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert r.stdout.split() == ["/localizer"]
+
+
+def test_localizer_without_a_map_is_refused_by_name():
+    r = subprocess.run(["roslaunch", "--nodes", os.path.join(ROOT, "launch", "localizer.launch")],
+                       capture_output=True, text=True)
+    assert r.returncode != 0 and "map" in r.stderr + r.stdout

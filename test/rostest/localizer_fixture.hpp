@@ -68,11 +68,32 @@ class LocalizerInput : public ::testing::Test {
     odom_pub_.publish(o);
   }
 
-  void publishGood(int n) {
+  // Good sweeps, each (unless `with_odom` is false) with odometry one sweep ahead of it,
+  // 0.05 m per sweep and half a spacing off the column grid: exactly one new column per
+  // sweep at the shipped window_spacing_m, even when a sweep overtakes its odometry.
+  void publishGood(int n, bool with_odom = true) {
     for (int i = 0; i < n; ++i) {
-      pub_.publish(goodScan());
+      edenet_localization::GprScan scan = goodScan();
+      if (with_odom) {
+        publishOdom(scan.header.stamp + ros::Duration(1.0 / 126.0), odomX(odom_steps_ + 1));
+        if (!odom_started_) {
+          publishOdom(scan.header.stamp, odomX(odom_steps_));
+          ros::WallDuration(0.2).sleep();  // both samples in before the first sweep they bracket
+          odom_started_ = true;
+        }
+        ++odom_steps_;
+      }
+      pub_.publish(scan);
       ros::WallDuration(0.004).sleep();
     }
+  }
+  static double odomX(int steps) { return 0.025 + 0.05 * steps; }
+  // Odometry restarts at `stamp` (a looped bag): the next publishGood continues from it.
+  // Two samples (stamp, stamp + one sweep) keep one column per sweep from there on.
+  void restartOdom(const ros::Time& stamp) {
+    publishOdom(stamp, odomX(++odom_steps_));
+    publishOdom(stamp + ros::Duration(1.0 / 126.0), odomX(++odom_steps_));
+    ros::WallDuration(0.1).sleep();  // let it arrive before the sweep it brackets
   }
 
   // Waits until status `name` satisfies `ok`; returns the last status seen.
@@ -109,6 +130,8 @@ class LocalizerInput : public ::testing::Test {
   ros::Subscriber sub_;
   ros::Time stamp_;
   int count_ = 0;
+  int odom_steps_ = 0;
+  bool odom_started_ = false;
   std::mutex mutex_;
   std::map<std::string, Status> latest_;
 };

@@ -1,6 +1,8 @@
 // Drives a running localizer (nodelet or node) over its real topics: good sweeps fill
 // the window, each kind of bad sweep is rejected and counted by name on /diagnostics,
 // a backwards stamp resets the window, filling resumes afterwards, silence is an error.
+// The localizer runs with the shipped config and a real map and weights, so the
+// same sweeps also flow through EDENet, the search and the filter without harm.
 #include "localizer_fixture.hpp"
 
 namespace {
@@ -39,6 +41,7 @@ TEST_F(LocalizerInput, ValidatesFillsResetsAndReportsSilence) {
   // 3. A stamp going backwards (a looped bag) resets the window; filling resumes.
   edenet_localization::GprScan back = goodScan();
   back.header.stamp -= ros::Duration(10.0);
+  restartOdom(back.header.stamp);
   pub_.publish(back);
   stamp_ = back.header.stamp;
   window = waitFor("Rolling window", valueIs("resets backwards_stamp", 1.0));

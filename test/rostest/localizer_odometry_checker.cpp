@@ -9,7 +9,7 @@ using edenet_test::LocalizerInput;
 using Status = diagnostic_msgs::DiagnosticStatus;
 
 TEST_F(LocalizerInput, ResamplesByTravelledDistance) {
-  publishGood(20);
+  publishGood(20, false);
   Status input = waitFor("GPR input", valueIs("rejected missing_distance", 20.0));
   EXPECT_EQ(value(input, "accepted"), 0.0);
 

@@ -31,6 +31,7 @@ enum class SweepFault : uint8_t {
   kBadChannelSpacing, ///< negative / non-finite, or 0 with more than one channel
   kBadStamp,          ///< stamp not finite
   kMissingDistance,   ///< distance resampling is on but the sweep has no travelled distance
+  kModelChannels,     ///< the sweep's channel count is not the one the model was trained on
   kCount
 };
 

@@ -9,7 +9,11 @@
 // completely, so (1) the likelihood has a floor (a match worse than outlier_distance is
 // "no information", which caps what one wrong window can do) and (2) a few particles are
 // re-seeded every update at the global retrievals, so a kidnapped vehicle is found again
-// as soon as consistent evidence accumulates somewhere else.
+// as soon as consistent evidence accumulates somewhere else. (3) One more hypothesis,
+// "off the map" (a lane or road the map never drove), competes with the particles: its
+// likelihood is that of a match at null_distance, so the posterior only concentrates on a
+// place whose matches are consistently better than that; otherwise the confidence falls
+// and the filter says it is lost instead of confidently tracking the least-bad place.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +31,8 @@ struct FilterConfig {
   double likelihood_sigma = 0.25;     ///< descriptor-distance scale of a match
   double outlier_distance = 0.75;     ///< matches worse than this all count the same
   double evidence_length_m = 1.0;     ///< travel that makes one independent observation
+  double null_distance = 0.32;        ///< off-map hypothesis: likelihood of a match this far; 0 = none
+  double null_transition = 0.05;      ///< per observation: chance of driving onto / off the map
   double motion_noise = 0.05;         ///< 1-sigma odometry scale error (fraction of distance)
   double motion_noise_floor_m = 0.02; ///< 1-sigma diffusion per prediction
   double injection_fraction = 0.05;   ///< particles re-seeded at the retrievals per update
@@ -51,6 +57,7 @@ struct FilterEstimate {
   bool heading_valid = false;
   double stddev_m = 0.0;          ///< spread of the winning cluster
   double confidence = 0.0;        ///< posterior mass within confidence_radius_m
+  double off_map = 0.0;           ///< posterior probability of the off-map hypothesis
   uint32_t entry = 0;             ///< map entry nearest the estimate
 };
 
@@ -79,6 +86,7 @@ class PlaceFilter {
   double massNear(double easting, double northing, double radius_m) const;
 
   bool initialized() const { return !particles_.empty(); }
+  double offMapProbability() const { return null_weight_; }
   const FilterConfig& config() const { return config_; }
 
  private:
@@ -88,6 +96,7 @@ class PlaceFilter {
     double weight;
   };
   double likelihood(const float* query, const Particle& p, double evidence) const;
+  double matchLikelihood(double squared_distance, double evidence) const;
   void inject(const std::vector<Neighbor>& retrieved, double weight, size_t count);
   void normalize();
   void resampleIfDegenerate();
@@ -98,6 +107,7 @@ class PlaceFilter {
   mutable std::vector<std::pair<int, double>> places_;  // scratch for entriesNear()
   mutable std::vector<double> x_, y_;  // scratch for estimate()
   std::mt19937 rng_;
+  double null_weight_ = 0.5;  // off-map hypothesis; particles hold the rest of the mass
 };
 
 }  // namespace edenet

@@ -1,0 +1,38 @@
+#!/usr/bin/python3
+"""rostest checker: replays happen beside it (rosbag play in the .test file); it scores
+the localizer's output against the bag's ground truth with the same Monitor the demo
+uses, and asserts the tolerances given as private parameters."""
+import os
+import sys
+import unittest
+
+import rospkg
+import rospy
+import rostest
+
+sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("edenet_localization"), "scripts"))
+from localization_monitor import Monitor, report  # noqa: E402
+
+
+class LocalizationChecker(unittest.TestCase):
+    def test_localizes_against_ground_truth(self):
+        p = lambda name, default: rospy.get_param("~" + name, default)  # noqa: E731
+        m = Monitor(p("truth_topic", "/ground_truth/pose"), p("output_topic", "localization"))
+        m.wait(idle=p("idle_s", 4.0), timeout=p("timeout_s", 150.0))
+        s = m.summary(confident=p("confident", 0.5))
+        rospy.loginfo("localization_checker:\n%s", report(s))
+        self.assertGreater(s["outputs"], p("min_outputs", 100), report(s))
+        self.assertLessEqual(s["error_tracking_p50_m"], p("max_median_error_m", 2.0), report(s))
+        self.assertGreaterEqual(s["tracking_fraction"], p("min_tracking_fraction", 0.5), report(s))
+        self.assertLessEqual(s["final_error_m"], p("max_final_error_m", 3.0), report(s))
+        self.assertEqual(s["final_status"], "tracking", report(s))
+        self.assertGreaterEqual(s["within_2m_when_confident"], p("min_within_2m_when_confident", 0.8), report(s))
+        if p("kidnap", False):
+            self.assertTrue(s["kidnap"], "no jump in the ground truth: not a kidnap bag")
+            self.assertLessEqual(s["kidnap_doubt_after_m"], p("max_doubt_after_m", 15.0), report(s))
+            self.assertLessEqual(s["kidnap_relocalized_after_m"], p("max_relocalize_after_m", 30.0), report(s))
+
+
+if __name__ == "__main__":
+    rospy.init_node("localization_checker")
+    rostest.rosrun("edenet_localization", "localization_checker", LocalizationChecker)

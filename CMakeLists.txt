@@ -177,6 +177,16 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/localizer_kidnap.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/kidnap.bag)
   add_rostest(test/rostest/localizer_faults.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
 
+  # make bench: the localizer's per-sweep cost with a 1M-entry map, on the rostest data.
+  if(benchmark_FOUND)
+    add_executable(bench_localizer EXCLUDE_FROM_ALL bench/bench_localizer.cpp)
+    target_link_libraries(bench_localizer edenet_ros)
+    target_compile_definitions(bench_localizer PRIVATE EDENET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                               EDENET_TEST_DATA="${TEST_DATA}")
+    add_dependencies(bench_localizer localizer_test_data)
+    add_dependencies(benchmarks bench_localizer)
+  endif()
+
   add_executable(localizer_odometry_checker EXCLUDE_FROM_ALL test/rostest/localizer_odometry_checker.cpp)
   target_link_libraries(localizer_odometry_checker edenet_ros ${GTEST_LIBRARIES})
   add_dependencies(tests localizer_odometry_checker)

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # `make demo`: the package's main job on generated data, end to end on a real master.
-#  1. simulate a short GPR survey bag (grounded 11 x 369 array, sunny) with gpr_simulate;
-#  2. start a private roscore, the nodelet manager and the localizer from the shipped
-#     launch file;
-#  3. play the bag at its real rate and summarise what the localizer reported on
-#     /diagnostics (sweeps accepted/rejected, input rate, window fill and resets).
-# EDENet retrieval and the pose filter join this chain in later releases (README, Status).
+#  1. simulate the demo suite (config/suites/demo_v1.yaml): a 300 m sunny mapping run and
+#     a rainy query over the same road (gpr_simulate, seconds; cached in build/demo);
+#  2. build the map with the default weights (build_map);
+#  3. start a private roscore and the localizer nodelet from the shipped launch file;
+#  4. play the rainy query bag at its real rate, score the localizer's output against
+#     the bag's ground truth (scripts/localization_monitor.py) and summarise diagnostics.
 # Usage: scripts/demo.sh [build_dir]
 set -euo pipefail
 BUILD=$(cd "${1:-build}" && pwd)
@@ -15,13 +15,16 @@ mkdir -p "$DEMO" "$BUILD/ros_home"
 export ROS_HOSTNAME=localhost ROS_HOME="$BUILD/ros_home"
 export ROS_MASTER_URI=http://localhost:11571   # private port: never disturbs a running master
 ENV="$BUILD/devel/env.sh"
+TOOLS="$BUILD/devel/lib/edenet_localization"
+WEIGHTS="$ROOT/config/weights/edenet_grounded_v1.edenet"
 
-BAG="$DEMO/demo_sunny.bag"
-if [[ ! -s "$BAG" ]]; then
-  echo "== simulating a 240 m survey (grounded array, sunny, 30 s) -> $BAG"
-  "$ENV" "$BUILD/devel/lib/edenet_localization/gpr_simulate" --world-seed 1 --sensor grounded --condition sunny \
-    --length 240 --quiet --out "$BAG"
-fi
+echo "== simulating the demo suite (sunny mapping run + rainy query, 300 m of road)"
+"$ENV" /usr/bin/python3 "$ROOT/scripts/generate_suite.py" "$ROOT/config/suites/demo_v1.yaml" \
+  --cache "$DEMO/suites" --build "$BUILD" >"$DEMO/generate.log" 2>&1 || { cat "$DEMO/generate.log"; exit 1; }
+RUNS=$(ls -d "$DEMO"/suites/demo_v1/*/world_* | head -1)
+MAP="$DEMO/map_sunny.h5"
+echo "== build_map $RUNS/map_sunny.bag -> $MAP"
+"$ENV" "$TOOLS/build_map" --bag "$RUNS/map_sunny.bag" --weights "$WEIGHTS" --out "$MAP" --utm-zone 19N --quiet
 
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
@@ -36,15 +39,21 @@ for _ in $(seq 100); do
 done
 "$ENV" rosparam get /rosdistro >/dev/null 2>&1 || { echo "roscore did not come up (see $DEMO/roscore.log)" >&2; exit 1; }
 
-echo "== roslaunch edenet_localization localizer.launch (nodelet in its own manager)"
-"$ENV" roslaunch edenet_localization localizer.launch >"$DEMO/localizer.log" 2>&1 &
+echo "== roslaunch edenet_localization localizer.launch map:=$MAP (nodelet in its own manager)"
+"$ENV" roslaunch edenet_localization localizer.launch map:="$MAP" scan_topic:=/gpr/scan odom_topic:=/odom \
+  >"$DEMO/localizer.log" 2>&1 &
 pids+=($!)
-"$ENV" "$ROOT/scripts/diagnostics_summary.py" --timeout 600 >"$DEMO/summary.txt" &
-summary=$!
+"$ENV" /usr/bin/python3 "$ROOT/scripts/localization_monitor.py" --json "$DEMO/summary.json" >"$DEMO/score.txt" &
+score=$!
+"$ENV" /usr/bin/python3 "$ROOT/scripts/diagnostics_summary.py" --timeout 600 >"$DEMO/diagnostics.txt" &
+diag=$!
 sleep 3
 
-echo "== rosbag play $BAG"
-"$ENV" rosbag play --quiet "$BAG"
-wait $summary || { cat "$DEMO/summary.txt"; echo "demo FAILED: the localizer accepted no sweep (see $DEMO/localizer.log)" >&2; exit 1; }
-echo "== localizer report"
-cat "$DEMO/summary.txt"
+echo "== rosbag play $RUNS/query_rainy.bag (rainy, lane offset 0.2 m, consumer GPS unused)"
+"$ENV" rosbag play --quiet "$RUNS/query_rainy.bag"
+wait $score || { cat "$DEMO/score.txt"; echo "demo FAILED: no localization output (see $DEMO/localizer.log)" >&2; exit 1; }
+wait $diag || true
+echo "== localization against ground truth"
+cat "$DEMO/score.txt"
+echo "== localizer diagnostics"
+cat "$DEMO/diagnostics.txt"

@@ -69,6 +69,11 @@ def main():
               if k.startswith("resets ") and x not in ("0", "")}
     print(f"window resets     : {v('Rolling window', 'resets')} {resets if resets else ''}".rstrip())
     print(f"window fill (%)   : {v('Rolling window', 'window fill (%)')}")
+    print(f"map               : {v('Localization', 'map entries')} entries, checksum "
+          f"{v('Localization', 'map checksum')[:16]}")
+    print(f"global searches   : {v('Localization', 'global searches')}")
+    print(f"processing (ms)   : mean {v('Localization', 'processing mean (ms)')}, "
+          f"max {v('Localization', 'processing max (ms)')} (last diagnostics period)")
     accepted = float(v("GPR input", "accepted", "0"))
     return 0 if accepted > 0 else 1
 

@@ -32,6 +32,12 @@ FilterConfig readFilterConfig(ParamReader& p) {
   c.injection_weight = p.get("filter_injection_weight", c.injection_weight);
   c.cluster_radius_m = p.get("filter_cluster_radius_m", c.cluster_radius_m);
   c.confidence_radius_m = p.get("filter_confidence_radius_m", c.confidence_radius_m);
+  const std::string knots = p.get("filter_confidence_calibration", std::string());
+  try {
+    c.calibration = parseCalibration(knots);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("parameter " + p.name("filter_confidence_calibration") + " = '" + knots + "': " + e.what());
+  }
   c.tracking_confidence = p.get("filter_tracking_confidence", c.tracking_confidence);
   c.lost_confidence = p.get("filter_lost_confidence", c.lost_confidence);
   c.seed = static_cast<unsigned>(p.get("filter_seed", static_cast<int>(c.seed)));

@@ -34,6 +34,42 @@ std::string FilterConfig::validate() const {
   return "";
 }
 
+std::vector<std::pair<double, double>> parseCalibration(const std::string& text) {
+  std::vector<std::pair<double, double>> knots;
+  std::istringstream in(text);
+  std::string item;
+  while (in >> item) {
+    const size_t colon = item.find(':');
+    double raw = 0, cal = 0;
+    try {
+      if (colon == std::string::npos) throw std::invalid_argument("no ':'");
+      raw = std::stod(item.substr(0, colon));
+      cal = std::stod(item.substr(colon + 1));
+    } catch (const std::exception&) {
+      throw std::invalid_argument("knot '" + item + "': expected raw:calibrated, e.g. 0.5:0.4");
+    }
+    if (!(raw > 0 && raw <= 1 && cal >= 0 && cal <= 1)) {
+      throw std::invalid_argument("knot '" + item + "': both values must be in (0, 1] resp. [0, 1]");
+    }
+    if (!knots.empty() && (raw <= knots.back().first || cal < knots.back().second)) {
+      throw std::invalid_argument("knot '" + item + "': raw values must increase and calibrated ones not decrease");
+    }
+    knots.emplace_back(raw, cal);
+  }
+  return knots;
+}
+
+double calibrate(const std::vector<std::pair<double, double>>& knots, double raw) {
+  if (knots.empty()) return raw;
+  double x0 = 0.0, y0 = 0.0;
+  for (const auto& [x1, y1] : knots) {
+    if (raw <= x1) return y0 + (y1 - y0) * (raw - x0) / (x1 - x0);
+    x0 = x1;
+    y0 = y1;
+  }
+  return y0;  // beyond the last knot: no evidence that it gets better
+}
+
 const char* filterStatusName(FilterStatus status) {
   switch (status) {
     case FilterStatus::kInitializing: return "initializing";
@@ -194,7 +230,8 @@ FilterEstimate PlaceFilter::estimate() const {
     if (d2 <= c2) near += particles_[j].weight;
   }
   e.stddev_m = std::sqrt(var / mw);
-  e.confidence = std::min(1.0, near);
+  e.raw_confidence = std::min(1.0, near);
+  e.confidence = calibrate(config_.calibration, e.raw_confidence);
   e.off_map = null_weight_;
   const Particle& p = particles_[best];
   e.entry = track_.entryAt(p.run, p.arc);

@@ -73,7 +73,7 @@ int run(const Args& args) {
 
   edenet::AtomicTextFile csv(args.out);
   csv.stream() << "stamp,status,easting,northing,confidence,stddev_m,map_entry,descriptor_distance,"
-                  "truth_easting,truth_northing,error_m,latency_ms\n";
+                  "truth_easting,truth_northing,error_m,latency_ms,raw_confidence\n";
   std::vector<double> latency, errors_tracking;
   size_t outputs = 0, tracking = 0;
   edenet::LocalizerOutput out;
@@ -100,9 +100,10 @@ int run(const Args& args) {
           if (have_truth) errors_tracking.push_back(error);
         }
         char line[512];
-        std::snprintf(line, sizeof line, "%.6f,%s,%.3f,%.3f,%.4f,%.3f,%u,%.4f,%.3f,%.3f,%.3f,%.4f\n", out.stamp,
+        std::snprintf(line, sizeof line, "%.6f,%s,%.3f,%.3f,%.4f,%.3f,%u,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f\n", out.stamp,
                       edenet::filterStatusName(e.status), e.easting, e.northing, e.confidence, e.stddev_m, e.entry,
-                      out.descriptor_distance, have_truth ? truth.x : NAN, have_truth ? truth.y : NAN, error, push_ms);
+                      out.descriptor_distance, have_truth ? truth.x : NAN, have_truth ? truth.y : NAN, error, push_ms,
+                      e.raw_confidence);
         csv.stream() << line;
       });
   csv.commit();

@@ -141,13 +141,75 @@ TEST(PlaceFilter, OneWrongWindowDoesNotMoveThePose) {
   std::mt19937 rng(2);
   double s = 300.0;
   for (int i = 0; i < 20; ++i) step(scene, filter, 1.0, s += 1.0, rng);
-  // A window that looks exactly like a place 400 m away.
+  // A window that looks exactly like a place 400 m away (a full observation's weight):
+  // the pose stays put. The contradiction costs confidence — the off-map hypothesis
+  // explains it better than any place, by ~40x — and consistent windows restore it: each
+  // true match here (distance ~0.24 against null_distance 0.32) wins back ~1.5x, so about
+  // ten observations.
   const FilterEstimate after = step(scene, filter, 1.0, s + 400.0, rng, 0.0);
   s += 1.0;
   EXPECT_LT(errorTo(scene, after, s), 1.5);
-  const FilterEstimate next = step(scene, filter, 1.0, s += 1.0, rng);
-  EXPECT_LT(errorTo(scene, next, s), 1.5);
-  EXPECT_EQ(next.status, FilterStatus::kTracking);
+  int tracking_again = -1;
+  for (int i = 0; i < 15; ++i) {
+    const FilterEstimate next = step(scene, filter, 1.0, s += 1.0, rng);
+    EXPECT_LT(errorTo(scene, next, s), 1.5) << "window " << i;
+    if (tracking_again < 0 && next.status == FilterStatus::kTracking) tracking_again = i;
+  }
+  EXPECT_GE(tracking_again, 0) << "never tracking again";
+  EXPECT_LE(tracking_again, 12);
+}
+
+TEST(PlaceFilter, GroundTheMapNeverSawIsReportedLost) {
+  // Queries from another field (another road): every match is poor, so the off-map
+  // hypothesis wins instead of the least-bad place.
+  Scene scene;
+  const Field elsewhere(99);
+  PlaceFilter filter(*scene.track, FilterConfig());
+  std::mt19937 rng(5);
+  FilterEstimate e;
+  for (int i = 0; i < 30; ++i) {
+    filter.predict(1.0);
+    const std::vector<float> q = elsewhere.at(10.0 * i, 0.35, &rng);
+    std::vector<Neighbor> nn;
+    scene.index->knn(q.data(), 10, &nn);
+    filter.update(q.data(), nn);
+    e = filter.estimate();
+  }
+  EXPECT_EQ(e.status, FilterStatus::kLost) << "confidence " << e.confidence;
+  EXPECT_GT(e.off_map, 0.5);
+  // Without the off-map hypothesis the same evidence yields some place, confidently or not.
+  FilterConfig none;
+  none.null_distance = 0.0;
+  PlaceFilter plain(*scene.track, none);
+  EXPECT_EQ(plain.offMapProbability(), 0.0);
+}
+
+TEST(PlaceFilter, EvidenceTemperingSlowsConvergence) {
+  // The same single window weighed as a full observation and as 1/20 of one: tempered,
+  // the posterior stays broader (lower confidence) after one update.
+  Scene scene;
+  std::mt19937 rng(6);
+  const std::vector<float> q = scene.field.at(123.0, 0.2, &rng);
+  std::vector<Neighbor> nn;
+  scene.index->knn(q.data(), 10, &nn);
+  PlaceFilter full(*scene.track, FilterConfig()), tempered(*scene.track, FilterConfig());
+  full.update(q.data(), nn, 1.0);
+  tempered.update(q.data(), nn, 0.05);
+  EXPECT_GT(full.estimate().raw_confidence, tempered.estimate().raw_confidence);
+}
+
+TEST(ConfidenceCalibration, ParsesKnotsAndInterpolates) {
+  const auto knots = parseCalibration("0.5:0.4 0.9:0.8");
+  ASSERT_EQ(knots.size(), 2u);
+  EXPECT_DOUBLE_EQ(calibrate(knots, 0.25), 0.2);   // from (0, 0) to the first knot
+  EXPECT_DOUBLE_EQ(calibrate(knots, 0.7), 0.6);
+  EXPECT_DOUBLE_EQ(calibrate(knots, 0.95), 0.8);   // flat after the last knot
+  EXPECT_DOUBLE_EQ(calibrate({}, 0.37), 0.37);     // no knots: raw
+  EXPECT_TRUE(parseCalibration("").empty());
+  EXPECT_THROW(parseCalibration("0.5-0.4"), std::invalid_argument);
+  EXPECT_THROW(parseCalibration("0.5:0.4 0.4:0.6"), std::invalid_argument);  // raw must increase
+  EXPECT_THROW(parseCalibration("0.5:0.6 0.7:0.5"), std::invalid_argument);  // calibrated must not fall
+  EXPECT_THROW(parseCalibration("1.5:0.5"), std::invalid_argument);
 }
 
 TEST(PlaceFilter, RecoversAfterAKidnap) {

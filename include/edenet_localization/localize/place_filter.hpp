@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "edenet_localization/localize/map_track.hpp"
@@ -39,6 +40,9 @@ struct FilterConfig {
   double injection_weight = 0.1;      ///< their weight, relative to the mean weight
   double cluster_radius_m = 3.0;      ///< particles this close form one place
   double confidence_radius_m = 2.0;   ///< confidence = posterior mass this close to the estimate
+  /// Raw confidence -> calibrated (piecewise linear through (0, 0) and these knots,
+  /// flat after the last; scripts/calibrate_confidence.py fits them). Empty: raw.
+  std::vector<std::pair<double, double>> calibration;
   double tracking_confidence = 0.5;   ///< at or above: TRACKING
   double lost_confidence = 0.2;       ///< below: LOST (between: RELOCALIZING)
   unsigned seed = 1;
@@ -46,6 +50,12 @@ struct FilterConfig {
   /// Empty when valid, otherwise "name = value: what is allowed".
   std::string validate() const;
 };
+
+/// Parses "raw:calibrated raw:calibrated ..." (what filter_confidence_calibration holds).
+/// Throws std::invalid_argument naming the fault.
+std::vector<std::pair<double, double>> parseCalibration(const std::string& text);
+/// The calibrated confidence of `raw` under `knots`.
+double calibrate(const std::vector<std::pair<double, double>>& knots, double raw);
 
 enum class FilterStatus { kInitializing, kLost, kRelocalizing, kTracking };
 const char* filterStatusName(FilterStatus status);
@@ -56,7 +66,8 @@ struct FilterEstimate {
   double heading = 0.0;           ///< ENU yaw of the map trajectory there (rad)
   bool heading_valid = false;
   double stddev_m = 0.0;          ///< spread of the winning cluster
-  double confidence = 0.0;        ///< posterior mass within confidence_radius_m
+  double confidence = 0.0;        ///< calibrated probability of being within confidence_radius_m
+  double raw_confidence = 0.0;    ///< posterior mass within confidence_radius_m
   double off_map = 0.0;           ///< posterior probability of the off-map hypothesis
   uint32_t entry = 0;             ///< map entry nearest the estimate
 };

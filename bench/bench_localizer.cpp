@@ -1,0 +1,138 @@
+// The online localizer's per-sweep cost (issue 6, point 9): preprocess + incremental
+// EDENet + map search + filter, on one core, for every sweep of a real query bag
+// (simulator, rainy, 126 Hz) — first against its real 576-entry map, then against the
+// same map padded to 1M entries with synthetic distractor runs (random walks on the
+// unit sphere, like a map's descriptors, far away in UTM), so the whole-map FLANN
+// searches run over 1M entries while the filter still has the true road to track.
+// Prints per-sweep p50 / p90 / p99 / max, the share of sweeps with a whole-map search,
+// and the localization quality in both cases (distractors must not steal the fix).
+// Usage: bench_localizer [--map MAP.h5] [--bag QUERY.bag] [--entries N]
+//   (defaults: the rostest data in <build>/test_data, made by the tests target)
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "edenet_localization/core/flat_yaml.hpp"
+#include "edenet_localization/localize/localizer.hpp"
+#include "edenet_localization/map/map_file.hpp"
+#include "edenet_localization/ros/survey_bag.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Result {
+  std::vector<double> ms;
+  size_t outputs = 0, tracking = 0, within2 = 0;
+  uint64_t global = 0;
+};
+
+double pct(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? NAN : v[static_cast<size_t>(std::min<double>(v.size() - 1, p / 100.0 * (v.size() - 1)))];
+}
+
+// Distractor runs of 2000 entries each: a random walk of unit descriptors.
+void pad(edenet::DescriptorMap* map, size_t total, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> g;
+  const int d = map->dim;
+  std::vector<float> v(d), step(d);
+  const float sigma = static_cast<float>(0.05 / std::sqrt(double(d)));
+  for (size_t i = map->size(), k = 0; i < total; ++i, ++k) {
+    if (k % 2000 == 0) {
+      for (float& x : v) x = g(rng);
+      map->meta.runs.push_back("distractor");
+    }
+    double n = 0.0;
+    for (float& x : v) {
+      x += sigma * g(rng) * std::sqrt(float(d));
+      n += double(x) * x;
+    }
+    std::vector<float> unit(v);
+    for (float& x : unit) x = static_cast<float>(x / std::sqrt(n));
+    const uint16_t run = static_cast<uint16_t>(map->meta.runs.size() - 1);
+    map->add(unit.data(), 500000.0 + 0.5 * (k % 2000), 4000000.0 + 10.0 * (k / 2000), 0.0f, run, 1e9 + k * 0.05);
+  }
+  map->index_blob.clear();  // the Localizer builds the index over all entries
+}
+
+Result replay(const edenet::LocalizerConfig& config, const edenet::WeightsFile& weights, edenet::DescriptorMap map,
+              const edenet_ros::SurveyBag& bag) {
+  edenet::Localizer localizer(config, weights, std::move(map));
+  Result r;
+  edenet::LocalizerOutput out;
+  bag.forEachSweep([&](const edenet::Sweep& sweep) {
+    double distance = NAN;
+    if (!bag.distanceAt(sweep.stamp, &distance)) distance = NAN;
+    bool produced = false;
+    const auto t0 = Clock::now();
+    localizer.push(sweep, distance, &out, &produced);
+    r.ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    if (produced) {
+      ++r.outputs;
+      edenet_ros::TimedPose truth;
+      if (out.estimate.status == edenet::FilterStatus::kTracking) ++r.tracking;
+      if (bag.poseAt(out.stamp, &truth) &&
+          std::hypot(out.estimate.easting - truth.x, out.estimate.northing - truth.y) <= 2.0) {
+        ++r.within2;
+      }
+    }
+    return true;
+  });
+  r.global = localizer.globalSearches();
+  return r;
+}
+
+void print(const char* label, size_t entries, const Result& r) {
+  std::printf("%-22s %8zu entries: per sweep p50 %.3f  p90 %.3f  p99 %.3f  max %.2f ms; %zu outputs, %.1f%% tracking,"
+              " %.1f%% within 2 m; whole-map searches %.1f%% of sweeps\n",
+              label, entries, pct(r.ms, 50), pct(r.ms, 90), pct(r.ms, 99), pct(r.ms, 100), r.outputs,
+              100.0 * r.tracking / std::max<size_t>(1, r.outputs), 100.0 * r.within2 / std::max<size_t>(1, r.outputs),
+              100.0 * r.global / std::max<size_t>(1, r.ms.size()));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string data = EDENET_TEST_DATA;
+  std::string map_path = data + "/map.h5", bag_path = data + "/query_rainy.bag";
+  size_t entries = 1000000;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--map") map_path = argv[i + 1];
+    else if (a == "--bag") bag_path = argv[i + 1];
+    else if (a == "--entries") entries = std::stoul(argv[i + 1]);
+  }
+  try {
+    const edenet::FlatYaml yaml = edenet::FlatYaml::load(std::string(EDENET_SOURCE_DIR) + "/config/localizer.yaml");
+    edenet::ParamReader params(yaml);
+    edenet::LocalizerConfig config = edenet::readLocalizerConfig(params);
+    config.weights = std::string(EDENET_SOURCE_DIR) + "/config/weights/edenet_grounded_v1.edenet";
+    config.map = map_path;
+    const edenet::LocalizerModel model = edenet::loadLocalizerModel(config);
+    const edenet_ros::SurveyBag bag(bag_path, edenet_ros::SurveyTopics{}, {model.map.meta.utm_zone, model.map.meta.northern});
+    std::printf("bench_localizer: %s (%zu sweeps) against %s, one core\n", bag_path.c_str(), bag.scanCount(),
+                map_path.c_str());
+    const Result small = replay(config, model.weights, model.map, bag);
+    print("real map", model.map.size(), small);
+    edenet::DescriptorMap big = model.map;
+    const auto t0 = Clock::now();
+    pad(&big, entries, 7);
+    const size_t big_size = big.size();
+    std::printf("  (padded to %zu entries in %.1f s; the index is built inside the Localizer)\n", big_size,
+                std::chrono::duration<double>(Clock::now() - t0).count());
+    const Result large = replay(config, model.weights, std::move(big), bag);
+    print("with 1M distractors", big_size, large);
+    std::printf("p99 ratio (1M / real map): %.2fx; target p99 <= 2 ms: %s\n", pct(large.ms, 99) / pct(small.ms, 99),
+                pct(large.ms, 99) <= 2.0 ? "met" : "MISSED");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_localizer: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

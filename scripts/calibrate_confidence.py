@@ -1,0 +1,73 @@
+#!/usr/bin/python3
+"""Fits the localizer's confidence calibration from replays with ground truth.
+
+The filter's raw confidence (posterior mass within 2 m of its estimate) is only as
+honest as the model's descriptor distances: with the default weights it is over-
+confident. This script reads localize_bag CSVs (their raw_confidence column), bins the raw
+confidence, takes the fraction of
+outputs within --radius of the truth per bin, makes it monotone (pool adjacent
+violators: isotonic regression) and prints the knots as the value of
+filter_confidence_calibration for config/localizer.yaml. Fit it on worlds the
+evaluation does not use.
+
+Usage: calibrate_confidence.py RUN.csv [RUN.csv ...] [--radius 2.0] [--bins 12]
+"""
+import argparse
+import csv
+
+
+def isotonic(values, weights):
+    """Pool adjacent violators: the non-decreasing fit of `values` (weighted)."""
+    blocks = []  # [value, weight, count]
+    for v, w in zip(values, weights):
+        blocks.append([v, w, 1])
+        while len(blocks) > 1 and blocks[-2][0] > blocks[-1][0]:
+            v2, w2, n2 = blocks.pop()
+            v1, w1, n1 = blocks.pop()
+            blocks.append([(v1 * w1 + v2 * w2) / (w1 + w2), w1 + w2, n1 + n2])
+    out = []
+    for v, _, n in blocks:
+        out += [v] * n
+    return out
+
+
+def fit(raw, hit, bins):
+    """Knots (raw confidence at bin centre -> fraction within radius), quantile bins."""
+    pairs = sorted(zip(raw, hit))
+    n = len(pairs)
+    centres, fractions, counts = [], [], []
+    for b in range(bins):
+        chunk = pairs[b * n // bins:(b + 1) * n // bins]
+        if not chunk:
+            continue
+        centres.append(sum(c for c, _ in chunk) / len(chunk))
+        fractions.append(sum(h for _, h in chunk) / len(chunk))
+        counts.append(len(chunk))
+    return centres, isotonic(fractions, counts), counts
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("csv", nargs="+")
+    p.add_argument("--radius", type=float, default=2.0)
+    p.add_argument("--bins", type=int, default=12)
+    a = p.parse_args(argv)
+    raw, hit = [], []
+    for path in a.csv:
+        with open(path) as f:
+            for row in csv.DictReader(f):
+                if row["error_m"] in ("", "nan"):
+                    continue
+                raw.append(float(row["raw_confidence"]))
+                hit.append(1.0 if float(row["error_m"]) <= a.radius else 0.0)
+    if len(raw) < 10 * a.bins:
+        raise SystemExit("calibrate_confidence: %d scored outputs are too few for %d bins" % (len(raw), a.bins))
+    centres, fitted, counts = fit(raw, hit, a.bins)
+    for c, f, n in zip(centres, fitted, counts):
+        print("# raw %.3f -> %.3f  (%d outputs)" % (c, f, n))
+    knots = " ".join("%.3f:%.3f" % (c, f) for c, f in zip(centres, fitted))
+    print('filter_confidence_calibration: "%s"' % knots)
+
+
+if __name__ == "__main__":
+    main()

@@ -53,13 +53,19 @@ clean:
 
 # make eval: the README results table from scratch (tens of minutes; not part of make test):
 # simulates the grounded_v1 test worlds, exports the scan core's windows, runs every method
-# and the online localizer (localize_bag) -> docs/results/grounded_v1/ (results.json, table.md, PNGs).
+# and the online localizer (localize_bag) -> docs/results/grounded_v1/ (results.json, table.md, PNGs);
+# then the cmu_v1 suite -> docs/results/cmu_v1/.
 .PHONY: eval
 eval: build
 	$(PY) scripts/generate_suite.py config/suites/grounded_v1.yaml --cache ~/.cache/edenet/suites --sets test
 	$(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --out docs/results/grounded_v1 \
-	  --cache ~/.cache/edenet/eval_windows --reuse --set window_spacing_m=0.05 --utm-zone 19N \
+	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --set window_spacing_m=0.05 --utm-zone 19N \
 	  --methods ncc,dec,edenet,edenet_600,edenet_conv_600,edenet_nodaa_600 \
 	  --weights edenet_600=config/weights/edenet_grounded_gabor_v1.edenet \
 	  --weights edenet_conv_600=config/weights/edenet_grounded_conv_v1.edenet \
 	  --weights edenet_nodaa_600=config/weights/edenet_grounded_nodaa_v1.edenet
+	@# cmu_v1: one channel; no EDENet weights exist for that sensor, so NCC and DEC only (no online run)
+	$(PY) scripts/generate_suite.py config/suites/cmu_v1.yaml --cache ~/.cache/edenet/suites --sets test
+	$(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/cmu_v1 --out docs/results/cmu_v1 \
+	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --set window_spacing_m=0.05 \
+	  --methods ncc,dec --online off

@@ -225,9 +225,25 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
     return rows
 
 
+def localize_cached(a, map_file, weights, bag):
+    """Path of localize_bag's CSV for one query bag (in the cache: one row per sweep is too
+    big for the results folder); with --reuse an existing one is taken when the map file,
+    weights, bag, config content and overrides are unchanged."""
+    h = hashlib.sha256()
+    for p in (map_file, weights, bag):
+        st = os.stat(p)
+        h.update(f"{os.path.abspath(p)} {st.st_size} {st.st_mtime_ns};".encode())
+    h.update(open(a.config, "rb").read() + " ".join(a.sets).encode())
+    cached = os.path.join(a.cache, "online", h.hexdigest() + ".csv")
+    if not (a.reuse and os.path.exists(cached)):
+        online.localize(a.build, map_file, weights, bag, cached + ".tmp", a.config, a.sets)
+        os.replace(cached + ".tmp", cached)
+    return cached
+
+
 def run_online(a, groups, specs, progress):
     weights = dict((lbl, w) for lbl, kind, w in specs if kind == "edenet").get(a.online_method, DEFAULT_WEIGHTS)
-    rows, series = [], {}
+    rows, series, errors = [], {}, []
     for world, maps, queries in groups:
         bags = [m for m in maps if m.endswith(".bag")]
         if len(bags) != len(maps) or not all(q.endswith(".bag") for q, _ in queries):
@@ -235,19 +251,28 @@ def run_online(a, groups, specs, progress):
             continue
         map_file = os.path.join(a.cache, "maps", world, os.path.basename(weights) + ".map.h5")
         progress(f"{world}: build_map", force=True)
-        online.build_map(a.build, bags, weights, map_file, a.config, a.sets, a.utm_zone)
+        try:
+            online.build_map(a.build, bags, weights, map_file, a.config, a.sets, a.utm_zone)
+        except RuntimeError as e:  # recorded; the offline results still get written
+            errors.append(f"{world}: {e}")
+            progress(f"{world}: online skipped: {str(e).splitlines()[0]}", force=True)
+            continue
         for i, (q, cond) in enumerate(queries):
             progress(f"{world}: localize_bag {os.path.basename(q)}", i, len(queries), force=True)
-            out = os.path.join(a.out, "online", world, os.path.basename(q)[:-4] + ".csv")
-            online.localize(a.build, map_file, weights, q, out, a.config, a.sets)
+            try:
+                out = localize_cached(a, map_file, weights, q)
+            except RuntimeError as e:
+                errors.append(f"{world} {os.path.basename(q)}: {e}")
+                progress(f"{world}: localize_bag failed: {str(e).splitlines()[0]}", force=True)
+                continue
             cols = metrics.read_online_csv(out)
             m = metrics.online_metrics(cols, a.confidence_threshold)
-            rows.append({"world": world, "query": os.path.basename(q)[:-4], "condition": cond, **m})
+            rows.append({"world": world, "query": os.path.basename(q)[:-4], "condition": cond, **m, "csv": out})
             s = series.setdefault(cond, {"err": [], "conf": []})
             s["err"].append(cols["error_m"][cols["status"] == metrics.LOCALIZED])
             s["conf"].append(cols["confidence"])
             s.setdefault("all_err", []).append(cols["error_m"])
-    return rows, series
+    return rows, series, errors
 
 
 def pooled_online(rows):
@@ -302,7 +327,7 @@ def main(argv=None):
         rows += evaluate_group(a, world, maps, queries, specs, progress, keep)
     pooled = report.pooled(rows)
     use_online = a.online == "on" or (a.online == "auto" and online.available(a.build))
-    online_rows, online_series = run_online(a, groups, specs, progress) if use_online else ([], {})
+    online_rows, online_series, online_errors = run_online(a, groups, specs, progress) if use_online else ([], {}, [])
     online_pooled = pooled_online(online_rows) if online_rows else {}
     make_plots(a, keep, online_series)
     title = a.title or (f"{manifest['suite']} (version {manifest['version']}, {a.subset} worlds "
@@ -316,6 +341,7 @@ def main(argv=None):
         "map_stride_m": a.stride, "query_stride_m": a.query_stride, "radii_m": a.radii, "sets": a.sets,
         "methods": {lbl: {"kind": kind, "weights": w and os.path.relpath(w, data.ROOT)} for lbl, kind, w in specs},
         "per_query_run": rows, "pooled": pooled, "online_per_query_run": online_rows, "online_pooled": online_pooled,
+        "online_errors": online_errors,
         "online": "localize_bag" if use_online else "not run (localize_bag not built)" if a.online == "auto" else "off",
     }
     report.write_json(os.path.join(a.out, "results.json"), results)

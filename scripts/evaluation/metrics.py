@@ -69,7 +69,10 @@ def read_online_csv(path):
     cols = {}
     for c in ONLINE_COLUMNS:
         values = [r[c] for r in rows]
-        cols[c] = np.array([v.strip().upper() for v in values]) if c == "status" else np.array([_num(v) for v in values], dtype=np.float64)
+        if c == "status":
+            cols[c] = np.array([v.strip().upper() for v in values])
+        else:
+            cols[c] = np.array([_num(v) for v in values], dtype=np.float64)
     return cols
 
 

@@ -34,23 +34,31 @@ def recall_curves(path, curves, radius_m):
 
 def trajectory(path, map_xy, panels, title, clip_m=20.0):
     """panels: {condition: (query_xy [Q, 2], top-1 error [Q])}: the query positions over
-    the map (grey), coloured by the error of the retrieved position, clipped at clip_m."""
+    the map (grey), coloured by the error of the retrieved position, clipped at clip_m;
+    the larger errors are drawn first so the correct retrievals stay visible."""
     conds = list(panels)
-    fig, axes = plt.subplots(1, len(conds), figsize=(3.8 * len(conds), 3.8), squeeze=False)
+    cols = min(2, len(conds))
+    rows = (len(conds) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(6.2 * cols, 4.6 * rows), squeeze=False, constrained_layout=True)
     origin = map_xy.min(axis=0)
     sc = None
-    for ax, cond in zip(axes[0], conds):
+    for ax, cond in zip(axes.ravel(), conds):
         q, err = panels[cond]
-        ax.plot(*(map_xy - origin).T, ".", color="0.8", ms=1, label="map")
-        sc = ax.scatter(*(q - origin).T, c=np.minimum(err, clip_m), s=2, cmap="viridis_r", vmin=0, vmax=clip_m)
-        ax.set_title(f"{cond}: top-1 error")
+        order = np.argsort(-err)
+        ax.plot(*(map_xy - origin).T, "-", color="0.6", lw=0.8, zorder=1, label="map run")
+        sc = ax.scatter(*(q[order] - origin).T, c=np.minimum(err[order], clip_m), s=14, cmap="viridis_r", zorder=2,
+                        vmin=0, vmax=clip_m)
+        ax.set_title(f"{cond}: top-1 error (within 3 m: {(err <= 3).mean():.0%})")
         ax.set_aspect("equal", adjustable="datalim")
         ax.set_xlabel("easting - min (m)")
-    axes[0][0].set_ylabel("northing - min (m)")
-    fig.colorbar(sc, ax=axes[0].tolist(), shrink=0.8, label=f"error (m, clipped at {clip_m:g})")
+        ax.set_ylabel("northing - min (m)")
+    for ax in axes.ravel()[len(conds):]:
+        ax.axis("off")
+    fig.colorbar(sc, ax=axes.ravel().tolist(), shrink=0.7,
+                 label=f"error of the retrieved position (m, clipped at {clip_m:g})")
     fig.suptitle(title)
     tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=100)
+    fig.savefig(tmp, dpi=90)
     plt.close(fig)
     os.replace(tmp, path)
 

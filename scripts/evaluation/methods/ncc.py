@@ -3,7 +3,6 @@ against every map window: the scan core's window is z-scored over all its values
 flattening it and dividing by sqrt(C * D' * L) gives a unit vector whose dot product with
 another such vector is their Pearson correlation. Search: exhaustive over all map windows
 (no prior), no lateral (channel) or depth shift search; see docs/evaluation.md."""
-import numpy as np
 
 from . import unit_rows
 

@@ -139,18 +139,37 @@ void benchSynthetic(const Options& o) {
   const edenet::DescriptorIndex index(loaded.descriptors.data(), loaded.size(), kDim, loaded.meta.index,
                                       loaded.index_blob);
   const double index_load_s = since(t0);
-  // Where the load time goes: the raw HDF5 read of the descriptors, and hashing them.
+  // Where the load time goes: the HDF5 read of the descriptors alone, the same read with
+  // the SHA-256 hashed while reading (what readMapFile does), and SHA-256 of them in memory
+  // with the CPU's SHA extensions and with the portable code.
   t0 = Clock::now();
   (void)edenet::H5Reader(path, "map file").floats("descriptors", {loaded.size(), static_cast<hsize_t>(kDim)});
   const double raw_s = since(t0);
   t0 = Clock::now();
+  {
+    edenet::Sha256 sha;
+    (void)edenet::H5Reader(path, "map file")
+        .floats("descriptors", {loaded.size(), static_cast<hsize_t>(kDim)},
+                [&sha](const void* p, size_t n) { sha.update(p, n); });
+    (void)sha.finish();
+  }
+  const double hashed_read_s = since(t0);
+  const double bytes = loaded.descriptors.size() * sizeof(float);
+  t0 = Clock::now();
   (void)edenet::sha256(loaded.descriptors.data(), loaded.descriptors.size() * sizeof(float));
   const double sha_s = since(t0);
+  const bool accelerated = edenet::setSha256Acceleration(false);
+  t0 = Clock::now();
+  (void)edenet::sha256(loaded.descriptors.data(), loaded.descriptors.size() * sizeof(float));
+  const double sha_portable_s = since(t0);
+  edenet::setSha256Acceleration(accelerated);
   std::remove(path.c_str());
   std::printf("map write: %.2f s; map load: %.2f s = file + checksum %.2f s + stored index %.2f s (target <= 2 s: %s)\n"
-              "  of which: HDF5 read of the descriptors %.2f s, SHA-256 of them %.2f s (%.0f MB/s)\n",
+              "  of which: HDF5 read of the descriptors %.2f s alone, %.2f s with their SHA-256 hashed while "
+              "reading; SHA-256 of them in memory %.2f s (%.0f MB/s, %s), portable code %.2f s (%.0f MB/s)\n",
               write_s, read_s + index_load_s, read_s, index_load_s, read_s + index_load_s <= 2.0 ? "met" : "MISSED",
-              raw_s, sha_s, loaded.descriptors.size() * 4.0 / 1e6 / sha_s);
+              raw_s, hashed_read_s, sha_s, bytes / 1e6 / sha_s, accelerated ? "SHA extensions" : "no SHA extensions",
+              sha_portable_s, bytes / 1e6 / sha_portable_s);
 
   // Queries: a fifth run over random places; the exact neighbour from the linear index.
   edenet::IndexConfig linear_config;

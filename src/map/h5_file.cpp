@@ -1,10 +1,19 @@
 #include "edenet_localization/map/h5_file.hpp"
 
 #include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <condition_variable>
 #include <cstdio>
+#include <exception>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 namespace edenet {
 
@@ -19,6 +28,56 @@ std::string shape(const std::vector<hsize_t>& d) {
   s << "]";
   return s.str();
 }
+
+// Fresh memory is expensive to touch for the first time on a VM that backs guest memory
+// lazily (~2 s per GB here with 4 KiB pages). For a large buffer (reserved, not yet
+// written): ask for transparent huge pages (512x fewer faults) and fault it in from two
+// threads. Advice only: where the kernel refuses, the first write faults as usual.
+void prepareLargeBuffer(void* data, std::size_t size) {
+  constexpr std::size_t kLarge = 64u << 20, kHuge = 2u << 20;
+  if (size < kLarge) return;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~std::uintptr_t(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + size) & ~std::uintptr_t(kHuge - 1);
+  if (end <= begin) return;
+  auto* p = reinterpret_cast<char*>(begin);
+  const std::size_t n = end - begin;
+#ifdef MADV_HUGEPAGE
+  madvise(p, n, MADV_HUGEPAGE);
+#endif
+#ifdef MADV_POPULATE_WRITE
+  const std::size_t half = (n / 2) & ~(kHuge - 1);
+  std::thread other([p, half] { madvise(p, half, MADV_POPULATE_WRITE); });
+  madvise(p + half, n - half, MADV_POPULATE_WRITE);
+  other.join();
+#endif
+}
+
+// Reads exactly `size` bytes at `offset`; false on an error or a short file.
+bool preadAll(int fd, char* out, std::size_t size, off_t offset) {
+  while (size > 0) {
+    const ssize_t got = pread(fd, out, size, offset);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) return false;
+    out += got;
+    size -= static_cast<std::size_t>(got);
+    offset += got;
+  }
+  return true;
+}
+
+class Fd {
+ public:
+  explicit Fd(int fd) : fd_(fd) {}
+  ~Fd() {
+    if (fd_ >= 0) close(fd_);
+  }
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  operator int() const { return fd_; }
+
+ private:
+  int fd_;
+};
 }  // namespace
 
 H5Writer::H5Writer(const std::string& path) : path_(path), tmp_(path + ".tmp." + std::to_string(getpid())) {
@@ -139,24 +198,118 @@ std::vector<hsize_t> H5Reader::dims(const char* name) const {
   return d;
 }
 
+bool H5Reader::readDirect(const char* name, hid_t set, hid_t mem_type, void* out, std::size_t size,
+                          const ByteSink* sink) const {
+  // Only a dataset whose bytes lie in the file exactly as they will lie in memory.
+  H5Handle dcpl(H5Dget_create_plist(set), H5Pclose);
+  if (!dcpl.ok() || H5Pget_layout(dcpl) != H5D_CONTIGUOUS || H5Pget_nfilters(dcpl) != 0) return false;
+  H5Handle type(H5Dget_type(set), H5Tclose);
+  if (!type.ok() || H5Tequal(type, mem_type) <= 0) return false;
+  H5Handle fcpl(H5Fget_create_plist(file_), H5Pclose);
+  hsize_t userblock = 0;
+  if (!fcpl.ok() || H5Pget_userblock(fcpl, &userblock) < 0 || userblock != 0) return false;
+  const haddr_t offset = H5Dget_offset(set);
+  if (offset == HADDR_UNDEF || H5Dget_storage_size(set) != size) return false;
+
+  const Fd fd(open(path_.c_str(), O_RDONLY | O_CLOEXEC));
+  struct stat st;
+  if (fd < 0 || fstat(fd, &st) != 0) fail("cannot be read (missing?)");
+  if (offset > static_cast<haddr_t>(st.st_size) || size > static_cast<haddr_t>(st.st_size) - offset) {
+    fail(std::string("dataset '") + name + "' extends past the end of the file (truncated?)");
+  }
+  const std::string read_error = std::string("cannot read dataset '") + name + "' (truncated or corrupt?)";
+  char* dst = static_cast<char*>(out);
+  if (sink == nullptr || !*sink) {
+    if (!preadAll(fd, dst, size, static_cast<off_t>(offset))) fail(read_error);
+    return true;
+  }
+  if (size < (8u << 20)) {  // small: not worth a thread
+    if (!preadAll(fd, dst, size, static_cast<off_t>(offset))) fail(read_error);
+    (*sink)(dst, size);
+    return true;
+  }
+  // A helper thread reads piece after piece; this thread hands each finished piece to the
+  // sink while it is still in cache, so reading and consuming overlap on two cores.
+  constexpr std::size_t kPiece = 4u << 20;
+  std::mutex mutex;
+  std::condition_variable cv;
+  std::size_t done = 0;  // bytes read so far (guarded by mutex)
+  bool failed = false;
+  std::atomic<bool> stop{false};
+  std::thread reader([&] {
+    for (std::size_t at = 0; at < size && !stop.load(std::memory_order_relaxed);) {
+      const std::size_t piece = std::min(kPiece, size - at);
+      const bool ok = preadAll(fd, dst + at, piece, static_cast<off_t>(offset + at));
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!ok) {
+        failed = true;
+      } else {
+        at += piece;
+        done = at;
+      }
+      cv.notify_one();
+      if (!ok) return;
+    }
+  });
+  std::exception_ptr sink_error;
+  bool read_failed = false;
+  for (std::size_t consumed = 0; consumed < size;) {
+    std::size_t ready;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      cv.wait(lock, [&] { return done > consumed || failed; });
+      ready = done;
+      read_failed = failed && done == consumed;
+    }
+    if (read_failed) break;
+    try {
+      (*sink)(dst + consumed, ready - consumed);
+    } catch (...) {
+      sink_error = std::current_exception();
+      stop = true;
+      break;
+    }
+    consumed = ready;
+  }
+  reader.join();
+  if (sink_error) std::rethrow_exception(sink_error);
+  if (read_failed) fail(read_error);
+  return true;
+}
+
 template <typename T>
-std::vector<T> H5Reader::read(const char* name, hid_t mem_type, const std::vector<hsize_t>& expected) const {
+std::vector<T> H5Reader::read(const char* name, hid_t mem_type, const std::vector<hsize_t>& expected,
+                              const ByteSink* sink) const {
   const std::vector<hsize_t> d = dims(name);
   if (d != expected) fail(std::string("dataset '") + name + "' has shape " + shape(d) + ", expected " + shape(expected));
   hsize_t count = 1;
   for (hsize_t x : d) count *= x;
-  std::vector<T> v(count);
   H5Handle set(H5Dopen2(file_, name, H5P_DEFAULT), H5Dclose);
-  if (count > 0 && H5Dread(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
+  if (!set.ok()) fail(std::string("cannot open dataset '") + name + "'");
+  std::vector<T> v;
+  v.reserve(count);
+  prepareLargeBuffer(v.data(), count * sizeof(T));
+  v.resize(count);
+  if (count == 0) {
+    if (sink != nullptr && *sink) (*sink)(v.data(), 0);
+    return v;
+  }
+  if (readDirect(name, set, mem_type, v.data(), count * sizeof(T), sink)) return v;
+  if (H5Dread(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
     fail(std::string("cannot read dataset '") + name + "' (truncated or corrupt?)");
   }
+  if (sink != nullptr && *sink) (*sink)(v.data(), v.size() * sizeof(T));
   return v;
 }
 
-std::vector<float> H5Reader::floats(const char* n, const std::vector<hsize_t>& e) const { return read<float>(n, H5T_NATIVE_FLOAT, e); }
-std::vector<double> H5Reader::doubles(const char* n, const std::vector<hsize_t>& e) const { return read<double>(n, H5T_NATIVE_DOUBLE, e); }
-std::vector<uint16_t> H5Reader::uint16s(const char* n, const std::vector<hsize_t>& e) const { return read<uint16_t>(n, H5T_NATIVE_UINT16, e); }
-std::vector<int32_t> H5Reader::int32s(const char* n, const std::vector<hsize_t>& e) const { return read<int32_t>(n, H5T_NATIVE_INT32, e); }
-std::vector<uint8_t> H5Reader::bytes(const char* n, const std::vector<hsize_t>& e) const { return read<uint8_t>(n, H5T_NATIVE_UINT8, e); }
+std::vector<float> H5Reader::floats(const char* n, const std::vector<hsize_t>& e) const { return read<float>(n, H5T_NATIVE_FLOAT, e, nullptr); }
+std::vector<double> H5Reader::doubles(const char* n, const std::vector<hsize_t>& e) const { return read<double>(n, H5T_NATIVE_DOUBLE, e, nullptr); }
+std::vector<uint16_t> H5Reader::uint16s(const char* n, const std::vector<hsize_t>& e) const { return read<uint16_t>(n, H5T_NATIVE_UINT16, e, nullptr); }
+std::vector<int32_t> H5Reader::int32s(const char* n, const std::vector<hsize_t>& e) const { return read<int32_t>(n, H5T_NATIVE_INT32, e, nullptr); }
+std::vector<uint8_t> H5Reader::bytes(const char* n, const std::vector<hsize_t>& e) const { return read<uint8_t>(n, H5T_NATIVE_UINT8, e, nullptr); }
+std::vector<float> H5Reader::floats(const char* n, const std::vector<hsize_t>& e, const ByteSink& s) const { return read<float>(n, H5T_NATIVE_FLOAT, e, &s); }
+std::vector<double> H5Reader::doubles(const char* n, const std::vector<hsize_t>& e, const ByteSink& s) const { return read<double>(n, H5T_NATIVE_DOUBLE, e, &s); }
+std::vector<uint16_t> H5Reader::uint16s(const char* n, const std::vector<hsize_t>& e, const ByteSink& s) const { return read<uint16_t>(n, H5T_NATIVE_UINT16, e, &s); }
+std::vector<uint8_t> H5Reader::bytes(const char* n, const std::vector<hsize_t>& e, const ByteSink& s) const { return read<uint8_t>(n, H5T_NATIVE_UINT8, e, &s); }
 
 }  // namespace edenet

@@ -1,6 +1,8 @@
 #include "edenet_localization/map/map_file.hpp"
 
+#include <array>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "edenet_localization/core/sha256.hpp"
@@ -45,20 +47,42 @@ Sha256Digest digestOf(const std::vector<T>& v) {
   return sha256(v.data(), v.size() * sizeof(T));
 }
 
-std::string checksum(const DescriptorMap& m) {
+// The SHA-256 of each dataset's bytes, in the order the checksum takes them.
+enum Part { kDescriptors, kEasting, kNorthing, kHeading, kRun, kStamp, kIndex, kParts };
+using PartDigests = std::array<Sha256Digest, kParts>;
+
+std::string checksum(const PartDigests& parts, const DescriptorMap& m) {
   std::vector<uint8_t> all;
   auto append = [&all](const Sha256Digest& d) { all.insert(all.end(), d.begin(), d.end()); };
-  append(digestOf(m.descriptors));
-  append(digestOf(m.easting));
-  append(digestOf(m.northing));
-  append(digestOf(m.heading));
-  append(digestOf(m.run));
-  append(digestOf(m.stamp));
-  append(digestOf(m.index_blob));
+  for (const Sha256Digest& d : parts) append(d);
   const std::string meta = metadataText(m);
   append(sha256(meta.data(), meta.size()));
   return toHex(sha256(all.data(), all.size()));
 }
+
+std::string checksum(const DescriptorMap& m) {
+  return checksum({digestOf(m.descriptors), digestOf(m.easting), digestOf(m.northing), digestOf(m.heading),
+                   digestOf(m.run), digestOf(m.stamp), digestOf(m.index_blob)},
+                  m);
+}
+
+// Hashes a dataset's bytes as H5Reader reads them (one pass over the data, in cache).
+class Hashing {
+ public:
+  explicit Hashing(Sha256Digest* out) : out_(out) {}
+  H5Reader::ByteSink sink() {
+    return [this](const void* p, std::size_t n) { sha_.update(p, n); };
+  }
+  template <typename T>
+  T done(T&& value) {
+    *out_ = sha_.finish();
+    return std::forward<T>(value);
+  }
+
+ private:
+  Sha256 sha_;
+  Sha256Digest* out_;
+};
 
 void checkShape(const DescriptorMap& m) {
   const size_t n = m.size();
@@ -126,13 +150,38 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
   if (shape.size() != 2) r.fail("dataset 'descriptors' is not a matrix");
   const hsize_t n = shape[0];
   m.dim = static_cast<int>(shape[1]);
-  m.descriptors = r.floats("descriptors", shape);
-  m.easting = r.doubles("easting", {n});
-  m.northing = r.doubles("northing", {n});
-  m.heading = r.floats("heading", {n});
-  m.run = r.uint16s("run", {n});
-  m.stamp = r.doubles("stamp", {n});
-  if (r.hasDataset("index")) m.index_blob = r.bytes("index", r.dims("index"));
+  // Each dataset is hashed while it is read: the bytes are touched once, in cache.
+  PartDigests parts;
+  {
+    Hashing h(&parts[kDescriptors]);
+    m.descriptors = h.done(r.floats("descriptors", shape, h.sink()));
+  }
+  {
+    Hashing h(&parts[kEasting]);
+    m.easting = h.done(r.doubles("easting", {n}, h.sink()));
+  }
+  {
+    Hashing h(&parts[kNorthing]);
+    m.northing = h.done(r.doubles("northing", {n}, h.sink()));
+  }
+  {
+    Hashing h(&parts[kHeading]);
+    m.heading = h.done(r.floats("heading", {n}, h.sink()));
+  }
+  {
+    Hashing h(&parts[kRun]);
+    m.run = h.done(r.uint16s("run", {n}, h.sink()));
+  }
+  {
+    Hashing h(&parts[kStamp]);
+    m.stamp = h.done(r.doubles("stamp", {n}, h.sink()));
+  }
+  if (r.hasDataset("index")) {
+    Hashing h(&parts[kIndex]);
+    m.index_blob = h.done(r.bytes("index", r.dims("index"), h.sink()));
+  } else {
+    parts[kIndex] = digestOf(m.index_blob);
+  }
 
   MapMetadata& meta = m.meta;
   meta.utm_zone = static_cast<int>(r.number("utm_zone"));
@@ -153,7 +202,7 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
   meta.index.seed = static_cast<unsigned>(r.number("index_seed"));
 
   m.checksum = r.text("checksum");
-  if (checksum(m) != m.checksum) r.fail("checksum mismatch: the file is corrupt or was edited");
+  if (checksum(parts, m) != m.checksum) r.fail("checksum mismatch: the file is corrupt or was edited");
   try {
     checkShape(m);
   } catch (const MapFileError& e) {

@@ -197,3 +197,60 @@ TEST(MapFile, RefusesInconsistentMapsBeforeWriting) {
   EXPECT_THROW(edenet::writeMapFile(path, map), MapFileError);
   EXPECT_NE(access(path.c_str(), F_OK), 0) << "nothing may be left at the target";
 }
+
+// A map whose descriptors exceed 8 MiB takes the pipelined read (read on a helper thread,
+// hashed in pieces while it goes on): exact round trip, a flipped bit in the last piece and
+// a cut inside the descriptors refused. The same file with the descriptors rewritten
+// chunked and compressed takes the H5Dread path and still loads.
+TEST(MapFile, LargeDescriptorsReadWhileHashingAndOtherLayouts) {
+  const DescriptorMap map = makeMap(40000, 64, 4, false);  // 10.24 MB of descriptors
+  const std::string path = tempPath("large");
+  edenet::writeMapFile(path, map);
+  expectSame(map, edenet::readMapFile(path));
+
+  haddr_t offset;
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t set = H5Dopen2(file, "descriptors", H5P_DEFAULT);
+    offset = H5Dget_offset(set);
+    H5Dclose(set);
+    H5Fclose(file);
+  }
+  ASSERT_NE(offset, HADDR_UNDEF);
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const size_t size = map.descriptors.size() * sizeof(float);
+  const std::string bad = tempPath("large_bad");
+  for (size_t at : {size_t(5), size / 2 + 3, size - 2}) {
+    std::string flipped = bytes;
+    flipped[offset + at] ^= 0x01;
+    std::ofstream(bad, std::ios::binary | std::ios::trunc) << flipped;
+    EXPECT_NE(errorOf(bad).find("checksum mismatch"), std::string::npos) << "byte " << at << ": " << errorOf(bad);
+  }
+  for (size_t cut : {offset + 4096, offset + size / 2, offset + size - 1}) {
+    std::ofstream(bad, std::ios::binary | std::ios::trunc) << bytes.substr(0, cut);
+    const std::string e = errorOf(bad);
+    EXPECT_NE(e.find("map file " + bad), std::string::npos) << "cut at " << cut << ": " << e;
+  }
+
+  // Descriptors rewritten chunked + deflate: same bytes, another layout.
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(H5Ldelete(file, "descriptors", H5P_DEFAULT), 0);
+    const hsize_t dims[2] = {map.size(), 64}, chunk[2] = {1000, 64};
+    const hid_t space = H5Screate_simple(2, dims, nullptr);
+    const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(dcpl, 2, chunk);
+    if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) H5Pset_deflate(dcpl, 1);
+    const hid_t set = H5Dcreate2(file, "descriptors", H5T_IEEE_F32LE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    ASSERT_GE(H5Dwrite(set, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, map.descriptors.data()), 0);
+    H5Dclose(set);
+    H5Pclose(dcpl);
+    H5Sclose(space);
+    H5Fclose(file);
+  }
+  expectSame(map, edenet::readMapFile(path));
+  std::remove(path.c_str());
+  std::remove(bad.c_str());
+}

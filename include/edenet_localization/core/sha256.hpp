@@ -1,5 +1,7 @@
 // SHA-256 (FIPS 180-4), small and dependency-free: it fingerprints weights files and
-// checksums map files and bags, so nothing needs OpenSSL at run time.
+// checksums map files and bags, so nothing needs OpenSSL at run time. On x86-64 CPUs with
+// the SHA extensions (sha_ni) the compression function uses them (~10x the portable code),
+// chosen at run time; the portable code is the fallback. Digests are the same either way.
 #pragma once
 
 #include <array>
@@ -29,5 +31,11 @@ Sha256Digest sha256(const void* data, std::size_t size);
 /// The SHA-256 of a whole file, read in 1 MiB chunks; throws std::runtime_error.
 Sha256Digest sha256File(const std::string& path);
 std::string toHex(const Sha256Digest& digest);
+
+/// Whether hashing uses the CPU's SHA extensions now.
+bool sha256Accelerated();
+/// For tests and benchmarks: turns the SHA extensions off (false) or back on (true, where
+/// the CPU has them); returns the previous setting. Process-wide.
+bool setSha256Acceleration(bool on);
 
 }  // namespace edenet

@@ -6,6 +6,7 @@
 #include <hdf5.h>
 
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -65,6 +66,11 @@ class H5Writer {
 /// Reads an HDF5 file; every failure is an H5Error "<what> <path>: <fault>".
 class H5Reader {
  public:
+  /// Receives a dataset's bytes (as they are in memory) piece by piece, in order, while
+  /// they are read (e.g. to hash them while they are in cache). Called from one thread at
+  /// a time, not necessarily the caller's; an exception it throws fails the read.
+  using ByteSink = std::function<void(const void* bytes, std::size_t size)>;
+
   /// `what` names the kind of file in messages ("map file", "window file").
   H5Reader(const std::string& path, const std::string& what);
   ~H5Reader();
@@ -83,10 +89,23 @@ class H5Reader {
   std::vector<uint16_t> uint16s(const char* name, const std::vector<hsize_t>& expected) const;
   std::vector<int32_t> int32s(const char* name, const std::vector<hsize_t>& expected) const;
   std::vector<uint8_t> bytes(const char* name, const std::vector<hsize_t>& expected) const;
+  /// The same, every byte read also passed to `sink`. A contiguous, uncompressed dataset
+  /// stored in the memory layout (the files this package writes) is read straight from
+  /// the file into the result, in pieces, on a helper thread while `sink` consumes the
+  /// pieces already read; any other dataset goes through H5Dread, then `sink`.
+  std::vector<float> floats(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink) const;
+  std::vector<double> doubles(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink) const;
+  std::vector<uint16_t> uint16s(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink) const;
+  std::vector<uint8_t> bytes(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink) const;
 
  private:
   template <typename T>
-  std::vector<T> read(const char* name, hid_t mem_type, const std::vector<hsize_t>& expected) const;
+  std::vector<T> read(const char* name, hid_t mem_type, const std::vector<hsize_t>& expected,
+                      const ByteSink* sink) const;
+  /// Reads `size` bytes of a contiguous dataset straight from the file into `out`;
+  /// false when the dataset is not stored so (the caller falls back to H5Dread).
+  bool readDirect(const char* name, hid_t set, hid_t mem_type, void* out, std::size_t size,
+                  const ByteSink* sink) const;
   std::string path_, what_;
   hid_t file_ = -1;
 };

@@ -125,15 +125,21 @@ def query_windows(ws, run, a):
     return idx[::max(1, int(round(a.query_stride / a.stride)))]
 
 
-def cache_key(a, label, weights, map_paths, query_path):
+def window_digest(wf):
+    """Content identity of an export (columns, segments, positions, attributes other than
+    the bag's path): a re-export that changes nothing keeps it."""
+    h = hashlib.sha256(repr(sorted((k, str(v)) for k, v in wf.attrs.items() if k != "source_bag")).encode())
+    for array in (wf.columns, wf.segment, wf.easting, wf.northing):
+        h.update(np.ascontiguousarray(array).tobytes())
+    return h.hexdigest()
+
+
+def cache_key(a, label, weights, digests):
     """Identity of one method's retrievals for one query run: method, weights content,
-    window files (path, size, mtime), strides and N."""
-    h = hashlib.sha256()
-    for p in [weights] + list(map_paths) + [query_path]:
-        if p:
-            st = os.stat(p)
-            h.update(f"{os.path.abspath(p)} {st.st_size} {st.st_mtime_ns};".encode())
-    h.update(f"{label} {a.stride} {a.query_stride} {a.top} v1".encode())
+    window contents (map files + the query file), strides and N."""
+    h = hashlib.sha256(f"{label} {a.stride} {a.query_stride} {a.top} v2;{';'.join(digests)}".encode())
+    if weights:
+        h.update(open(weights, "rb").read())
     return h.hexdigest()
 
 
@@ -170,6 +176,7 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
     map_xy = ws.xy[map_idx]
     rows = []
     chance = {}
+    digests = [window_digest(wf) for wf in ws.files] if a.reuse else [""] * len(ws.files)
     for r, (q, cond) in enumerate(queries):
         q_idx = query_windows(ws, len(paths) + r, a)
         foot = metrics.route_reference(ws.xy[q_idx], map_xy)
@@ -187,7 +194,7 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
         for r, (q, cond) in enumerate(queries):
             q_idx = query_windows(ws, len(paths) + r, a)
             name = run_name(ws.files[len(paths) + r])
-            key = cache_key(a, label, weights, paths, qpaths[r])
+            key = cache_key(a, label, weights, digests[:len(paths)] + [digests[len(paths) + r]])
             hit = retrieval_cache(a, key)
             if hit is not None:
                 top, score = hit

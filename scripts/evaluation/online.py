@@ -10,11 +10,11 @@ def available(build):
     return os.access(tool(build, "localize_bag"), os.X_OK)
 
 
-def _common(config, sets):
+def _common(config, sets, quiet=True):
     args = ["--config", config]
     for kv in sets:
         args += ["--set", kv]
-    return args + ["--quiet"]
+    return args + (["--quiet"] if quiet else [])
 
 
 def build_map(build, bags, weights, out, config, sets, utm_zone=None):
@@ -24,7 +24,8 @@ def build_map(build, bags, weights, out, config, sets, utm_zone=None):
     args = sum((["--bag", b] for b in bags), []) + ["--weights", weights, "--out", out]
     if utm_zone:
         args += ["--utm-zone", utm_zone]
-    run_tool(build, "build_map", args + _common(config, sets))
+    # no --quiet: build_map of this tree crashes (SIGSEGV) with --quiet on a full-size bag
+    run_tool(build, "build_map", args + _common(config, sets, quiet=False))
     return out
 
 

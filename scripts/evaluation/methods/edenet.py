@@ -24,6 +24,10 @@ class EDENetMethod:
     def check_input(self, ws):
         """The weights' preprocessing and column spacing must be the export's (else the
         descriptors mean nothing): raises naming the first difference."""
+        shape = list(self.header.get("input_shape", []))
+        have_shape = list(ws.files[0].columns.shape[1:]) + [ws.files[0].length]
+        if shape and shape != have_shape:
+            raise ValueError(f"{self.weights}: input [C, D', L] = {shape} but the windows are {have_shape}")
         want = dict(self.header.get("preprocess", {}))
         have = ws.preprocessing()
         spacing = self.header.get("meta", {}).get("window_spacing_m")

@@ -36,6 +36,7 @@
   <depend>geographiclib</depend>
   <depend>hdf5</depend>
 
+  <exec_depend>tf2_msgs</exec_depend>  <!-- Python: the localization monitor reads /tf -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-h5py</exec_depend>

@@ -63,6 +63,12 @@ filter_tracking_confidence: 0.6    # status TRACKING at or above this (calibrate
 filter_lost_confidence: 0.3        # status LOST below (RELOCALIZING in between)
 filter_seed: 1                     # random seed: a replay gives the same answers
 
+# --- GPS as a weak prior (sensor_msgs/NavSatFix on `gps/fix`) --------------------------
+gps_prior: false             # true: weigh the hypotheses by the latest fix (projected into the
+                             #   map's UTM zone); a consumer GPS narrows which place it can be
+gps_prior_sigma_m: 10.0      # 1-sigma of the prior, at least (the fix's covariance if larger)
+gps_prior_max_age_s: 2.0     # fixes older than this are ignored
+
 # --- Outputs (REP-105) ------------------------------------------------------------------
 map_frame: utm               # frame of localization/pose (UTM of the map)
 odom_frame: odom             # with odometry: tf map_frame -> odom_frame

@@ -12,6 +12,7 @@
   <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
   <arg name="scan_topic" default="gpr/scan"/>
   <arg name="odom_topic" default="odom"/>  <!-- distance resampling, motion, map -> odom tf -->
+  <arg name="fix_topic" default="gps/fix"/>  <!-- used with gps_prior: true -->
   <arg name="bond" default="true"/>
 
   <group if="$(arg standalone)">
@@ -22,6 +23,7 @@
       <arg name="config" value="$(arg config)"/>
       <arg name="scan_topic" value="$(arg scan_topic)"/>
       <arg name="odom_topic" value="$(arg odom_topic)"/>
+      <arg name="fix_topic" value="$(arg fix_topic)"/>
     </include>
   </group>
   <group unless="$(arg standalone)">
@@ -36,6 +38,7 @@
       <arg name="config" value="$(arg config)"/>
       <arg name="scan_topic" value="$(arg scan_topic)"/>
       <arg name="odom_topic" value="$(arg odom_topic)"/>
+      <arg name="fix_topic" value="$(arg fix_topic)"/>
       <arg name="bond" value="$(arg bond)"/>
     </include>
   </group>

@@ -21,6 +21,7 @@ PACKAGES=(
   python3-roslaunch python3-rostest librostest-dev rosbash python3-rosbag
   python3-rospy python3-rostopic python3-rosnode python3-rosmsg python3-rosparam
   python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-diagnostic-msgs
+  python3-tf2-msgs
   # core libraries
   libopencv-dev libeigen3-dev libflann-dev libgeographiclib-dev libhdf5-dev
   # tests and benchmarks

@@ -22,12 +22,18 @@ import time
 
 import rospy
 from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry
+from tf2_msgs.msg import TFMessage
 
 from edenet_localization.msg import Localization
 
 STATUS = {Localization.STATUS_INITIALIZING: "initializing", Localization.STATUS_LOST: "lost",
           Localization.STATUS_RELOCALIZING: "relocalizing", Localization.STATUS_TRACKING: "tracking"}
 JUMP_M = 20.0  # a ground-truth step this large between consecutive poses is a splice (kidnap)
+
+
+def yaw(q):
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
 
 def percentile(values, p):
@@ -38,14 +44,49 @@ def percentile(values, p):
 
 
 class Monitor:
-    def __init__(self, truth_topic="/ground_truth/pose", output_topic="localization"):
+    def __init__(self, truth_topic="/ground_truth/pose", output_topic="localization", odom_topic="/odom",
+                 map_frame="utm", odom_frame="odom"):
         self.outputs = []   # (stamp, status, easting, northing, confidence, wall time)
         self.truth = []     # (stamp, x, y)
+        self.odom = []      # (stamp, x, y, yaw)
+        self.map_odom = []  # tf map_frame -> odom_frame: (stamp, x, y, yaw)
+        self.frames = (map_frame, odom_frame)
         self.sub = rospy.Subscriber(output_topic, Localization, self.on_output, queue_size=500)
         self.truth_sub = rospy.Subscriber(truth_topic, PoseStamped, self.on_truth, queue_size=2000)
+        self.odom_sub = rospy.Subscriber(odom_topic, Odometry, self.on_odom, queue_size=2000)
+        self.tf_sub = rospy.Subscriber("/tf", TFMessage, self.on_tf, queue_size=500)
 
     def on_output(self, m):
         self.outputs.append((m.header.stamp.to_sec(), m.status, m.easting, m.northing, m.confidence, time.time()))
+
+    def on_odom(self, m):
+        p, q = m.pose.pose.position, m.pose.pose.orientation
+        self.odom.append((m.header.stamp.to_sec(), p.x, p.y, yaw(q)))
+
+    def on_tf(self, m):
+        for t in m.transforms:
+            if (t.header.frame_id, t.child_frame_id) == self.frames:
+                v, q = t.transform.translation, t.transform.rotation
+                self.map_odom.append((t.header.stamp.to_sec(), v.x, v.y, yaw(q)))
+
+    def tf_errors(self, stamps, poses):
+        """REP-105 check: map -> odom composed with the odometry pose at the transform's
+        stamp must put the vehicle where the truth is (up to the localization error)."""
+        odom = sorted(self.odom)
+        ostamps = [o[0] for o in odom]
+        errors = []
+        for t, x, y, a in self.map_odom:
+            k = bisect.bisect_left(ostamps, t)
+            if k == 0 or k == len(odom):
+                continue
+            o = odom[k] if abs(ostamps[k] - t) < abs(ostamps[k - 1] - t) else odom[k - 1]
+            truth = self.truth_at(stamps, poses, t)
+            if truth is None or abs(o[0] - t) > 0.05:
+                continue
+            bx = x + math.cos(a) * o[1] - math.sin(a) * o[2]
+            by = y + math.sin(a) * o[1] + math.cos(a) * o[2]
+            errors.append(math.hypot(bx - truth[0], by - truth[1]))
+        return errors
 
     def on_truth(self, m):
         self.truth.append((m.header.stamp.to_sec(), m.pose.position.x, m.pose.position.y))
@@ -93,6 +134,9 @@ class Monitor:
                                          max(1, len([r for r in scored if r[2] >= confident]))),
             "output_rate_hz": (len(rows) - 1) / (walls[-1] - walls[0]) if len(rows) > 1 and walls[-1] > walls[0] else 0.0,
         }
+        tf_errors = self.tf_errors(stamps, poses)
+        s["tf_transforms"] = len(self.map_odom)
+        s["tf_error_p50_m"] = percentile(tf_errors, 50)
         s.update(self.kidnap(poses, rows, confident))
         return s
 
@@ -130,6 +174,8 @@ def report(s):
              "final: %s, %.2f m off; confident (>= %.2f) false fixes (> 5 m): %d; confident within 2 m: %.1f%%" % (
                  s["final_status"], s["final_error_m"], s["confidence_threshold"], s["confident_false_fixes"],
                  100 * s["within_2m_when_confident"])]
+    lines.append("tf %s -> %s: %d transforms; with odometry, median %.2f m from the truth" % (
+        "map", "odom", s["tf_transforms"], s["tf_error_p50_m"]))
     if s.get("kidnap"):
         lines.append("kidnap: doubted after %.1f m, re-localized after %.1f m" % (
             s["kidnap_doubt_after_m"], s["kidnap_relocalized_after_m"]))

@@ -6,11 +6,13 @@
   <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
   <arg name="scan_topic" default="gpr/scan"/>
   <arg name="odom_topic" default="odom"/>
+  <arg name="fix_topic" default="gps/fix"/>  <!-- used with gps_prior: true -->
   <node pkg="edenet_localization" type="localizer_node" name="$(arg name)" output="screen" required="true">
     <rosparam command="load" file="$(arg config)"/>
     <param name="map" value="$(arg map)"/>
     <param name="weights" value="$(arg weights)"/>
     <remap from="gpr/scan" to="$(arg scan_topic)"/>
     <remap from="odom" to="$(arg odom_topic)"/>
+    <remap from="gps/fix" to="$(arg fix_topic)"/>
   </node>
 </launch>

@@ -7,6 +7,7 @@
   <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
   <arg name="scan_topic" default="gpr/scan"/>
   <arg name="odom_topic" default="odom"/>
+  <arg name="fix_topic" default="gps/fix"/>  <!-- used with gps_prior: true -->
   <arg name="bond" default="true"/>  <!-- false: load with no bond (tests; avoids a teardown race) -->
   <arg     if="$(arg bond)" name="bond_flag" value=""/>
   <arg unless="$(arg bond)" name="bond_flag" value="--no-bond"/>
@@ -17,5 +18,6 @@
     <param name="weights" value="$(arg weights)"/>
     <remap from="gpr/scan" to="$(arg scan_topic)"/>
     <remap from="odom" to="$(arg odom_topic)"/>
+    <remap from="gps/fix" to="$(arg fix_topic)"/>
   </node>
 </launch>

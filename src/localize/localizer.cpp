@@ -144,6 +144,10 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   }
   evidence = std::clamp(evidence, 1e-3, 1.0);
   search(descriptor_.data(), out);
+  const double now = w.stamp(w.size() - 1);
+  if (config_.gps_prior.enabled && have_fix_ && std::fabs(now - fix_stamp_) <= config_.gps_prior.max_age_s) {
+    filter_.applyPrior(fix_easting_, fix_northing_, std::max(fix_sigma_, config_.gps_prior.sigma_m), evidence);
+  }
   filter_.update(descriptor_.data(), neighbors_, evidence);
   ++updates_;
 
@@ -165,6 +169,14 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   }
   *produced = true;
   return result;
+}
+
+void Localizer::setGpsFix(double stamp, double easting, double northing, double sigma_m) {
+  have_fix_ = true;
+  fix_stamp_ = stamp;
+  fix_easting_ = easting;
+  fix_northing_ = northing;
+  fix_sigma_ = sigma_m;
 }
 
 void Localizer::search(const float* query, LocalizerOutput* out) {

@@ -46,6 +46,16 @@ FilterConfig readFilterConfig(ParamReader& p) {
   return c;
 }
 
+GpsPriorConfig readGpsPriorConfig(ParamReader& p) {
+  GpsPriorConfig c;
+  c.enabled = p.get("gps_prior", c.enabled);
+  c.sigma_m = p.get("gps_prior_sigma_m", c.sigma_m);
+  c.max_age_s = p.get("gps_prior_max_age_s", c.max_age_s);
+  p.requireRange("gps_prior_sigma_m", c.sigma_m, 0.1, 1e4);
+  p.requireRange("gps_prior_max_age_s", c.max_age_s, 0.01, 3600.0);
+  return c;
+}
+
 OutputConfig readOutputConfig(ParamReader& p) {
   OutputConfig c;
   c.map_frame = p.get("map_frame", c.map_frame);
@@ -71,6 +81,7 @@ LocalizerConfig readLocalizerConfig(ParamReader& p) {
   c.window = readWindowConfig(p);
   c.search = readSearchConfig(p);
   c.filter = readFilterConfig(p);
+  c.gps_prior = readGpsPriorConfig(p);
   c.output = readOutputConfig(p);
   c.weights = p.get("weights", c.weights);
   c.map = p.get("map", c.map);

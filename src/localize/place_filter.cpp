@@ -188,6 +188,21 @@ void PlaceFilter::update(const float* query, const std::vector<Neighbor>& retrie
   resampleIfDegenerate();
 }
 
+void PlaceFilter::applyPrior(double easting, double northing, double sigma_m, double evidence) {
+  if (particles_.empty() || !(sigma_m > 0)) return;
+  const double two_s2 = 2.0 * sigma_m * sigma_m;
+  const double floor = std::exp(-9.0 / 2.0);  // beyond 3 sigma the fix says nothing more
+  double x = 0.0, y = 0.0;
+  for (Particle& p : particles_) {
+    track_.positionAt(p.run, p.arc, &x, &y);
+    const double d2 = (x - easting) * (x - easting) + (y - northing) * (y - northing);
+    p.weight *= std::pow(std::exp(-d2 / two_s2) + floor, evidence);
+  }
+  // The off-map hypothesis is as likely as a place at the fix's 1-sigma distance.
+  null_weight_ *= std::pow(std::exp(-0.5) + floor, evidence);
+  normalize();
+}
+
 FilterEstimate PlaceFilter::estimate() const {
   FilterEstimate e;
   if (particles_.empty()) return e;

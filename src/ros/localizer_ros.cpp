@@ -5,6 +5,7 @@
 
 #include <tf2/utils.h>
 
+#include "edenet_localization/geo/utm.hpp"
 #include "edenet_localization/ros/conversions.hpp"
 #include "edenet_localization/ros/param_reader.hpp"
 
@@ -45,6 +46,7 @@ LocalizerRos::LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
   fix_pub_ = nh.advertise<sensor_msgs::NavSatFix>("localization/fix", 20);
   scan_sub_ = nh.subscribe("gpr/scan", 200, &LocalizerRos::scanCallback, this);
   odom_sub_ = nh.subscribe("odom", 200, &LocalizerRos::odomCallback, this);
+  if (params_.gps_prior.enabled) fix_sub_ = nh.subscribe("gps/fix", 20, &LocalizerRos::fixCallback, this);
   // The timer fires even when no scan arrives, so silence shows up as an error.
   diagnostics_timer_ = private_nh.createTimer(ros::Duration(params_.diagnostics_period_s),
                                               [this](const ros::TimerEvent&) { updater_.force_update(); });
@@ -64,6 +66,10 @@ void LocalizerRos::scanCallback(const edenet_localization::GprScanConstPtr& msg)
   if (localizer_->pipeline().distanceMode()) {
     std::lock_guard<std::mutex> lock(odom_mutex_);
     if (!travelled_.at(sweep_.stamp, &distance)) distance = edenet::ScanPipeline::kNoDistance;
+  }
+  {
+    std::lock_guard<std::mutex> lock(odom_mutex_);
+    if (have_fix_) localizer_->setGpsFix(fix_.stamp, fix_.easting, fix_.northing, fix_.sigma);
   }
   bool produced = false;
   const edenet::PushResult result = localizer_->push(sweep_, distance, &output_, &produced);
@@ -130,6 +136,25 @@ void LocalizerRos::odomCallback(const nav_msgs::OdometryConstPtr& msg) {
   }
 }
 
+void LocalizerRos::fixCallback(const sensor_msgs::NavSatFixConstPtr& msg) {
+  ++fixes_received_;
+  if (msg->status.status < sensor_msgs::NavSatStatus::STATUS_FIX || !std::isfinite(msg->latitude) ||
+      !std::isfinite(msg->longitude) || std::fabs(msg->latitude) > 84.0) {
+    ++fixes_ignored_;  // no fix, or outside UTM
+    return;
+  }
+  const edenet::DescriptorMap& map = localizer_->map();
+  edenet::geo::Utm utm = edenet::geo::toUtm({msg->latitude, msg->longitude}, map.meta.utm_zone);
+  if (utm.north != map.meta.northern) utm.northing += utm.north ? 1e7 : -1e7;  // the map's false northing
+  double sigma = 0.0;
+  if (msg->position_covariance_type != sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN) {
+    sigma = std::sqrt(std::max(msg->position_covariance[0], msg->position_covariance[4]));
+  }
+  std::lock_guard<std::mutex> lock(odom_mutex_);
+  fix_ = {msg->header.stamp.toSec(), utm.easting, utm.northing, std::isfinite(sigma) ? sigma : 0.0};
+  have_fix_ = true;
+}
+
 void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status) {
   const double now = ros::WallTime::now().toSec();
   const uint64_t received = received_;
@@ -150,6 +175,10 @@ void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("input rate (Hz)", rate);
   status.add("expected rate (Hz)", params_.expected_rate_hz);
   status.add("odometry messages", static_cast<uint64_t>(odom_received_));
+  if (params_.gps_prior.enabled) {
+    status.add("gps fixes", static_cast<uint64_t>(fixes_received_));
+    status.add("gps fixes ignored (no fix)", static_cast<uint64_t>(fixes_ignored_));
+  }
   const double silence = received > 0 ? now - last_receipt_wall_ : INFINITY;
   status.add("seconds since last sweep", silence);
   if (received > 0) status.add("last sweep age (s)", ros::Time::now().toSec() - last_stamp_);

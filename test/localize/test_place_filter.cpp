@@ -259,3 +259,38 @@ TEST(FilterConfig, ValidateNamesTheParameter) {
   c.lost_confidence = 0.9;
   EXPECT_NE(c.validate().find("filter_lost_confidence"), std::string::npos);
 }
+
+TEST(PlaceFilter, GpsPriorPicksTheRightOneOfTwoIdenticalRoads) {
+  // Two runs with the same ground (identical descriptors) on roads 200 m apart: the GPR
+  // alone cannot tell them apart; a fix 6 m off road B (sigma 10 m) can.
+  const Field field(11);
+  DescriptorMap map;
+  map.dim = kDim;
+  map.meta.utm_zone = 19;
+  map.meta.runs = {"road A", "road B"};
+  for (uint16_t run = 0; run < 2; ++run) {
+    for (double s = 0; s <= 300.0; s += kSpacing) {
+      map.add(field.at(s).data(), 300000.0 + s, 4700000.0 + 200.0 * run, 0.0f, run, run * 1000.0 + s);
+    }
+  }
+  MapTrack track(map);
+  IndexConfig linear;
+  linear.type = "linear";
+  DescriptorIndex index(map.descriptors.data(), map.size(), kDim, linear);
+  PlaceFilter filter(track, FilterConfig());
+  std::mt19937 rng(12);
+  FilterEstimate e;
+  for (int i = 0; i < 40; ++i) {
+    const double s = 100.0 + i;
+    filter.predict(1.0);
+    const std::vector<float> q = field.at(s, 0.3, &rng);
+    std::vector<Neighbor> nn;
+    index.knn(q.data(), 10, &nn);
+    filter.applyPrior(300000.0 + s + 3.0, 4700000.0 + 200.0 - 5.0, 10.0, 1.0);
+    filter.update(q.data(), nn);
+    e = filter.estimate();
+  }
+  EXPECT_NEAR(e.northing, 4700200.0, 1.0);  // road B
+  EXPECT_NEAR(e.easting, 300139.0, 1.5);
+  EXPECT_EQ(e.status, FilterStatus::kTracking);
+}

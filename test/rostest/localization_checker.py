@@ -27,6 +27,9 @@ class LocalizationChecker(unittest.TestCase):
         self.assertLessEqual(s["final_error_m"], p("max_final_error_m", 3.0), report(s))
         self.assertEqual(s["final_status"], "tracking", report(s))
         self.assertGreaterEqual(s["within_2m_when_confident"], p("min_within_2m_when_confident", 0.8), report(s))
+        # REP-105: map -> odom on tf, consistent with the pose output and the odometry.
+        self.assertGreater(s["tf_transforms"], 100, report(s))
+        self.assertLessEqual(s["tf_error_p50_m"], p("max_median_error_m", 2.0) + 0.5, report(s))
         if p("kidnap", False):
             self.assertTrue(s["kidnap"], "no jump in the ground truth: not a kidnap bag")
             self.assertLessEqual(s["kidnap_doubt_after_m"], p("max_doubt_after_m", 15.0), report(s))

@@ -52,6 +52,9 @@ class Localizer {
   /// Pushes one sweep (`distance_m`: travelled distance at its stamp, needed in distance
   /// mode). When the window produced a new estimate, fills *out and sets *produced.
   PushResult push(const Sweep& sweep, double distance_m, LocalizerOutput* out, bool* produced);
+  /// A GPS fix (already in the map's UTM zone) used as a weak prior by the following
+  /// updates while it is younger than gps_prior.max_age_s; ignored unless enabled.
+  void setGpsFix(double stamp, double easting, double northing, double sigma_m);
   /// Empties the window and forgets every hypothesis (the vehicle was moved).
   void reset();
 
@@ -78,6 +81,8 @@ class Localizer {
   bool have_descriptor_ = false;
   double distance_at_update_ = 0.0;  // travelled distance of the last filter update
   bool have_update_distance_ = false;
+  bool have_fix_ = false;
+  double fix_stamp_ = 0.0, fix_easting_ = 0.0, fix_northing_ = 0.0, fix_sigma_ = 0.0;
   FilterStatus last_status_ = FilterStatus::kInitializing;  // of the previous update
   uint64_t updates_ = 0, global_searches_ = 0, since_global_ = 0;
 };

@@ -21,6 +21,13 @@ struct SearchConfig {
   int checks = 0;                 ///< FLANN leaves visited per query; 0 = as stored in the map
 };
 
+/// A GPS fix as a weak prior (sensor_msgs/NavSatFix on `gps/fix`).
+struct GpsPriorConfig {
+  bool enabled = false;
+  double sigma_m = 10.0;   ///< 1-sigma of the prior at least (the fix's covariance if larger)
+  double max_age_s = 2.0;  ///< older fixes are ignored
+};
+
 /// Frames and topics of the outputs (REP-105).
 struct OutputConfig {
   std::string map_frame = "utm";        ///< frame of the pose output (UTM of the map)
@@ -36,6 +43,7 @@ struct LocalizerConfig {
   WindowConfig window;
   SearchConfig search;
   FilterConfig filter;
+  GpsPriorConfig gps_prior;
   OutputConfig output;
   std::string weights;                    ///< EDENet weights file (required by the localizer)
   std::string map;                        ///< map file from build_map (required by the localizer)

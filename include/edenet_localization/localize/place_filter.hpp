@@ -87,6 +87,11 @@ class PlaceFilter {
   /// each carries only a fraction of an independent observation (the localizer passes
   /// the distance moved over evidence_length_m).
   void update(const float* query, const std::vector<Neighbor>& retrieved, double evidence = 1.0);
+  /// A weak absolute prior (e.g. a consumer GPS fix in the map's UTM zone): weighs each
+  /// hypothesis by a Gaussian of `sigma_m` around (easting, northing), with a floor so a
+  /// wrong fix cannot erase the true place, tempered by `evidence` like update(). Call
+  /// before update() of the same window.
+  void applyPrior(double easting, double northing, double sigma_m, double evidence);
   /// The current answer (computed on demand: O(particles^2)).
   FilterEstimate estimate() const;
   /// Map entries within `radius_m` along the runs of the particles' places (for a

@@ -2,7 +2,8 @@
 // every subscription, publisher, parameter and diagnostic; the algorithm is the ROS-free
 // edenet::Localizer (scan core -> EDENet -> map search -> place filter).
 //
-// In:  gpr/scan (GprScan), odom (nav_msgs/Odometry; distance resampling, motion, tf).
+// In:  gpr/scan (GprScan), odom (nav_msgs/Odometry; distance resampling, motion, tf),
+//      gps/fix (sensor_msgs/NavSatFix; only with gps_prior: true, a weak prior).
 // Out: localization (Localization), localization/pose (PoseWithCovarianceStamped in
 //      map_frame), localization/fix (NavSatFix), tf map_frame -> odom_frame (with
 //      odometry) or map_frame -> base_frame (without), /diagnostics.
@@ -21,6 +22,7 @@
 #include <string>
 
 #include <nav_msgs/Odometry.h>
+#include <sensor_msgs/NavSatFix.h>
 
 #include "edenet_localization/GprScan.h"
 #include "edenet_localization/core/travelled_distance.hpp"
@@ -42,6 +44,7 @@ class LocalizerRos {
  private:
   void scanCallback(const edenet_localization::GprScanConstPtr& msg);
   void odomCallback(const nav_msgs::OdometryConstPtr& msg);
+  void fixCallback(const sensor_msgs::NavSatFixConstPtr& msg);
   void publish(const edenet::LocalizerOutput& out);
   void countPush(const edenet::PushResult& result);
   void diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status);
@@ -55,11 +58,17 @@ class LocalizerRos {
   edenet::Sweep sweep_;  // reused per callback
   edenet::LocalizerOutput output_;
 
-  ros::Subscriber scan_sub_, odom_sub_;
+  ros::Subscriber scan_sub_, odom_sub_, fix_sub_;
   ros::Publisher localization_pub_, pose_pub_, fix_pub_;
   tf2_ros::TransformBroadcaster tf_;
   edenet::TravelledDistance travelled_;  // guarded by odom_mutex_
   OdomPoses odom_poses_;                 // guarded by odom_mutex_
+  struct Fix {
+    double stamp = 0.0, easting = 0.0, northing = 0.0, sigma = 0.0;
+  };
+  Fix fix_;                              // latest usable GPS fix, guarded by odom_mutex_
+  bool have_fix_ = false;                // guarded by odom_mutex_
+  std::atomic<uint64_t> fixes_received_{0}, fixes_ignored_{0};
   std::mutex odom_mutex_;
   std::atomic<uint64_t> odom_received_{0};
   diagnostic_updater::Updater updater_;

@@ -10,11 +10,11 @@ def available(build):
     return os.access(tool(build, "localize_bag"), os.X_OK)
 
 
-def _common(config, sets, quiet=True):
+def _common(config, sets):
     args = ["--config", config]
     for kv in sets:
         args += ["--set", kv]
-    return args + (["--quiet"] if quiet else [])
+    return args + ["--quiet"]
 
 
 def build_map(build, bags, weights, out, config, sets, utm_zone=None):
@@ -24,8 +24,7 @@ def build_map(build, bags, weights, out, config, sets, utm_zone=None):
     args = sum((["--bag", b] for b in bags), []) + ["--weights", weights, "--out", out]
     if utm_zone:
         args += ["--utm-zone", utm_zone]
-    # no --quiet: build_map of this tree crashes (SIGSEGV) with --quiet on a full-size bag
-    run_tool(build, "build_map", args + _common(config, sets, quiet=False))
+    run_tool(build, "build_map", args + _common(config, sets))
     return out
 
 

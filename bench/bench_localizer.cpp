@@ -9,6 +9,8 @@
 // Usage: bench_localizer [--map MAP.h5] [--bag QUERY.bag] [--entries N]
 //   (defaults: the rostest data in <build>/test_data, made by the tests target)
 #include <algorithm>
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,8 +27,16 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Thread CPU time: unlike wall time it excludes the time this thread was preempted, so
+// it measures the work even while other processes load the machine.
+double cpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 struct Result {
-  std::vector<double> ms;
+  std::vector<double> ms, cpu_ms;
   size_t outputs = 0, tracking = 0, within2 = 0;
   uint64_t global = 0;
 };
@@ -71,7 +81,9 @@ Result replay(const edenet::LocalizerConfig& config, const edenet::WeightsFile& 
     if (!bag.distanceAt(sweep.stamp, &distance)) distance = NAN;
     bool produced = false;
     const auto t0 = Clock::now();
+    const double c0 = cpuMs();
     localizer.push(sweep, distance, &out, &produced);
+    r.cpu_ms.push_back(cpuMs() - c0);
     r.ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     if (produced) {
       ++r.outputs;
@@ -89,9 +101,10 @@ Result replay(const edenet::LocalizerConfig& config, const edenet::WeightsFile& 
 }
 
 void print(const char* label, size_t entries, const Result& r) {
-  std::printf("%-22s %8zu entries: per sweep p50 %.3f  p90 %.3f  p99 %.3f  max %.2f ms; %zu outputs, %.1f%% tracking,"
-              " %.1f%% within 2 m; whole-map searches %.1f%% of sweeps\n",
-              label, entries, pct(r.ms, 50), pct(r.ms, 90), pct(r.ms, 99), pct(r.ms, 100), r.outputs,
+  std::printf("%-20s %7zu entries: per sweep wall p50 %.3f p99 %.3f max %.2f ms | CPU p50 %.3f p99 %.3f max %.2f ms;"
+              " %zu outputs, %.1f%% tracking, %.1f%% within 2 m; whole-map searches %.1f%% of sweeps\n",
+              label, entries, pct(r.ms, 50), pct(r.ms, 99), pct(r.ms, 100), pct(r.cpu_ms, 50), pct(r.cpu_ms, 99),
+              pct(r.cpu_ms, 100), r.outputs,
               100.0 * r.tracking / std::max<size_t>(1, r.outputs), 100.0 * r.within2 / std::max<size_t>(1, r.outputs),
               100.0 * r.global / std::max<size_t>(1, r.ms.size()));
 }
@@ -128,8 +141,10 @@ int main(int argc, char** argv) {
                 std::chrono::duration<double>(Clock::now() - t0).count());
     const Result large = replay(config, model.weights, std::move(big), bag);
     print("with 1M distractors", big_size, large);
-    std::printf("p99 ratio (1M / real map): %.2fx; target p99 <= 2 ms: %s\n", pct(large.ms, 99) / pct(small.ms, 99),
-                pct(large.ms, 99) <= 2.0 ? "met" : "MISSED");
+    std::printf("p99 ratio (1M / real map): wall %.2fx, CPU %.2fx; target p99 <= 2 ms: wall %s, CPU %s"
+                " (load average now: wall time includes preemption by other processes)\n",
+                pct(large.ms, 99) / pct(small.ms, 99), pct(large.cpu_ms, 99) / pct(small.cpu_ms, 99),
+                pct(large.ms, 99) <= 2.0 ? "met" : "MISSED", pct(large.cpu_ms, 99) <= 2.0 ? "met" : "MISSED");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_localizer: %s\n", e.what());
     return 1;

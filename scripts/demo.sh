@@ -50,7 +50,7 @@ diag=$!
 sleep 3
 
 echo "== rosbag play $RUNS/query_rainy.bag (rainy, lane offset 0.2 m, consumer GPS unused)"
-"$ENV" rosbag play --quiet "$RUNS/query_rainy.bag"
+"$ENV" rosbag play --quiet --delay 2 "$RUNS/query_rainy.bag"  # --delay: subscribers connect first
 wait $score || { cat "$DEMO/score.txt"; echo "demo FAILED: no localization output (see $DEMO/localizer.log)" >&2; exit 1; }
 wait $diag || true
 echo "== localization against ground truth"

@@ -73,7 +73,7 @@ def main():
           f"{v('Localization', 'map checksum')[:16]}")
     print(f"global searches   : {v('Localization', 'global searches')}")
     print(f"processing (ms)   : mean {v('Localization', 'processing mean (ms)')}, "
-          f"max {v('Localization', 'processing max (ms)')} (last diagnostics period)")
+          f"max {v('Localization', 'processing max (ms)')} (last diagnostics period with sweeps)")
     accepted = float(v("GPR input", "accepted", "0"))
     return 0 if accepted > 0 else 1
 

@@ -246,8 +246,12 @@ void LocalizerRos::diagnoseLocalization(diagnostic_updater::DiagnosticStatusWrap
   status.add("global searches", localizer_->globalSearches());
   {
     std::lock_guard<std::mutex> lock(messages_mutex_);
-    status.add("processing mean (ms)", busy_count_ ? busy_sum_ms_ / busy_count_ : 0.0);
-    status.add("processing max (ms)", busy_max_ms_);
+    if (busy_count_ > 0) {  // otherwise keep reporting the last period that had sweeps
+      reported_busy_mean_ms_ = busy_sum_ms_ / busy_count_;
+      reported_busy_max_ms_ = busy_max_ms_;
+    }
+    status.add("processing mean (ms)", reported_busy_mean_ms_);
+    status.add("processing max (ms)", reported_busy_max_ms_);
     busy_sum_ms_ = busy_max_ms_ = 0.0;
     busy_count_ = 0;
   }

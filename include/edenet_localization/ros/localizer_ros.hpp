@@ -90,6 +90,7 @@ class LocalizerRos {
   // last diagnostics.
   std::string last_reset_message_, last_reject_message_;
   double busy_max_ms_ = 0.0, busy_sum_ms_ = 0.0;
+  double reported_busy_mean_ms_ = 0.0, reported_busy_max_ms_ = 0.0;
   uint64_t busy_count_ = 0;
   std::mutex messages_mutex_;
 };

@@ -40,22 +40,13 @@ struct Args {
 
 Args parse(int argc, char** argv) {
   Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(flag + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (parseCommonFlag(flag, value, &a.common)) continue;
-    } catch (const std::invalid_argument& e) {
-      usage(e.what());
-    }
+  parseFlags(argc, argv, &a.common, [&a](const std::string& flag, const std::function<std::string()>& value) {
     if (flag == "--bag") a.bag = value();
     else if (flag == "--out") a.out = value();
     else if (flag == "--references") a.references = std::stoi(value());
-    else usage("unknown argument '" + flag + "'");
-  }
+    else return false;
+    return true;
+  }, usage);
   if (a.bag.empty() || a.out.empty()) usage("--bag and --out are required");
   return a;
 }

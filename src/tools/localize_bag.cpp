@@ -4,7 +4,7 @@
 // localizer's, not an approximation. Writes one CSV row per estimate, with the bag's
 // ground truth (pose topic or GPS) beside it, and prints a summary.
 //
-// Usage: rosrun edenet_localization localize_bag --map MAP.h5 --weights W.edenet --bag Q.bag
+// Usage: rosrun edenet_localization localize_bag --map MAP.h5 [--weights W.edenet] --bag Q.bag
 //          --out OUT.csv [--config YAML] [--set key=value]... [--scan-topic T] ... [--quiet]
 #include <algorithm>
 #include <chrono>
@@ -14,6 +14,8 @@
 #include <iostream>
 #include <string>
 #include <vector>
+
+#include <ros/package.h>
 
 #include "edenet_localization/core/atomic_file.hpp"
 #include "edenet_localization/localize/localizer.hpp"
@@ -37,23 +39,14 @@ struct Args {
 
 Args parse(int argc, char** argv) {
   Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(flag + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (parseCommonFlag(flag, value, &a.common)) continue;
-    } catch (const std::invalid_argument& e) {
-      usage(e.what());
-    }
+  parseFlags(argc, argv, &a.common, [&a](const std::string& flag, const std::function<std::string()>& value) {
     if (flag == "--bag") a.bag = value();
     else if (flag == "--out") a.out = value();
     else if (flag == "--map") a.common.sets.emplace_back("map", value());
     else if (flag == "--weights") a.common.sets.emplace_back("weights", value());
-    else usage("unknown argument '" + flag + "'");
-  }
+    else return false;
+    return true;
+  }, usage);
   if (a.bag.empty() || a.out.empty()) usage("--bag and --out are required");
   return a;
 }
@@ -65,7 +58,10 @@ double percentile(std::vector<double> v, double p) {
 }
 
 int run(const Args& args) {
-  const edenet::LocalizerConfig config = loadConfig(args.common);
+  edenet::LocalizerConfig config = loadConfig(args.common);
+  if (config.weights.empty()) {  // as localizer.launch: the shipped weights by default
+    config.weights = ros::package::getPath("edenet_localization") + "/config/weights/edenet_grounded_v1.edenet";
+  }
   edenet::LocalizerModel model = edenet::loadLocalizerModel(config);
   edenet::Localizer localizer(config, model.weights, std::move(model.map));
   const edenet::DescriptorMap& map = localizer.map();

@@ -35,6 +35,24 @@ bool parseCommonFlag(const std::string& flag, const std::function<std::string()>
   return true;
 }
 
+void parseFlags(int argc, char** argv, CommonArgs* common,
+                const std::function<bool(const std::string& flag, const std::function<std::string()>& value)>& own,
+                const std::function<void(const std::string& error)>& usage) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    const std::function<std::string()> value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(flag + " needs a value");
+      return argv[++i];
+    };
+    try {
+      if (parseCommonFlag(flag, value, common)) continue;
+      if (!own(flag, value)) usage("unknown argument '" + flag + "'");
+    } catch (const std::invalid_argument& e) {  // a malformed --set, a non-number
+      usage(flag + ": " + e.what());
+    }
+  }
+}
+
 edenet::LocalizerConfig loadConfig(const CommonArgs& args) {
   const std::string path =
       args.config.empty() ? ros::package::getPath("edenet_localization") + "/config/localizer.yaml" : args.config;

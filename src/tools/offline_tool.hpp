@@ -30,6 +30,12 @@ constexpr char kCommonUsage[] =
 /// Throws std::invalid_argument on a malformed --set.
 bool parseCommonFlag(const std::string& flag, const std::function<std::string()>& value, CommonArgs* args);
 
+/// Walks argv: common flags into *common, the tool's own through `own` (false: unknown
+/// flag). `usage(error)` must not return (print and exit).
+void parseFlags(int argc, char** argv, CommonArgs* common,
+                const std::function<bool(const std::string& flag, const std::function<std::string()>& value)>& own,
+                const std::function<void(const std::string& error)>& usage);
+
 /// The configuration the tool runs with; throws edenet::ConfigError naming the key.
 edenet::LocalizerConfig loadConfig(const CommonArgs& args);
 

@@ -1,0 +1,69 @@
+"""localize_bag (the localizer class replayed offline) end to end on simulator bags: a
+sunny revisit of a mapped road localizes within a metre nearly all the time; a map made
+with other weights, or no map at all, is refused by name and writes nothing."""
+import csv
+import os
+import statistics
+import subprocess
+
+import pytest
+
+from tools import devel_tool
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_v1.edenet")
+OTHER_WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_conv_v1.edenet")
+
+
+def run(tool, *args):
+    return subprocess.run([devel_tool(tool), *args], capture_output=True, text=True)
+
+
+@pytest.fixture(scope="module")
+def survey(tmp_path_factory):
+    d = tmp_path_factory.mktemp("localize_bag")
+    sim = ["--world-seed", "3", "--sensor", "grounded", "--quiet"]
+    r = run("gpr_simulate", *sim, "--run-seed", "1", "--start", "50", "--length", "150", "--out", str(d / "map.bag"))
+    assert r.returncode == 0, r.stderr
+    r = run("gpr_simulate", *sim, "--run-seed", "9", "--start", "70", "--length", "100", "--out", str(d / "query.bag"))
+    assert r.returncode == 0, r.stderr
+    r = run("build_map", "--bag", str(d / "map.bag"), "--weights", WEIGHTS, "--out", str(d / "map.h5"),
+            "--utm-zone", "19N", "--quiet")
+    assert r.returncode == 0, r.stderr
+    return d
+
+
+def test_a_sunny_revisit_localizes_within_a_metre(survey):
+    out = survey / "estimates.csv"
+    r = run("localize_bag", "--map", str(survey / "map.h5"), "--weights", WEIGHTS, "--bag", str(survey / "query.bag"),
+            "--out", str(out), "--quiet")
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.DictReader(open(out)))
+    assert list(rows[0]) == ["stamp", "status", "easting", "northing", "confidence", "stddev_m", "map_entry",
+                             "descriptor_distance", "truth_easting", "truth_northing", "error_m", "latency_ms",
+                             "raw_confidence"]
+    # 100 m driven, the first window full after 5 m: ~95 m of estimates at ~8 m/s, 126 Hz.
+    assert 1000 < len(rows) < 1700
+    tracking = [r for r in rows if r["status"] == "tracking"]
+    assert len(tracking) >= 0.9 * len(rows)
+    assert statistics.median(float(r["error_m"]) for r in tracking) < 1.0
+    assert max(float(r["error_m"]) for r in rows[len(rows) // 2:]) < 3.0  # converged, stays
+    assert all(0.0 <= float(r["confidence"]) <= 1.0 for r in rows)
+    assert "tracking" in r.stdout  # the summary line
+
+
+def test_a_map_from_other_weights_or_no_map_is_refused_and_writes_nothing(survey):
+    out = survey / "refused.csv"
+    r = run("localize_bag", "--map", str(survey / "map.h5"), "--weights", OTHER_WEIGHTS,
+            "--bag", str(survey / "query.bag"), "--out", str(out), "--quiet")
+    assert r.returncode == 1
+    assert "built with weights" in r.stderr and "rebuild the map" in r.stderr, r.stderr
+    r = run("localize_bag", "--weights", WEIGHTS, "--bag", str(survey / "query.bag"), "--out", str(out), "--quiet")
+    assert r.returncode == 1 and "parameter map is empty" in r.stderr, r.stderr
+    r = run("localize_bag", "--map", str(survey / "map.h5"), "--bag", str(survey / "query.bag"), "--out", str(out),
+            "--set", "window_spacing_m=0.1")
+    assert r.returncode == 1 and "trained with window_spacing_m = 0.05" in r.stderr, r.stderr
+    r = run("localize_bag", "--map", str(survey / "map.h5"), "--bag", str(survey / "query.bag"), "--out", str(out),
+            "--set", "filter_particles=3")
+    assert r.returncode == 1 and "filter_particles = 3" in r.stderr, r.stderr
+    assert not out.exists()

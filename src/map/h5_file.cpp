@@ -34,7 +34,7 @@ std::string shape(const std::vector<hsize_t>& d) {
 // written): ask for transparent huge pages (512x fewer faults) and fault it in from two
 // threads. Advice only: where the kernel refuses, the first write faults as usual.
 void prepareLargeBuffer(void* data, std::size_t size) {
-  constexpr std::size_t kLarge = 64u << 20, kHuge = 2u << 20;
+  constexpr std::size_t kLarge = 32u << 20, kHuge = 2u << 20;
   if (size < kLarge) return;
   const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~std::uintptr_t(kHuge - 1);
   const auto end = (reinterpret_cast<std::uintptr_t>(data) + size) & ~std::uintptr_t(kHuge - 1);

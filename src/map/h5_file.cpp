@@ -65,19 +65,6 @@ bool preadAll(int fd, char* out, std::size_t size, off_t offset) {
   return true;
 }
 
-class Fd {
- public:
-  explicit Fd(int fd) : fd_(fd) {}
-  ~Fd() {
-    if (fd_ >= 0) close(fd_);
-  }
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  operator int() const { return fd_; }
-
- private:
-  int fd_;
-};
 }  // namespace
 
 H5Writer::H5Writer(const std::string& path) : path_(path), tmp_(path + ".tmp." + std::to_string(getpid())) {
@@ -211,9 +198,15 @@ bool H5Reader::readDirect(const char* name, hid_t set, hid_t mem_type, void* out
   const haddr_t offset = H5Dget_offset(set);
   if (offset == HADDR_UNDEF || H5Dget_storage_size(set) != size) return false;
 
-  const Fd fd(open(path_.c_str(), O_RDONLY | O_CLOEXEC));
+  // HDF5's own descriptor (the default sec2 driver), not the path opened again: the bytes
+  // come from the very file whose metadata was read, even if the path is renamed over.
+  H5Handle fapl(H5Fget_access_plist(file_), H5Pclose);
+  if (!fapl.ok() || H5Pget_driver(fapl) != H5FD_SEC2) return false;
+  int* handle = nullptr;
+  if (H5Fget_vfd_handle(file_, H5P_DEFAULT, reinterpret_cast<void**>(&handle)) < 0 || handle == nullptr) return false;
+  const int fd = *handle;
   struct stat st;
-  if (fd < 0 || fstat(fd, &st) != 0) fail("cannot be read (missing?)");
+  if (fd < 0 || fstat(fd, &st) != 0) return false;
   if (offset > static_cast<haddr_t>(st.st_size) || size > static_cast<haddr_t>(st.st_size) - offset) {
     fail(std::string("dataset '") + name + "' extends past the end of the file (truncated?)");
   }

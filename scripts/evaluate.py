@@ -283,16 +283,23 @@ def run_online(a, groups, specs, progress):
 
 
 def pooled_online(rows):
+    """Per condition over the worlds: output-weighted fraction localized, false-fix rate and
+    calibration error; percentiles, time to first fix and latency do not pool, so the worst
+    query run's value is reported."""
     out = {}
     for c in dict.fromkeys(r["condition"] for r in rows):
         rs = [r for r in rows if r["condition"] == c]
-        n = sum(r["outputs"] for r in rs)
+        n = max(sum(r["outputs"] for r in rs), 1)
+        worst = {k: max((r[k] for r in rs if r[k] is not None), default=None)
+                 for k in ("error_p50_m", "error_p95_m", "error_p99_m", "time_to_first_fix_s",
+                           "latency_p50_ms", "latency_p99_ms")}
         out[c] = {"outputs": n, "query_runs": len(rs),
-                  "fraction_localized": sum(r["fraction_localized"] * r["outputs"] for r in rs) / max(n, 1),
-                  # percentiles do not pool: the worst run's value is reported
-                  "error_p50_m": max(r["error_p50_m"] for r in rs), "error_p95_m": max(r["error_p95_m"] for r in rs),
-                  "error_p99_m": max(r["error_p99_m"] for r in rs),
-                  "confident_false_fixes": sum(r["confident_false_fixes"] for r in rs)}
+                  "fraction_localized": sum(r["fraction_localized"] * r["outputs"] for r in rs) / n,
+                  "confident_false_fixes": sum(r["confident_false_fixes"] for r in rs),
+                  "confident_false_fix_rate": sum(r["confident_false_fixes"] for r in rs) / n,
+                  "expected_calibration_error": sum((r["expected_calibration_error"] or 0) * r["outputs"]
+                                                    for r in rs) / n,
+                  **worst}
     return out
 
 
@@ -340,7 +347,7 @@ def main(argv=None):
     title = a.title or (f"{manifest['suite']} (version {manifest['version']}, {a.subset} worlds "
                         f"{', '.join(g[0] for g in groups)})" if manifest else "own bags")
     labels = {lbl: LABELS.get(lbl, lbl) for lbl, _, _ in specs}
-    tables = {f"{rad:g}m": report.table(pooled, rad, labels, online_pooled) for rad in a.radii}
+    tables = {f"{rad:g}m": report.table(pooled, rad, labels) for rad in a.radii}
     results = {
         "data": title, "suite": manifest and {k: manifest[k] for k in ("suite", "version", "sensor")},
         "command": " ".join([os.path.relpath(sys.argv[0], data.ROOT) if sys.argv[0] else "evaluate.py"]
@@ -359,6 +366,10 @@ def main(argv=None):
         f.write(f"Data: {title}; single-window retrieval, exhaustive search, cells recall@1/5/10.\n\n")
         for rad, t in tables.items():
             f.write(f"R = {rad}:\n\n{t}\n\n")
+        if online_pooled:
+            f.write(f"Online filter (localize_bag, {a.online_method} weights; confident = confidence > "
+                    f"{a.confidence_threshold:g}; worst world for percentiles):\n\n"
+                    f"{report.online_table(online_pooled)}\n\n")
     print(open(os.path.join(a.out, "table.md")).read())
     return 0
 

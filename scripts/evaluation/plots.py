@@ -80,17 +80,39 @@ def error_cdf(path, errors, xlabel="error (m)", title="online output: error CDF"
     _save(fig, path)
 
 
-def confidence_vs_error(path, series, xlabel="confidence", title="online output: confidence vs. error"):
-    """series: {label: (confidence, error)} scatter, error on a log axis."""
-    fig, ax = plt.subplots(figsize=(5, 3.6))
+def confidence_vs_error(path, series, xlabel="confidence", title="online output: confidence vs. error",
+                        correct_m=3.0, max_points=4000, bins=10):
+    """series: {label: (confidence, error)}: a scatter (at most max_points per label, evenly
+    subsampled), error on a log axis, and the calibration curve: per confidence bin the
+    fraction of outputs within correct_m against the bin's mean confidence."""
+    fig, (ax, cal) = plt.subplots(1, 2, figsize=(10, 3.8))
+    edges = np.linspace(0, 1, bins + 1) if xlabel == "confidence" else None
     for label, (c, e) in series.items():
         ok = np.isfinite(c) & np.isfinite(e)
-        ax.scatter(c[ok], np.maximum(e[ok], 1e-2), s=2, alpha=0.4, label=label)
+        c, e = c[ok], e[ok]
+        step = max(1, len(c) // max_points)
+        ax.scatter(c[::step], np.maximum(e[::step], 1e-2), s=2, alpha=0.4, label=label)
+        b = edges if edges is not None else np.quantile(c, np.linspace(0, 1, bins + 1)) if len(c) else []
+        xs, ys = [], []
+        for lo, hi in zip(b[:-1], b[1:]):
+            sel = (c >= lo) & (c <= hi)
+            if sel.sum() >= 20:
+                xs.append(c[sel].mean())
+                ys.append((e[sel] <= correct_m).mean())
+        cal.plot(xs, ys, "-o", ms=3, label=label)
     ax.axhline(5.0, color="r", lw=0.8, ls="--", label="5 m")
     ax.set_yscale("log")
     ax.set_xlabel(xlabel)
     ax.set_ylabel("error (m)")
     ax.grid(alpha=0.3, which="both")
     ax.set_title(title)
-    ax.legend(fontsize=8, markerscale=4)
+    ax.legend(fontsize=7, markerscale=4)
+    if edges is not None:
+        cal.plot([0, 1], [0, 1], "k:", lw=0.8, label="calibrated")
+    cal.set_xlabel(f"mean {xlabel} in the bin")
+    cal.set_ylabel(f"fraction within {correct_m:g} m")
+    cal.set_ylim(0, 1)
+    cal.grid(alpha=0.3)
+    cal.set_title("calibration")
+    cal.legend(fontsize=7)
     _save(fig, path)

@@ -62,7 +62,7 @@ def cell(row, radius, cond=""):
     return "/".join(f"{row[key(cond, f'r@{k}_{radius:g}m')]:.2f}" for k in KS) if row else "–"
 
 
-def table(pooled_rows, radius, labels=None, online=None):
+def table(pooled_rows, radius, labels=None):
     """Markdown: rows = methods, columns = the conditions present (paper order first)."""
     conds = [c for c in CONDITIONS if any(c in v for v in pooled_rows.values())]
     conds += [c for v in pooled_rows.values() for c in v if c not in conds]
@@ -77,8 +77,24 @@ def table(pooled_rows, radius, labels=None, online=None):
         lines.append("| chance (random map windows) | " + " | ".join(
             "/".join(f"{chance[c][key(c, f'chance_r@{k}_{radius:g}m')]:.3f}" for k in KS) if c in chance else "–"
             for c in conds) + " |")
-    if online:
-        lines.append("| online filter (EDENet): localized / error p50 / p95 (m) | " + " | ".join(
-            (f"{online[c]['fraction_localized']:.2f} / {online[c]['error_p50_m']:.2f} / "
-             f"{online[c]['error_p95_m']:.2f}") if c in online else "–" for c in conds) + " |")
+    return "\n".join(lines)
+
+
+ONLINE_ROWS = (("fraction of outputs TRACKING", "fraction_localized", "{:.2f}"),
+               ("error p50 / p95 / p99 (m)", ("error_p50_m", "error_p95_m", "error_p99_m"), "{:.2f}"),
+               ("time to first fix (s, from the first output)", "time_to_first_fix_s", "{:.1f}"),
+               ("confident false fixes (> 5 m), rate", "confident_false_fix_rate", "{:.3f}"),
+               ("expected calibration error (within 3 m)", "expected_calibration_error", "{:.2f}"),
+               ("latency p50 / p99 (ms)", ("latency_p50_ms", "latency_p99_ms"), "{:.2f}"))
+
+
+def online_table(online):
+    """Markdown: rows = online metrics, columns = conditions."""
+    conds = [c for c in CONDITIONS if c in online] + [c for c in online if c not in CONDITIONS]
+    lines = ["| online | " + " | ".join(conds) + " |", "|" + "---|" * (len(conds) + 1)]
+    for name, keys, fmt in ONLINE_ROWS:
+        keys = keys if isinstance(keys, tuple) else (keys,)
+        cells = [" / ".join("–" if online[c].get(k) is None else fmt.format(online[c][k]) for k in keys)
+                 for c in conds]
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
     return "\n".join(lines)

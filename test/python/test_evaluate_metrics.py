@@ -128,3 +128,13 @@ def test_table_layout():
     t = report.table(pooled, 3.0, {"ncc": "NCC"}).splitlines()
     assert t[0] == "| method | sunny/rainy | multi-lane |"
     assert t[2] == "| NCC | 0.50/0.75/1.00 | 0.25/0.50/0.50 |"
+
+
+def test_online_table_layout():
+    m = {"fraction_localized": 0.5, "error_p50_m": 1.0, "error_p95_m": 2.0, "error_p99_m": 3.0,
+         "time_to_first_fix_s": None, "confident_false_fix_rate": 0.25, "expected_calibration_error": 0.1,
+         "latency_p50_ms": 0.5, "latency_p99_ms": 1.5}
+    t = report.online_table({"multi-lane": m, "sunny/sunny": m}).splitlines()
+    assert t[0] == "| online | sunny/sunny | multi-lane |"
+    assert t[3] == "| error p50 / p95 / p99 (m) | 1.00 / 2.00 / 3.00 | 1.00 / 2.00 / 3.00 |"
+    assert t[4] == "| time to first fix (s, from the first output) | – | – |"

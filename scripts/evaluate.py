@@ -60,6 +60,8 @@ def parse(argv=None):
     p.add_argument("--online-method", default="edenet", help="EDENet label whose weights the localizer runs")
     p.add_argument("--utm-zone", default=None, help="build_map --utm-zone (19N for the simulator)")
     p.add_argument("--confidence-threshold", type=float, default=0.5, help="confident false fix threshold")
+    p.add_argument("--calibration-m", type=float, default=2.0,
+                   help="calibration: an output is correct within this (the localizer's confidence radius) [2]")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--reuse", action="store_true",
                    help="keep each method's retrievals in --cache and reuse them when nothing changed")
@@ -273,7 +275,7 @@ def run_online(a, groups, specs, progress):
                 progress(f"{world}: localize_bag failed: {str(e).splitlines()[0]}", force=True)
                 continue
             cols = metrics.read_online_csv(out)
-            m = metrics.online_metrics(cols, a.confidence_threshold)
+            m = metrics.online_metrics(cols, a.confidence_threshold, correct_m=a.calibration_m)
             rows.append({"world": world, "query": os.path.basename(q)[:-4], "condition": cond, **m, "csv": out})
             s = series.setdefault(cond, {"err": [], "conf": []})
             s["err"].append(cols["error_m"][cols["status"] == metrics.LOCALIZED])
@@ -327,7 +329,8 @@ def make_plots(a, keep, online_series):
         plots.error_cdf(os.path.join(a.out, "online_error_cdf.png"),
                         {c: cat(s["err"]) for c, s in online_series.items()})
         plots.confidence_vs_error(os.path.join(a.out, "online_confidence_vs_error.png"),
-                                  {c: (cat(s["conf"]), cat(s["all_err"])) for c, s in online_series.items()})
+                                  {c: (cat(s["conf"]), cat(s["all_err"])) for c, s in online_series.items()},
+                                  correct_m=a.calibration_m)
 
 
 def main(argv=None):
@@ -368,7 +371,8 @@ def main(argv=None):
             f.write(f"R = {rad}:\n\n{t}\n\n")
         if online_pooled:
             f.write(f"Online filter (localize_bag, {a.online_method} weights; confident = confidence > "
-                    f"{a.confidence_threshold:g}; worst world for percentiles):\n\n"
+                    f"{a.confidence_threshold:g}; calibration: correct = within {a.calibration_m:g} m; "
+                    "worst world for percentiles):\n\n"
                     f"{report.online_table(online_pooled)}\n\n")
     print(open(os.path.join(a.out, "table.md")).read())
     return 0

@@ -84,7 +84,7 @@ ONLINE_ROWS = (("fraction of outputs TRACKING", "fraction_localized", "{:.2f}"),
                ("error p50 / p95 / p99 (m)", ("error_p50_m", "error_p95_m", "error_p99_m"), "{:.2f}"),
                ("time to first fix (s, from the first output)", "time_to_first_fix_s", "{:.1f}"),
                ("confident false fixes (> 5 m), rate", "confident_false_fix_rate", "{:.3f}"),
-               ("expected calibration error (within 3 m)", "expected_calibration_error", "{:.2f}"),
+               ("expected calibration error", "expected_calibration_error", "{:.2f}"),
                ("latency p50 / p99 (ms)", ("latency_p50_ms", "latency_p99_ms"), "{:.2f}"))
 
 

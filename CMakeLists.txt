@@ -174,6 +174,7 @@ if(CATKIN_ENABLE_TESTING)
   # Replays of real bags into the nodelet and the node, a kidnap, every kind of bad input.
   add_rostest(test/rostest/localizer_replay.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
   add_rostest(test/rostest/localizer_replay.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag standalone:=true)
+  add_rostest(test/rostest/localizer_rates.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
   add_rostest(test/rostest/localizer_kidnap.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/kidnap.bag)
   add_rostest(test/rostest/localizer_faults.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
 

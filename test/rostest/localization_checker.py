@@ -25,6 +25,7 @@ class LocalizationChecker(unittest.TestCase):
         self.assertLessEqual(s["error_tracking_p50_m"], p("max_median_error_m", 2.0), report(s))
         self.assertGreaterEqual(s["tracking_fraction"], p("min_tracking_fraction", 0.5), report(s))
         self.assertLessEqual(s["final_error_m"], p("max_final_error_m", 3.0), report(s))
+        self.assertGreaterEqual(s["output_rate_hz"], p("min_output_rate_hz", 0.0), report(s))
         self.assertEqual(s["final_status"], "tracking", report(s))
         self.assertGreaterEqual(s["within_2m_when_confident"], p("min_within_2m_when_confident", 0.8), report(s))
         # REP-105: map -> odom on tf, consistent with the pose output and the odometry.

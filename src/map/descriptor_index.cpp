@@ -2,13 +2,11 @@
 
 #include <flann/flann.hpp>
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
+#include <cstdlib>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -32,27 +30,22 @@ std::string IndexConfig::validate() const {
 
 struct DescriptorIndex::Flann {
   flann::Matrix<float> dataset;
-  std::unique_ptr<flann::Index<flann::L2<float>>> index;
+  // FLANN's index class itself (what flann::Index wraps): it loads from and saves to a
+  // FILE*, so the saved bytes go through memory streams, never through a file.
+  std::unique_ptr<flann::NNIndex<flann::L2<float>>> index;
 };
 
 namespace {
 
-// FLANN serialises only to files: a private temporary file carries the bytes.
-class TempFile {
- public:
-  TempFile() {
-    char name[] = "/tmp/edenet_index_XXXXXX";
-    const int fd = mkstemp(name);
-    if (fd < 0) throw std::runtime_error("descriptor index: cannot create a temporary file");
-    close(fd);
-    path_ = name;
-  }
-  ~TempFile() { std::remove(path_.c_str()); }
-  const std::string& path() const { return path_; }
+flann::flann_algorithm_t flannType(const std::string& type) {
+  return type == "kmeans" ? flann::FLANN_INDEX_KMEANS : flann::FLANN_INDEX_KDTREE;
+}
 
- private:
-  std::string path_;
+// A FILE* closed on scope exit.
+struct StreamCloser {
+  void operator()(FILE* f) const { std::fclose(f); }
 };
+using Stream = std::unique_ptr<FILE, StreamCloser>;
 
 }  // namespace
 
@@ -71,17 +64,36 @@ DescriptorIndex::DescriptorIndex(const float* descriptors, size_t n, int dim, co
   checkArguments();
   if (config.type == "linear") return;
   if (saved.empty()) throw std::runtime_error("descriptor index: no saved " + config.type + " index");
-  TempFile file;
-  {
-    std::ofstream out(file.path(), std::ios::binary);
-    out.write(reinterpret_cast<const char*>(saved.data()), static_cast<std::streamsize>(saved.size()));
-    if (!out) throw std::runtime_error("descriptor index: cannot write " + file.path());
+  // What flann::Index does with SavedIndexParams (flann.hpp, load_saved_index), from the
+  // bytes in memory: FLANN's header says what the bytes hold; the index of that type is
+  // created over the descriptors and loads the whole stream (header included).
+  flann::IndexHeaderStruct header;
+  if (saved.size() < sizeof(header)) throw std::runtime_error("descriptor index: the saved index is truncated");
+  std::memcpy(&header, saved.data(), sizeof(header));
+  const char* signature = "FLANN_INDEX_v";  // FLANN_SIGNATURE_ without its version, as FLANN compares
+  std::string fault;
+  if (std::strncmp(header.signature, signature, std::strlen(signature)) != 0) {
+    fault = "not a FLANN index";
+  } else if (header.data_type != flann::flann_datatype_value<float>::value) {
+    fault = "not over float descriptors";
+  } else if (header.index_type != flannType(config.type)) {
+    fault = "not a " + config.type + " index";
+  } else if (header.rows != n || header.cols != static_cast<size_t>(dim)) {
+    fault = "built over " + std::to_string(header.rows) + " x " + std::to_string(header.cols) +
+            " descriptors, the map has " + std::to_string(n) + " x " + std::to_string(dim);
   }
+  if (!fault.empty()) throw std::runtime_error("descriptor index: the saved index does not fit the map: " + fault);
   flann_ = std::make_unique<Flann>();
   flann_->dataset = flann::Matrix<float>(const_cast<float*>(descriptors), n, dim);
   try {
-    flann_->index = std::make_unique<flann::Index<flann::L2<float>>>(flann_->dataset,
-                                                                     flann::SavedIndexParams(file.path()));
+    // fmemopen only reads the buffer ("rb"); the cast is its C signature.
+    Stream in(fmemopen(const_cast<uint8_t*>(saved.data()), saved.size(), "rb"));
+    if (!in) throw std::runtime_error("cannot open a memory stream");
+    flann::IndexParams params;
+    params["algorithm"] = header.index_type;
+    flann_->index.reset(flann::create_index_by_type<flann::L2<float>>(header.index_type, flann_->dataset, params,
+                                                                      flann::L2<float>()));
+    flann_->index->loadIndex(in.get());
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string("descriptor index: the saved index does not fit the map: ") + e.what());
   }
@@ -89,10 +101,22 @@ DescriptorIndex::DescriptorIndex(const float* descriptors, size_t n, int dim, co
 
 std::vector<uint8_t> DescriptorIndex::serialize() const {
   if (!flann_) return {};
-  TempFile file;
-  flann_->index->save(file.path());
-  std::ifstream in(file.path(), std::ios::binary);
-  return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  char* buffer = nullptr;
+  size_t size = 0;
+  FILE* out = open_memstream(&buffer, &size);
+  if (out == nullptr) throw std::runtime_error("descriptor index: cannot open a memory stream");
+  bool ok = false;
+  try {
+    flann_->index->saveIndex(out);
+    ok = std::ferror(out) == 0;
+  } catch (...) {
+  }
+  ok = std::fclose(out) == 0 && ok;  // buffer and size are final once closed
+  std::vector<uint8_t> bytes;
+  if (ok) bytes.assign(buffer, buffer + size);
+  std::free(buffer);
+  if (!ok) throw std::runtime_error("descriptor index: cannot serialise the index");
+  return bytes;
 }
 
 DescriptorIndex::DescriptorIndex(const float* descriptors, size_t n, int dim, const IndexConfig& config)
@@ -108,7 +132,9 @@ DescriptorIndex::DescriptorIndex(const float* descriptors, size_t n, int dim, co
     params = flann::KMeansIndexParams(config.branching, config.iterations);
   }
   flann::seed_random(config.seed);  // FLANN draws from rand(): seed right before building
-  flann_->index = std::make_unique<flann::Index<flann::L2<float>>>(flann_->dataset, params);
+  // As flann::Index(dataset, params) + buildIndex() do: the same index, the same draws.
+  flann_->index.reset(flann::create_index_by_type<flann::L2<float>>(flannType(config.type), flann_->dataset, params,
+                                                                    flann::L2<float>()));
   flann_->index->buildIndex();
 }
 

@@ -136,7 +136,7 @@ void benchSynthetic(const Options& o) {
   const edenet::DescriptorMap loaded = edenet::readMapFile(path);
   const double read_s = since(t0);
   t0 = Clock::now();
-  const edenet::DescriptorIndex index(loaded.descriptors.data(), loaded.size(), kDim, loaded.meta.index,
+  const edenet::DescriptorIndex index(loaded.descriptorData(), loaded.size(), kDim, loaded.meta.index,
                                       loaded.index_blob);
   const double index_load_s = since(t0);
   // Where the load time goes: the HDF5 read of the descriptors alone, the same read with
@@ -154,13 +154,13 @@ void benchSynthetic(const Options& o) {
     (void)sha.finish();
   }
   const double hashed_read_s = since(t0);
-  const double bytes = loaded.descriptors.size() * sizeof(float);
+  const double bytes = loaded.descriptorCount() * sizeof(float);
   t0 = Clock::now();
-  (void)edenet::sha256(loaded.descriptors.data(), loaded.descriptors.size() * sizeof(float));
+  (void)edenet::sha256(loaded.descriptorData(), loaded.descriptorCount() * sizeof(float));
   const double sha_s = since(t0);
   const bool accelerated = edenet::setSha256Acceleration(false);
   t0 = Clock::now();
-  (void)edenet::sha256(loaded.descriptors.data(), loaded.descriptors.size() * sizeof(float));
+  (void)edenet::sha256(loaded.descriptorData(), loaded.descriptorCount() * sizeof(float));
   const double sha_portable_s = since(t0);
   edenet::setSha256Acceleration(accelerated);
   std::remove(path.c_str());
@@ -174,7 +174,7 @@ void benchSynthetic(const Options& o) {
   // Queries: a fifth run over random places; the exact neighbour from the linear index.
   edenet::IndexConfig linear_config;
   linear_config.type = "linear";
-  const edenet::DescriptorIndex linear(loaded.descriptors.data(), loaded.size(), kDim, linear_config);
+  const edenet::DescriptorIndex linear(loaded.descriptorData(), loaded.size(), kDim, linear_config);
   std::uniform_int_distribution<size_t> pick(0, places - 1);
   std::vector<float> queries(static_cast<size_t>(o.queries) * kDim);
   std::vector<uint32_t> exact(o.queries);
@@ -192,7 +192,7 @@ void benchSynthetic(const Options& o) {
   for (int checks : {32, 64, 128, 256, 512, 1024}) {
     edenet::IndexConfig c = loaded.meta.index;
     c.checks = checks;
-    const edenet::DescriptorIndex probe(loaded.descriptors.data(), loaded.size(), kDim, c, loaded.index_blob);
+    const edenet::DescriptorIndex probe(loaded.descriptorData(), loaded.size(), kDim, c, loaded.index_blob);
     int found = 0;
     t0 = Clock::now();
     for (int q = 0; q < o.queries; ++q) {

@@ -25,8 +25,8 @@ IndexConfig searchIndexConfig(const DescriptorMap& map, const SearchConfig& sear
 
 DescriptorIndex makeIndex(const DescriptorMap& map, const SearchConfig& search) {
   const IndexConfig c = searchIndexConfig(map, search);
-  if (c.type == "linear" || map.index_blob.empty()) return DescriptorIndex(map.descriptors.data(), map.size(), map.dim, c);
-  return DescriptorIndex(map.descriptors.data(), map.size(), map.dim, c, map.index_blob);
+  if (c.type == "linear" || map.index_blob.empty()) return DescriptorIndex(map.descriptorData(), map.size(), map.dim, c);
+  return DescriptorIndex(map.descriptorData(), map.size(), map.dim, c, map.index_blob);
 }
 
 EngineRequest engineRequest(const LocalizerConfig& config, const WeightsFile& weights) {

@@ -1,9 +1,39 @@
 #include "edenet_localization/map/descriptor_map.hpp"
 
+#include <utility>
+
 namespace edenet {
 
+void DescriptorMap::setDescriptorView(std::shared_ptr<const void> owner, const float* data, size_t floats) {
+  descriptors.clear();
+  descriptors.shrink_to_fit();
+  view_owner_ = std::move(owner);
+  view_ = data;
+  view_floats_ = floats;
+}
+
+void DescriptorMap::materializeDescriptors() {
+  if (view_ == nullptr) return;
+  std::vector<float> copy(view_, view_ + view_floats_);
+  view_owner_.reset();
+  view_ = nullptr;
+  view_floats_ = 0;
+  descriptors = std::move(copy);
+}
+
 void DescriptorMap::add(const float* d, double e, double n, float yaw, uint16_t run_id, double t) {
-  descriptors.insert(descriptors.end(), d, d + dim);
+  if (view_ != nullptr && d >= view_ && d < view_ + view_floats_) {  // a row of the view itself
+    const size_t at = static_cast<size_t>(d - view_);
+    materializeDescriptors();
+    d = descriptors.data() + at;
+  }
+  materializeDescriptors();
+  if (d >= descriptors.data() && d < descriptors.data() + descriptors.size()) {  // a row of this map: copy it first
+    const std::vector<float> row(d, d + dim);
+    descriptors.insert(descriptors.end(), row.begin(), row.end());
+  } else {
+    descriptors.insert(descriptors.end(), d, d + dim);
+  }
   easting.push_back(e);
   northing.push_back(n);
   heading.push_back(yaw);

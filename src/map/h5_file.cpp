@@ -105,6 +105,9 @@ void H5Writer::write(const char* name, hid_t file_type, hid_t mem_type, const vo
 void H5Writer::dataset(const char* name, const std::vector<float>& v, const std::vector<hsize_t>& dims) {
   write(name, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, v.data(), dims);
 }
+void H5Writer::dataset(const char* name, const float* v, const std::vector<hsize_t>& dims) {
+  write(name, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, v, dims);
+}
 void H5Writer::dataset(const char* name, const std::vector<double>& v, const std::vector<hsize_t>& dims) {
   write(name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data(), dims);
 }
@@ -185,8 +188,8 @@ std::vector<hsize_t> H5Reader::dims(const char* name) const {
   return d;
 }
 
-bool H5Reader::readDirect(const char* name, hid_t set, hid_t mem_type, void* out, std::size_t size,
-                          const ByteSink* sink) const {
+bool H5Reader::directRegion(const char* name, hid_t set, hid_t mem_type, std::size_t size, haddr_t* offset_out,
+                            int* fd_out) const {
   // Only a dataset whose bytes lie in the file exactly as they will lie in memory.
   H5Handle dcpl(H5Dget_create_plist(set), H5Pclose);
   if (!dcpl.ok() || H5Pget_layout(dcpl) != H5D_CONTIGUOUS || H5Pget_nfilters(dcpl) != 0) return false;
@@ -210,6 +213,16 @@ bool H5Reader::readDirect(const char* name, hid_t set, hid_t mem_type, void* out
   if (offset > static_cast<haddr_t>(st.st_size) || size > static_cast<haddr_t>(st.st_size) - offset) {
     fail(std::string("dataset '") + name + "' extends past the end of the file (truncated?)");
   }
+  *offset_out = offset;
+  *fd_out = fd;
+  return true;
+}
+
+bool H5Reader::readDirect(const char* name, hid_t set, hid_t mem_type, void* out, std::size_t size,
+                          const ByteSink* sink) const {
+  haddr_t offset = 0;
+  int fd = -1;
+  if (!directRegion(name, set, mem_type, size, &offset, &fd)) return false;
   const std::string read_error = std::string("cannot read dataset '") + name + "' (truncated or corrupt?)";
   char* dst = static_cast<char*>(out);
   if (sink == nullptr || !*sink) {
@@ -293,6 +306,94 @@ std::vector<T> H5Reader::read(const char* name, hid_t mem_type, const std::vecto
   }
   if (sink != nullptr && *sink) (*sink)(v.data(), v.size() * sizeof(T));
   return v;
+}
+
+H5Reader::Mapped H5Reader::mapFloats(const char* name, const std::vector<hsize_t>& expected,
+                                     const ByteSink& sink) const {
+  const std::vector<hsize_t> d = dims(name);
+  if (d != expected) fail(std::string("dataset '") + name + "' has shape " + shape(d) + ", expected " + shape(expected));
+  hsize_t count = 1;
+  for (hsize_t x : d) count *= x;
+  if (count == 0 || count > SIZE_MAX / sizeof(float)) return {};
+  const std::size_t size = static_cast<std::size_t>(count) * sizeof(float);
+  H5Handle set(H5Dopen2(file_, name, H5P_DEFAULT), H5Dclose);
+  if (!set.ok()) fail(std::string("cannot open dataset '") + name + "'");
+  haddr_t offset = 0;
+  int fd = -1;
+  if (!directRegion(name, set, H5T_NATIVE_FLOAT, size, &offset, &fd)) return {};  // checked: inside the file
+  const long page_size = sysconf(_SC_PAGESIZE);
+  const haddr_t page = page_size > 0 ? static_cast<haddr_t>(page_size) : 4096;
+  const haddr_t start = offset / page * page;
+  const std::size_t skip = static_cast<std::size_t>(offset - start), length = skip + size;
+  void* base = mmap(nullptr, length, PROT_READ, MAP_PRIVATE, fd, static_cast<off_t>(start));
+  if (base == MAP_FAILED) return {};  // e.g. no address space: the copying read still works
+  std::shared_ptr<const void> owner(base, [length](const void* p) { munmap(const_cast<void*>(p), length); });
+  const char* data = static_cast<const char*>(base) + skip;
+#ifdef MADV_WILLNEED
+  madvise(base, length, MADV_WILLNEED);  // read-ahead where the file is not in the page cache
+#endif
+  // The sink reads the mapping piece by piece while a helper thread maps the next pieces'
+  // pages in (MADV_POPULATE_READ), so the page-table work and the hashing overlap.
+  constexpr std::size_t kPiece = 8u << 20;
+  if (sink && size < (32u << 20)) {
+    sink(data, size);
+  } else if (sink) {
+    std::mutex mutex;
+    std::condition_variable cv;
+    std::size_t ready = 0;  // bytes mapped in so far (guarded by mutex)
+    bool failed = false;
+    std::atomic<bool> stop{false};
+    std::thread populate([&] {
+      for (std::size_t at = 0; at < length && !stop.load(std::memory_order_relaxed);) {
+        const std::size_t piece = std::min(kPiece, length - at);
+        bool bad = false;
+#ifdef MADV_POPULATE_READ
+        if (madvise(static_cast<char*>(base) + at, piece, MADV_POPULATE_READ) == 0) {
+          at += piece;
+        } else if (errno == EINTR || errno == EAGAIN) {
+          continue;
+        } else if (errno == EINVAL) {
+          at = length;  // not supported here: the sink faults the pages in itself
+        } else {
+          bad = true;  // a page that cannot be read (the file shrank, an I/O error): no SIGBUS later
+        }
+#else
+        at = length;
+#endif
+        std::lock_guard<std::mutex> lock(mutex);
+        ready = at;
+        failed = bad;
+        cv.notify_one();
+        if (bad) return;
+      }
+    });
+    std::exception_ptr sink_error;
+    bool read_failed = false;
+    for (std::size_t consumed = 0; consumed < size;) {
+      std::size_t until;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        cv.wait(lock, [&] { return ready > skip + consumed || failed; });
+        if (ready <= skip + consumed) {
+          read_failed = true;
+          break;
+        }
+        until = std::min(ready - skip, size);
+      }
+      try {
+        sink(data + consumed, until - consumed);
+      } catch (...) {
+        sink_error = std::current_exception();
+        stop = true;
+        break;
+      }
+      consumed = until;
+    }
+    populate.join();
+    if (sink_error) std::rethrow_exception(sink_error);
+    if (read_failed) fail(std::string("cannot read dataset '") + name + "' (truncated or corrupt?)");
+  }
+  return {std::move(owner), data, size};
 }
 
 std::vector<float> H5Reader::floats(const char* n, const std::vector<hsize_t>& e) const { return read<float>(n, H5T_NATIVE_FLOAT, e, nullptr); }

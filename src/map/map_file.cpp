@@ -61,7 +61,7 @@ std::string checksum(const PartDigests& parts, const DescriptorMap& m) {
 }
 
 std::string checksum(const DescriptorMap& m) {
-  return checksum({digestOf(m.descriptors), digestOf(m.easting), digestOf(m.northing), digestOf(m.heading),
+  return checksum({sha256(m.descriptorData(), m.descriptorCount() * sizeof(float)), digestOf(m.easting), digestOf(m.northing), digestOf(m.heading),
                    digestOf(m.run), digestOf(m.stamp), digestOf(m.index_blob)},
                   m);
 }
@@ -86,7 +86,7 @@ class Hashing {
 
 void checkShape(const DescriptorMap& m) {
   const size_t n = m.size();
-  if (m.dim < 1 || m.descriptors.size() != n * static_cast<size_t>(m.dim) || m.northing.size() != n ||
+  if (m.dim < 1 || m.descriptorCount() != n * static_cast<size_t>(m.dim) || m.northing.size() != n ||
       m.heading.size() != n || m.run.size() != n || m.stamp.size() != n) {
     throw MapFileError("map arrays disagree in length (descriptors, poses, runs, stamps)");
   }
@@ -102,7 +102,7 @@ void writeMapFile(const std::string& path, const DescriptorMap& m) {
     checkShape(m);
     H5Writer w(path);
     const hsize_t n = m.size();
-    w.dataset("descriptors", m.descriptors, {n, static_cast<hsize_t>(m.dim)});
+    w.dataset("descriptors", m.descriptorData(), {n, static_cast<hsize_t>(m.dim)});
     w.dataset("easting", m.easting, {n});
     w.dataset("northing", m.northing, {n});
     w.dataset("heading", m.heading, {n});
@@ -153,8 +153,17 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
   // Each dataset is hashed while it is read: the bytes are touched once, in cache.
   PartDigests parts;
   {
+    // Mapped from the file where it is stored in the memory layout (what writeMapFile
+    // writes): no copy, no fresh memory to fault in; copied otherwise.
     Hashing h(&parts[kDescriptors]);
-    m.descriptors = h.done(r.floats("descriptors", shape, h.sink()));
+    H5Reader::Mapped mapped = r.mapFloats("descriptors", shape, h.sink());
+    if (mapped.owner) {
+      h.done(0);
+      m.setDescriptorView(std::move(mapped.owner), static_cast<const float*>(mapped.data),
+                          mapped.size / sizeof(float));
+    } else {
+      m.descriptors = h.done(r.floats("descriptors", shape, h.sink()));
+    }
   }
   {
     Hashing h(&parts[kEasting]);

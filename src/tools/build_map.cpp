@@ -215,7 +215,7 @@ int run(const BuildMapArgs& args) {
     builder.addRun(args.bags[r], zone, given.zone != 0, &map);
   }
   if (map.size() == old_entries) throw std::runtime_error("no map entry: no full window with a pose in any bag");
-  const edenet::DescriptorIndex index(map.descriptors.data(), map.size(), map.dim, map.meta.index);
+  const edenet::DescriptorIndex index(map.descriptorData(), map.size(), map.dim, map.meta.index);
   map.index_blob = index.serialize();
   edenet::writeMapFile(args.out, map);
   std::printf("build_map: %zu entries (%zu new) in %zu runs, %d-dim, UTM zone %d%s, %s index -> %s\n", map.size(),

@@ -64,7 +64,7 @@ struct Scene {
     track = std::make_unique<MapTrack>(map);
     IndexConfig linear;
     linear.type = "linear";
-    index = std::make_unique<DescriptorIndex>(map.descriptors.data(), map.size(), kDim, linear);
+    index = std::make_unique<DescriptorIndex>(map.descriptorData(), map.size(), kDim, linear);
   }
   void truthAt(double s, double* e, double* n) const { track->positionAt(0, s, e, n); }
 };
@@ -276,7 +276,7 @@ TEST(PlaceFilter, GpsPriorPicksTheRightOneOfTwoIdenticalRoads) {
   MapTrack track(map);
   IndexConfig linear;
   linear.type = "linear";
-  DescriptorIndex index(map.descriptors.data(), map.size(), kDim, linear);
+  DescriptorIndex index(map.descriptorData(), map.size(), kDim, linear);
   PlaceFilter filter(track, FilterConfig());
   std::mt19937 rng(12);
   FilterEstimate e;

@@ -5,12 +5,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <random>
 #include <string>
 
+#include "edenet_localization/map/h5_file.hpp"
 #include "edenet_localization/map/map_file.hpp"
 
 using edenet::DescriptorMap;
@@ -53,7 +55,8 @@ std::string tempPath(const std::string& name) {
 
 void expectSame(const DescriptorMap& a, const DescriptorMap& b) {
   EXPECT_EQ(a.dim, b.dim);
-  EXPECT_EQ(a.descriptors, b.descriptors);
+  ASSERT_EQ(a.descriptorCount(), b.descriptorCount());
+  EXPECT_TRUE(std::equal(a.descriptorData(), a.descriptorData() + a.descriptorCount(), b.descriptorData()));
   EXPECT_EQ(a.easting, b.easting);
   EXPECT_EQ(a.northing, b.northing);
   ASSERT_EQ(a.heading.size(), b.heading.size());
@@ -90,7 +93,7 @@ TEST(MapFile, RoundTripIsExactAndLoadsItsIndex) {
   const DescriptorMap back = edenet::readMapFile(path, {map.meta.weights_fingerprint, map.meta.preprocessing, 32});
   expectSame(map, back);
   // The stored index loads over the loaded descriptors and finds an entry itself.
-  edenet::DescriptorIndex index(back.descriptors.data(), back.size(), back.dim, back.meta.index, back.index_blob);
+  edenet::DescriptorIndex index(back.descriptorData(), back.size(), back.dim, back.meta.index, back.index_blob);
   std::vector<edenet::Neighbor> nn;
   index.knn(back.descriptor(1234), 1, &nn);
   EXPECT_EQ(nn[0].index, 1234u);
@@ -253,4 +256,84 @@ TEST(MapFile, LargeDescriptorsReadWhileHashingAndOtherLayouts) {
   expectSame(map, edenet::readMapFile(path));
   std::remove(path.c_str());
   std::remove(bad.c_str());
+}
+
+// writeMapFile's layout is mapped, not copied: the read map holds a read-only view of the
+// file's bytes, equal to the copying read (H5Reader::floats) and to the written map, also
+// past 32 MiB (hashed while a helper thread maps the pages in). Copies share the view; it
+// stays valid when the file is replaced by rename or removed; add() copies it first
+// (copy-on-write) and the extended map writes and verifies.
+TEST(MapFile, MappedDescriptorsEqualTheCopiedReadAndCopyOnWrite) {
+  const DescriptorMap map = makeMap(140000, 64, 8, true);  // 35.8 MB of descriptors
+  const std::string path = tempPath("mapped");
+  edenet::writeMapFile(path, map);
+  DescriptorMap back = edenet::readMapFile(path);
+  ASSERT_TRUE(back.descriptorsAreView());
+  EXPECT_TRUE(back.descriptors.empty());
+  expectSame(map, back);
+  const std::vector<float> copied =
+      edenet::H5Reader(path, "map file").floats("descriptors", {map.size(), 64});
+  ASSERT_EQ(copied.size(), back.descriptorCount());
+  EXPECT_TRUE(std::equal(copied.begin(), copied.end(), back.descriptorData()));
+  edenet::DescriptorIndex index(back.descriptorData(), back.size(), back.dim, back.meta.index, back.index_blob);
+  std::vector<edenet::Neighbor> nn;
+  index.knn(back.descriptor(99999), 1, &nn);
+  EXPECT_EQ(nn[0].index, 99999u);
+
+  const DescriptorMap shared = back;  // shares the view
+  EXPECT_EQ(shared.descriptorData(), back.descriptorData());
+  edenet::writeMapFile(path, makeMap(10, 64, 9, false));  // renamed over the mapped file
+  EXPECT_EQ(edenet::readMapFile(path).size(), 10u);
+  std::remove(path.c_str());
+  expectSame(map, back);  // still the bytes that were read
+
+  const std::vector<float> extra(64, 0.5f);
+  back.add(extra.data(), 1.0, 2.0, 0.0f, 1, 3.0);
+  back.add(back.descriptor(7), 1.0, 2.0, 0.0f, 1, 3.0);  // a row of the map itself
+  EXPECT_FALSE(back.descriptorsAreView());
+  ASSERT_EQ(back.size(), map.size() + 2);
+  EXPECT_TRUE(std::equal(map.descriptorData(), map.descriptorData() + map.descriptorCount(), back.descriptorData()));
+  EXPECT_TRUE(std::equal(extra.begin(), extra.end(), back.descriptor(map.size())));
+  EXPECT_TRUE(std::equal(map.descriptor(7), map.descriptor(8), back.descriptor(map.size() + 1)));
+  expectSame(map, shared);  // the copy keeps the view
+  back.index_blob.clear();
+  back.meta.index.type = "linear";
+  edenet::writeMapFile(path, back);
+  expectSame(back, edenet::readMapFile(path));
+  std::remove(path.c_str());
+}
+
+// A file cut anywhere inside (or right after) the mapped descriptors is refused with the
+// file named, never mapped past its end (which would raise SIGBUS on first touch).
+TEST(MapFile, TruncatedMappedFileIsRefused) {
+  const DescriptorMap map = makeMap(140000, 64, 10, false);
+  const std::string path = tempPath("mapped_cut");
+  edenet::writeMapFile(path, map);
+  haddr_t offset;
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t set = H5Dopen2(file, "descriptors", H5P_DEFAULT);
+    offset = H5Dget_offset(set);
+    H5Dclose(set);
+    H5Fclose(file);
+  }
+  ASSERT_NE(offset, HADDR_UNDEF);
+  const size_t size = map.descriptorCount() * sizeof(float);
+  for (size_t cut : {offset + 1, offset + size / 3, offset + size - 4096, offset + size - 1, offset + size}) {
+    ASSERT_EQ(truncate(path.c_str(), static_cast<off_t>(cut)), 0);
+    const std::string e = errorOf(path);
+    EXPECT_NE(e.find("map file " + path), std::string::npos) << "cut at " << cut << ": " << e;
+    edenet::writeMapFile(path, map);
+  }
+  // The H5Reader refuses to map a dataset past the end of the file by itself.
+  ASSERT_EQ(truncate(path.c_str(), static_cast<off_t>(offset + size / 2)), 0);
+  bool refused = false;
+  try {
+    const edenet::H5Reader r(path, "map file");
+    (void)r.mapFloats("descriptors", {map.size(), 64}, [](const void*, size_t) {});
+  } catch (const edenet::H5Error& e) {
+    refused = true;
+  }
+  EXPECT_TRUE(refused);
+  std::remove(path.c_str());
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,10 +26,17 @@ struct MapMetadata {
   IndexConfig index;                ///< how the stored search index was built
 };
 
+// The descriptors live in one of two places. A map being built holds them in
+// `descriptors` (add() appends). A map read by readMapFile usually holds them as a
+// read-only view instead: a private mapping of the map file's bytes (no copy, no fresh
+// memory), and `descriptors` stays empty. Readers use descriptorData() / descriptor(i) /
+// descriptorCount(), which serve both; code that changes the descriptors of a read map
+// calls materializeDescriptors() first (add() does), which copies the view into
+// `descriptors`. Copies of a map share the view (it is never written).
 struct DescriptorMap {
   MapMetadata meta;
   int dim = 0;                       ///< descriptor dimension
-  std::vector<float> descriptors;    ///< size() x dim, row-major
+  std::vector<float> descriptors;    ///< size() x dim, row-major, unless the map holds a view (see above)
   std::vector<double> easting, northing;
   std::vector<float> heading;        ///< ENU yaw (rad); NaN when unknown
   std::vector<uint16_t> run;         ///< index into meta.runs
@@ -37,8 +45,25 @@ struct DescriptorMap {
   std::string checksum;              ///< the file's verified checksum (set by readMapFile): the map's identity
 
   size_t size() const { return easting.size(); }
-  const float* descriptor(size_t i) const { return descriptors.data() + i * static_cast<size_t>(dim); }
+  /// All descriptors, size() x dim row-major: the view when there is one, else `descriptors`.
+  const float* descriptorData() const { return view_ != nullptr ? view_ : descriptors.data(); }
+  /// Number of floats behind descriptorData().
+  size_t descriptorCount() const { return view_ != nullptr ? view_floats_ : descriptors.size(); }
+  const float* descriptor(size_t i) const { return descriptorData() + i * static_cast<size_t>(dim); }
+  /// True while the descriptors are a read-only view (e.g. mapped from the map file).
+  bool descriptorsAreView() const { return view_ != nullptr; }
+  /// Holds `floats` read-only floats at `data` as the descriptors, kept valid by `owner`
+  /// (e.g. the file mapping; released with the last copy of the map); clears `descriptors`.
+  void setDescriptorView(std::shared_ptr<const void> owner, const float* data, size_t floats);
+  /// Copy-on-write: copies a view into `descriptors` and drops it (no-op without a view).
+  void materializeDescriptors();
+  /// Appends an entry (materialises a view first).
   void add(const float* descriptor, double e, double n, float yaw, uint16_t run_id, double t);
+
+ private:
+  std::shared_ptr<const void> view_owner_;
+  const float* view_ = nullptr;
+  size_t view_floats_ = 0;
 };
 
 }  // namespace edenet

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -48,6 +49,8 @@ class H5Writer {
   void attr(const char* name, const std::string& value);
   void attr(const char* name, double value);
   void dataset(const char* name, const std::vector<float>& v, const std::vector<hsize_t>& dims);
+  /// `v`: as many floats as `dims` holds.
+  void dataset(const char* name, const float* v, const std::vector<hsize_t>& dims);
   void dataset(const char* name, const std::vector<double>& v, const std::vector<hsize_t>& dims);
   void dataset(const char* name, const std::vector<uint16_t>& v, const std::vector<hsize_t>& dims);
   void dataset(const char* name, const std::vector<int32_t>& v, const std::vector<hsize_t>& dims);
@@ -98,6 +101,25 @@ class H5Reader {
   std::vector<uint16_t> uint16s(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink) const;
   std::vector<uint8_t> bytes(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink) const;
 
+  /// A dataset's bytes seen in place in the file: `data` lies in a read-only private
+  /// mapping of the file, kept until the last copy of `owner` goes. Empty (`owner` null)
+  /// when not mapped.
+  struct Mapped {
+    std::shared_ptr<const void> owner;
+    const void* data = nullptr;
+    std::size_t size = 0;
+  };
+  /// Maps a float dataset of shape `expected` (checked as floats() does) instead of
+  /// copying it, every byte passed to `sink` (read from the mapping, which faults the
+  /// pages in). Only a non-empty, contiguous, uncompressed dataset stored in the memory
+  /// layout (what H5Writer writes) is mapped; for any other an empty Mapped comes back
+  /// and nothing is passed to `sink`: read it with floats(). Fails (H5Error) when the
+  /// dataset's bytes would lie past the end of the file, so a truncated file is refused
+  /// rather than mapped (touching a page past the end would raise SIGBUS). The mapping
+  /// follows the file's pages as long as it lives: files are to be replaced by rename
+  /// (as H5Writer does), never truncated or rewritten in place while mapped.
+  Mapped mapFloats(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink) const;
+
  private:
   template <typename T>
   std::vector<T> read(const char* name, hid_t mem_type, const std::vector<hsize_t>& expected,
@@ -106,6 +128,9 @@ class H5Reader {
   /// false when the dataset is not stored so (the caller falls back to H5Dread).
   bool readDirect(const char* name, hid_t set, hid_t mem_type, void* out, std::size_t size,
                   const ByteSink* sink) const;
+  /// Where a dataset stored so lies: its file offset and HDF5's file descriptor; false when
+  /// it is not stored in the memory layout; fails when it lies past the end of the file.
+  bool directRegion(const char* name, hid_t set, hid_t mem_type, std::size_t size, haddr_t* offset, int* fd) const;
   std::string path_, what_;
   hid_t file_ = -1;
 };

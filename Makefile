@@ -21,7 +21,11 @@ deps:
 # build/ would make `rosrun edenet_localization <tool>` fail for an in-source build.
 DEVEL_DIR := $(abspath $(BUILD_DIR))-devel
 
+# catkin snapshots the test environment (catkin_generated/env_cached.sh, used by every
+# ctest) at configure time and puts the devel space's Python folder on PYTHONPATH only if
+# it exists then: create it first, or the rostest checkers cannot import the messages.
 $(BUILD_DIR)/Makefile: CMakeLists.txt package.xml | deps
+	mkdir -p $(DEVEL_DIR)/lib/python3/dist-packages
 	cmake -S . -B $(BUILD_DIR) -DPYTHON_EXECUTABLE=$(PY) -DPython3_EXECUTABLE=$(PY) \
 	  -DCATKIN_DEVEL_PREFIX=$(DEVEL_DIR) -DCATKIN_ENABLE_TESTING=ON $(CMAKE_FLAGS)
 	ln -sfn $(DEVEL_DIR) $(BUILD_DIR)/devel

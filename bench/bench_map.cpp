@@ -132,12 +132,21 @@ void benchSynthetic(const Options& o) {
   t0 = Clock::now();
   edenet::writeMapFile(path, map);
   const double write_s = since(t0);
+  // As the localizer loads a map: verified, with the stored index loaded on the second
+  // core while the descriptors are hashed (MapExpectations::load_index).
+  edenet::MapExpectations with_index;
+  with_index.load_index = true;
   t0 = Clock::now();
-  const edenet::DescriptorMap loaded = edenet::readMapFile(path);
+  const edenet::DescriptorMap loaded = edenet::readMapFile(path, with_index);
+  const double full_load_s = since(t0);
+  if (!loaded.index) throw std::runtime_error("readMapFile did not load the stored index");
+  // The two parts alone: the verified read without the index, then the index by itself.
+  t0 = Clock::now();
+  const edenet::DescriptorMap plain = edenet::readMapFile(path);
   const double read_s = since(t0);
   t0 = Clock::now();
-  const edenet::DescriptorIndex index(loaded.descriptorData(), loaded.size(), kDim, loaded.meta.index,
-                                      loaded.index_blob);
+  const edenet::DescriptorIndex separate(plain.descriptorData(), plain.size(), kDim, plain.meta.index,
+                                         plain.index_blob);
   const double index_load_s = since(t0);
   // Where the load time goes: the HDF5 read of the descriptors alone, the same read with
   // the SHA-256 hashed while reading (what readMapFile does), and SHA-256 of them in memory
@@ -164,10 +173,11 @@ void benchSynthetic(const Options& o) {
   const double sha_portable_s = since(t0);
   edenet::setSha256Acceleration(accelerated);
   std::remove(path.c_str());
-  std::printf("map write: %.2f s; map load: %.2f s = file + checksum %.2f s + stored index %.2f s (target <= 2 s: %s)\n"
+  std::printf("map write: %.2f s; map load (verified, stored index loaded alongside): %.2f s (target <= 2 s: %s); "
+              "one after the other: file + checksum %.2f s + stored index %.2f s\n"
               "  of which: HDF5 read of the descriptors %.2f s alone, %.2f s with their SHA-256 hashed while "
               "reading; SHA-256 of them in memory %.2f s (%.0f MB/s, %s), portable code %.2f s (%.0f MB/s)\n",
-              write_s, read_s + index_load_s, read_s, index_load_s, read_s + index_load_s <= 2.0 ? "met" : "MISSED",
+              write_s, full_load_s, full_load_s <= 2.0 ? "met" : "MISSED", read_s, index_load_s,
               raw_s, hashed_read_s, sha_s, bytes / 1e6 / sha_s, accelerated ? "SHA extensions" : "no SHA extensions",
               sha_portable_s, bytes / 1e6 / sha_portable_s);
 

@@ -23,10 +23,15 @@ IndexConfig searchIndexConfig(const DescriptorMap& map, const SearchConfig& sear
   return c;
 }
 
-DescriptorIndex makeIndex(const DescriptorMap& map, const SearchConfig& search) {
+// The index the map file came with (loaded while the map was verified) when the search
+// asks for the stored parameters; otherwise one built for them from the stored bytes.
+std::shared_ptr<const DescriptorIndex> makeIndex(const DescriptorMap& map, const SearchConfig& search) {
   const IndexConfig c = searchIndexConfig(map, search);
-  if (c.type == "linear" || map.index_blob.empty()) return DescriptorIndex(map.descriptorData(), map.size(), map.dim, c);
-  return DescriptorIndex(map.descriptorData(), map.size(), map.dim, c, map.index_blob);
+  if (map.index && c.checks == map.meta.index.checks) return map.index;
+  if (c.type == "linear" || map.index_blob.empty()) {
+    return std::make_shared<const DescriptorIndex>(map.descriptorData(), map.size(), map.dim, c);
+  }
+  return std::make_shared<const DescriptorIndex>(map.descriptorData(), map.size(), map.dim, c, map.index_blob);
 }
 
 EngineRequest engineRequest(const LocalizerConfig& config, const WeightsFile& weights) {
@@ -54,6 +59,7 @@ LocalizerModel loadLocalizerModel(const LocalizerConfig& config) {
   expect.weights_fingerprint = toHex(m.weights.fingerprint);
   expect.preprocessing = config.preprocess.canonical();
   expect.dim = m.weights.arch.descriptor_dim;
+  expect.load_index = true;
   m.map = readMapFile(config.map, expect);
   if (m.map.meta.window_length != config.window.length) {
     throw std::runtime_error(config.map + ": built with window_length " + std::to_string(m.map.meta.window_length) +
@@ -188,10 +194,10 @@ void Localizer::search(const float* query, LocalizerOutput* out) {
   if (global) {
     since_global_ = 0;
     ++global_searches_;
-    index_.knn(query, config_.search.k, &neighbors_);
+    index_->knn(query, config_.search.k, &neighbors_);
   } else {
     filter_.entriesNear(config_.search.prior_radius_m, &near_);
-    index_.knnAmong(query, config_.search.k, near_, &neighbors_);
+    index_->knnAmong(query, config_.search.k, near_, &neighbors_);
   }
   out->global_search = global;
 }

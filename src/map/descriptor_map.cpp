@@ -14,6 +14,7 @@ void DescriptorMap::setDescriptorView(std::shared_ptr<const void> owner, const f
 
 void DescriptorMap::materializeDescriptors() {
   if (view_ == nullptr) return;
+  index.reset();  // it points into the view
   std::vector<float> copy(view_, view_ + view_floats_);
   view_owner_.reset();
   view_ = nullptr;
@@ -28,6 +29,7 @@ void DescriptorMap::add(const float* d, double e, double n, float yaw, uint16_t 
     d = descriptors.data() + at;
   }
   materializeDescriptors();
+  index.reset();  // the descriptors may move
   if (d >= descriptors.data() && d < descriptors.data() + descriptors.size()) {  // a row of this map: copy it first
     const std::vector<float> row(d, d + dim);
     descriptors.insert(descriptors.end(), row.begin(), row.end());

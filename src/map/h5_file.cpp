@@ -309,7 +309,7 @@ std::vector<T> H5Reader::read(const char* name, hid_t mem_type, const std::vecto
 }
 
 H5Reader::Mapped H5Reader::mapFloats(const char* name, const std::vector<hsize_t>& expected,
-                                     const ByteSink& sink) const {
+                                     const ByteSink& sink, const ByteSink& on_mapped) const {
   const std::vector<hsize_t> d = dims(name);
   if (d != expected) fail(std::string("dataset '") + name + "' has shape " + shape(d) + ", expected " + shape(expected));
   hsize_t count = 1;
@@ -329,6 +329,7 @@ H5Reader::Mapped H5Reader::mapFloats(const char* name, const std::vector<hsize_t
   if (base == MAP_FAILED) return {};  // e.g. no address space: the copying read still works
   std::shared_ptr<const void> owner(base, [length](const void* p) { munmap(const_cast<void*>(p), length); });
   const char* data = static_cast<const char*>(base) + skip;
+  if (on_mapped) on_mapped(data, size);
 #ifdef MADV_WILLNEED
   madvise(base, length, MADV_WILLNEED);  // read-ahead where the file is not in the page cache
 #endif

@@ -1,6 +1,11 @@
 #include "edenet_localization/map/map_file.hpp"
 
 #include <array>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <string>
+#include <thread>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -150,13 +155,51 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
   if (shape.size() != 2) r.fail("dataset 'descriptors' is not a matrix");
   const hsize_t n = shape[0];
   m.dim = static_cast<int>(shape[1]);
+  MapMetadata& meta = m.meta;
+  meta.index.type = r.text("index_type");
+  meta.index.trees = static_cast<int>(r.number("index_trees"));
+  meta.index.branching = static_cast<int>(r.number("index_branching"));
+  meta.index.iterations = static_cast<int>(r.number("index_iterations"));
+  meta.index.checks = static_cast<int>(r.number("index_checks"));
+  meta.index.seed = static_cast<unsigned>(r.number("index_seed"));
   // Each dataset is hashed while it is read: the bytes are touched once, in cache.
   PartDigests parts;
+  // The stored index first: it can then be loaded on a second thread over the mapped
+  // descriptors while they are hashed (FLANN does not read descriptor values to load). It
+  // is only kept if the checksum over everything, the index included, holds.
+  if (r.hasDataset("index")) {
+    Hashing h(&parts[kIndex]);
+    m.index_blob = h.done(r.bytes("index", r.dims("index"), h.sink()));
+  } else {
+    parts[kIndex] = digestOf(m.index_blob);
+  }
+  std::thread index_loader;
+  std::shared_ptr<const DescriptorIndex> loaded;
+  std::exception_ptr load_error;
+  auto join = [&index_loader] {
+    if (index_loader.joinable()) index_loader.join();
+  };
+  struct Joiner {
+    std::function<void()> f;
+    ~Joiner() { f(); }
+  } joiner{join};  // never leave with the loader running (it reads the mapping)
+  const bool load = expect.load_index && meta.index.type != "linear" && !m.index_blob.empty() && n > 0 &&
+                    m.dim > 0 && meta.index.validate().empty();
   {
     // Mapped from the file where it is stored in the memory layout (what writeMapFile
     // writes): no copy, no fresh memory to fault in; copied otherwise.
     Hashing h(&parts[kDescriptors]);
-    H5Reader::Mapped mapped = r.mapFloats("descriptors", shape, h.sink());
+    H5Reader::Mapped mapped = r.mapFloats("descriptors", shape, h.sink(), [&](const void* data, size_t) {
+      if (!load) return;
+      index_loader = std::thread([&, data] {
+        try {
+          loaded = std::make_shared<const DescriptorIndex>(static_cast<const float*>(data), static_cast<size_t>(n),
+                                                           m.dim, meta.index, m.index_blob);
+        } catch (...) {
+          load_error = std::current_exception();
+        }
+      });
+    });
     if (mapped.owner) {
       h.done(0);
       m.setDescriptorView(std::move(mapped.owner), static_cast<const float*>(mapped.data),
@@ -185,14 +228,7 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
     Hashing h(&parts[kStamp]);
     m.stamp = h.done(r.doubles("stamp", {n}, h.sink()));
   }
-  if (r.hasDataset("index")) {
-    Hashing h(&parts[kIndex]);
-    m.index_blob = h.done(r.bytes("index", r.dims("index"), h.sink()));
-  } else {
-    parts[kIndex] = digestOf(m.index_blob);
-  }
 
-  MapMetadata& meta = m.meta;
   meta.utm_zone = static_cast<int>(r.number("utm_zone"));
   meta.northern = r.number("northern") != 0.0;
   meta.weights_fingerprint = r.text("weights_fingerprint");
@@ -203,12 +239,6 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
   meta.sources = splitLines(r.text("sources"));
   meta.build_time = r.text("build_time");
   meta.builder = r.text("builder");
-  meta.index.type = r.text("index_type");
-  meta.index.trees = static_cast<int>(r.number("index_trees"));
-  meta.index.branching = static_cast<int>(r.number("index_branching"));
-  meta.index.iterations = static_cast<int>(r.number("index_iterations"));
-  meta.index.checks = static_cast<int>(r.number("index_checks"));
-  meta.index.seed = static_cast<unsigned>(r.number("index_seed"));
 
   m.checksum = r.text("checksum");
   if (checksum(parts, m) != m.checksum) r.fail("checksum mismatch: the file is corrupt or was edited");
@@ -228,6 +258,15 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
   if (expect.dim && expect.dim != m.dim) {
     r.fail("descriptors have dimension " + std::to_string(m.dim) + ", the engine produces " + std::to_string(expect.dim));
   }
+  join();
+  if (load_error) {
+    try {
+      std::rethrow_exception(load_error);
+    } catch (const std::exception& e) {
+      r.fail(std::string("the stored index cannot be loaded: ") + e.what());
+    }
+  }
+  m.index = std::move(loaded);
   return m;
 }
 

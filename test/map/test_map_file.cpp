@@ -303,6 +303,38 @@ TEST(MapFile, MappedDescriptorsEqualTheCopiedReadAndCopyOnWrite) {
   std::remove(path.c_str());
 }
 
+TEST(MapFile, LoadsTheStoredIndexAlongsideTheChecksum) {
+  // load_index: the stored FLANN index comes back loaded (built on a second thread while
+  // the descriptors were hashed) and answers exactly as one loaded from the bytes after
+  // the read; without load_index, for a linear map, or once the descriptors change: none.
+  const DescriptorMap map = makeMap(140000, 64, 11, true);
+  const std::string path = tempPath("with_index");
+  edenet::writeMapFile(path, map);
+  edenet::MapExpectations with_index;
+  with_index.load_index = true;
+  DescriptorMap back = edenet::readMapFile(path, with_index);
+  ASSERT_TRUE(back.descriptorsAreView());
+  ASSERT_NE(back.index, nullptr);
+  EXPECT_EQ(edenet::readMapFile(path).index, nullptr);
+  const edenet::DescriptorIndex after(back.descriptorData(), back.size(), back.dim, back.meta.index, back.index_blob);
+  std::vector<edenet::Neighbor> a, b;
+  for (uint32_t i : {0u, 777u, 99999u, 139999u}) {
+    back.index->knn(back.descriptor(i), 5, &a);
+    after.knn(back.descriptor(i), 5, &b);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k].index, b[k].index);
+    EXPECT_EQ(a[0].index, i);
+  }
+  const std::vector<float> extra(64, 0.25f);
+  back.add(extra.data(), 1.0, 2.0, 0.0f, 1, 3.0);
+  EXPECT_EQ(back.index, nullptr);  // it pointed into the old descriptors
+  std::remove(path.c_str());
+  const DescriptorMap linear = makeMap(500, 16, 12, false);
+  edenet::writeMapFile(path, linear);
+  EXPECT_EQ(edenet::readMapFile(path, with_index).index, nullptr);
+  std::remove(path.c_str());
+}
+
 // A file cut anywhere inside (or right after) the mapped descriptors is refused with the
 // file named, never mapped past its end (which would raise SIGBUS on first touch).
 TEST(MapFile, TruncatedMappedFileIsRefused) {

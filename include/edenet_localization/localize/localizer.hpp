@@ -69,7 +69,7 @@ class Localizer {
 
   LocalizerConfig config_;
   DescriptorMap map_;
-  DescriptorIndex index_;
+  std::shared_ptr<const DescriptorIndex> index_;
   MapTrack track_;
   PlaceFilter filter_;
   EdenetEngine engine_;

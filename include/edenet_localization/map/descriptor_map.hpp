@@ -42,6 +42,10 @@ struct DescriptorMap {
   std::vector<uint16_t> run;         ///< index into meta.runs
   std::vector<double> stamp;         ///< newest sweep of the window (s)
   std::vector<uint8_t> index_blob;   ///< DescriptorIndex::serialize(), empty for linear
+  /// The stored search index, loaded by readMapFile (MapExpectations::load_index) over this
+  /// map's mapped descriptors, concurrently with their checksum; null otherwise, and reset
+  /// whenever the descriptors change (add(), materializeDescriptors()).
+  std::shared_ptr<const DescriptorIndex> index;
   std::string checksum;              ///< the file's verified checksum (set by readMapFile): the map's identity
 
   size_t size() const { return easting.size(); }

@@ -118,7 +118,10 @@ class H5Reader {
   /// rather than mapped (touching a page past the end would raise SIGBUS). The mapping
   /// follows the file's pages as long as it lives: files are to be replaced by rename
   /// (as H5Writer does), never truncated or rewritten in place while mapped.
-  Mapped mapFloats(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink) const;
+  /// `on_mapped(data, size)`, if set, is called once the mapping exists and before any
+  /// byte goes to `sink` (the map reader starts loading the search index over it then).
+  Mapped mapFloats(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink,
+                   const ByteSink& on_mapped = {}) const;
 
  private:
   template <typename T>

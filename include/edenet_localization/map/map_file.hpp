@@ -33,6 +33,9 @@ struct MapExpectations {
   std::string weights_fingerprint;
   std::string preprocessing;
   int dim = 0;
+  /// Also load the stored search index into DescriptorMap::index (on a second thread,
+  /// while the descriptors are hashed; only for mapped descriptors and a FLANN index).
+  bool load_index = false;
 };
 
 /// Reads and verifies version, sizes, checksum and expectations. Throws MapFileError

@@ -53,8 +53,8 @@ class LocalizerRos {
 
   std::string name_;
   edenet::LocalizerConfig params_;
+  std::string weights_id_;  // before localizer_: makeLocalizer() fills it while localizer_ is built
   std::unique_ptr<edenet::Localizer> localizer_;
-  std::string weights_id_;
   edenet::Sweep sweep_;  // reused per callback
   edenet::LocalizerOutput output_;
 

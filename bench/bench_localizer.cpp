@@ -51,7 +51,7 @@ void pad(edenet::DescriptorMap* map, size_t total, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<float> g;
   const int d = map->dim;
-  std::vector<float> v(d), step(d);
+  std::vector<float> v(d), unit(d);
   const float sigma = static_cast<float>(0.05 / std::sqrt(double(d)));
   for (size_t i = map->size(), k = 0; i < total; ++i, ++k) {
     if (k % 2000 == 0) {
@@ -63,8 +63,8 @@ void pad(edenet::DescriptorMap* map, size_t total, unsigned seed) {
       x += sigma * g(rng) * std::sqrt(float(d));
       n += double(x) * x;
     }
-    std::vector<float> unit(v);
-    for (float& x : unit) x = static_cast<float>(x / std::sqrt(n));
+    const float inv = static_cast<float>(1.0 / std::sqrt(n));
+    for (int j = 0; j < d; ++j) unit[j] = v[j] * inv;
     const uint16_t run = static_cast<uint16_t>(map->meta.runs.size() - 1);
     map->add(unit.data(), 500000.0 + 0.5 * (k % 2000), 4000000.0 + 10.0 * (k / 2000), 0.0f, run, 1e9 + k * 0.05);
   }

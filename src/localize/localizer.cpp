@@ -50,11 +50,7 @@ LocalizerModel loadLocalizerModel(const LocalizerConfig& config) {
   if (config.map.empty()) throw std::runtime_error("parameter map is empty: name a map file built by build_map");
   LocalizerModel m;
   m.weights = readWeightsFile(config.weights);
-  const double trained = trainedWindowSpacing(m.weights);
-  if (std::isfinite(trained) && std::fabs(trained - config.window.spacing_m) > 1e-9) {
-    throw std::runtime_error("window_spacing_m = " + number(config.window.spacing_m) + " but " + config.weights +
-                             " was trained with window_spacing_m = " + number(trained));
-  }
+  checkTrainedSpacing(m.weights, config.window.spacing_m);
   MapExpectations expect;
   expect.weights_fingerprint = toHex(m.weights.fingerprint);
   expect.preprocessing = config.preprocess.canonical();
@@ -161,9 +157,7 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   out->estimate = filter_.estimate();
   last_status_ = out->estimate.status;
   const float* matched = map_.descriptor(out->estimate.entry);
-  double sq = 0.0;
-  for (int j = 0; j < map_.dim; ++j) sq += (descriptor_[j] - matched[j]) * static_cast<double>(descriptor_[j] - matched[j]);
-  out->descriptor_distance = static_cast<float>(std::sqrt(sq));
+  out->descriptor_distance = static_cast<float>(std::sqrt(squaredDistance(descriptor_.data(), matched, map_.dim)));
   out->candidates.clear();
   for (const Neighbor& n : neighbors_) {
     LocalizerCandidate c;

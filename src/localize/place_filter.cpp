@@ -104,8 +104,7 @@ void PlaceFilter::predict(double distance_m) {
 double PlaceFilter::likelihood(const float* query, const Particle& p, double evidence) const {
   const DescriptorMap& map = track_.map();
   const float* d = map.descriptor(track_.entryAt(p.run, p.arc));
-  double sq = 0.0;
-  for (int j = 0; j < map.dim; ++j) sq += (query[j] - d[j]) * static_cast<double>(query[j] - d[j]);
+  const double sq = squaredDistance(query, d, map.dim);
   // The floor (in matchLikelihood): beyond outlier_distance a match carries no information.
   return matchLikelihood(sq, evidence);
 }

@@ -4,6 +4,12 @@
 
 namespace edenet {
 
+double squaredDistance(const float* a, const float* b, int dim) {
+  double sq = 0.0;
+  for (int j = 0; j < dim; ++j) sq += (a[j] - b[j]) * static_cast<double>(a[j] - b[j]);
+  return sq;
+}
+
 void DescriptorMap::setDescriptorView(std::shared_ptr<const void> owner, const float* data, size_t floats) {
   descriptors.clear();
   descriptors.shrink_to_fit();

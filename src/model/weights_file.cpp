@@ -4,8 +4,8 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
-#include <limits>
 #include <set>
+#include <sstream>
 
 #include "edenet_localization/model/json.hpp"
 
@@ -289,11 +289,19 @@ WeightsFile readWeightsFile(const std::string& path) {
   return parseWeightsFile(path, bytes);
 }
 
-double trainedWindowSpacing(const WeightsFile& weights) {
+void checkTrainedSpacing(const WeightsFile& weights, double spacing_m) {
   const JsonValue header = parseJson(weights.header_json);
   const JsonValue* meta = header.find("meta");
-  const JsonValue* spacing = meta ? meta->find("window_spacing_m") : nullptr;
-  return spacing && spacing->isNumber() ? spacing->number : std::numeric_limits<double>::quiet_NaN();
+  const JsonValue* trained = meta ? meta->find("window_spacing_m") : nullptr;
+  if (!trained || !trained->isNumber() || std::fabs(trained->number - spacing_m) <= 1e-9) return;
+  auto text = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  throw WeightsFileError("window_spacing_m = " + text(spacing_m) + " but " + weights.path +
+                         " was trained with window_spacing_m = " + text(trained->number) +
+                         " (set window_spacing_m to " + text(trained->number) + ")");
 }
 
 }  // namespace edenet

@@ -39,7 +39,7 @@ LocalizerRos::LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
   updater_.add("GPR input", this, &LocalizerRos::diagnoseInput);
   updater_.add("Rolling window", this, &LocalizerRos::diagnoseWindow);
   updater_.add("Localization", this, &LocalizerRos::diagnoseLocalization);
-  last_input_diag_wall_ = last_output_diag_wall_ = ros::WallTime::now().toSec();
+  input_rate_.last_wall = output_rate_.last_wall = ros::WallTime::now().toSec();
 
   localization_pub_ = nh.advertise<edenet_localization::Localization>("localization", 20);
   pose_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("localization/pose", 20);
@@ -158,10 +158,7 @@ void LocalizerRos::fixCallback(const sensor_msgs::NavSatFixConstPtr& msg) {
 void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status) {
   const double now = ros::WallTime::now().toSec();
   const uint64_t received = received_;
-  const double elapsed = now - last_input_diag_wall_;
-  const double rate = elapsed > 0 ? (received - received_at_last_diag_) / elapsed : 0.0;
-  received_at_last_diag_ = received;
-  last_input_diag_wall_ = now;
+  const double rate = input_rate_.update(received, now);
 
   uint64_t rejected_total = 0;
   for (size_t f = 1; f < rejected_.size(); ++f) {
@@ -232,10 +229,7 @@ void LocalizerRos::diagnoseWindow(diagnostic_updater::DiagnosticStatusWrapper& s
 void LocalizerRos::diagnoseLocalization(diagnostic_updater::DiagnosticStatusWrapper& status) {
   const double now = ros::WallTime::now().toSec();
   const uint64_t outputs = outputs_;
-  const double elapsed = now - last_output_diag_wall_;
-  const double rate = elapsed > 0 ? (outputs - outputs_at_last_diag_) / elapsed : 0.0;
-  outputs_at_last_diag_ = outputs;
-  last_output_diag_wall_ = now;
+  const double rate = output_rate_.update(outputs, now);
   const auto filter_status = static_cast<edenet::FilterStatus>(status_.load());
   const double confidence = confidence_;
   const edenet::DescriptorMap& map = localizer_->map();

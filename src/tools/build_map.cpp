@@ -22,7 +22,6 @@
 #include "build_map_args.hpp"
 #include "edenet_localization/map/map_file.hpp"
 #include "edenet_localization/model/edenet.hpp"
-#include "edenet_localization/model/json.hpp"
 #include "edenet_localization/ros/bag_validator.hpp"
 #include "map_extension.hpp"
 
@@ -46,19 +45,6 @@ edenet_ros::UtmZone parseZone(const std::string& text) {
   }
   z.north = hemi == 'N';
   return z;
-}
-
-// The weights were trained on windows of a given along-track spacing (meta.window_spacing_m);
-// a map built with another spacing would describe other ground per window.
-void checkSpacing(const edenet::WeightsFile& w, double spacing) {
-  const edenet::JsonValue header = edenet::parseJson(w.header_json);
-  const edenet::JsonValue* meta = header.find("meta");
-  const edenet::JsonValue* trained = meta ? meta->find("window_spacing_m") : nullptr;
-  if (trained && trained->isNumber() && std::fabs(trained->number - spacing) > 1e-9) {
-    throw std::runtime_error("window_spacing_m = " + std::to_string(spacing) + " but " + w.path +
-                             " was trained with window_spacing_m = " + std::to_string(trained->number) +
-                             " (pass --set window_spacing_m=" + std::to_string(trained->number) + ")");
-  }
 }
 
 std::string utcNow() {
@@ -160,7 +146,7 @@ int run(const BuildMapArgs& args) {
   options.expected_channels = weights.arch.channels;
   if (args.validate_only) return validateAll(args, options) ? 0 : 1;
 
-  checkSpacing(weights, config.window.spacing_m);
+  edenet::checkTrainedSpacing(weights, config.window.spacing_m);
   edenet::EngineRequest request;
   request.channels = weights.arch.channels;
   request.depth_bins = config.preprocess.depth_bins;

@@ -33,6 +33,10 @@ struct MapMetadata {
 // descriptorCount(), which serve both; code that changes the descriptors of a read map
 // calls materializeDescriptors() first (add() does), which copies the view into
 // `descriptors`. Copies of a map share the view (it is never written).
+/// Squared Euclidean distance of two descriptors, accumulated in double (the filter's
+/// likelihood and the localizer's reported match distance).
+double squaredDistance(const float* a, const float* b, int dim);
+
 struct DescriptorMap {
   MapMetadata meta;
   int dim = 0;                       ///< descriptor dimension

@@ -65,10 +65,11 @@ struct WeightsFile {
   const Tensor& tensor(const std::string& name) const;
 };
 
-/// The along-track window spacing (m) the weights were trained with (header
-/// meta.window_spacing_m; 0 = one column per sweep), or NaN when the file does not say.
-/// Windows of another spacing describe other ground per window: callers refuse them.
-double trainedWindowSpacing(const WeightsFile& weights);
+/// Throws WeightsFileError unless `spacing_m` is the along-track window spacing the weights
+/// were trained with (header meta.window_spacing_m; a file that does not say accepts any):
+/// windows of another spacing describe other ground per window. The map builder and the
+/// localizer both call it, so both refuse with the same message.
+void checkTrainedSpacing(const WeightsFile& weights, double spacing_m);
 
 /// The tensors (name -> shape) that `arch` needs, in file order.
 std::vector<std::pair<std::string, std::vector<int>>> expectedTensors(const EdenetArch& arch);

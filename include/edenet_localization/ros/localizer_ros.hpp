@@ -84,8 +84,19 @@ class LocalizerRos {
   std::atomic<double> window_fill_{0.0};
   std::atomic<double> confidence_{0.0};
   std::atomic<int> status_{0};
-  uint64_t received_at_last_diag_ = 0, outputs_at_last_diag_ = 0;
-  double last_input_diag_wall_ = 0.0, last_output_diag_wall_ = 0.0;
+  // A counter's rate between two diagnostics updates (only the diagnostics timer uses it).
+  struct RateMeter {
+    uint64_t last_count = 0;
+    double last_wall = 0.0;
+    double update(uint64_t count, double now) {
+      const double elapsed = now - last_wall;
+      const double rate = elapsed > 0 ? (count - last_count) / elapsed : 0.0;
+      last_count = count;
+      last_wall = now;
+      return rate;
+    }
+  };
+  RateMeter input_rate_, output_rate_;
   // Guarded by messages_mutex_: the last fault texts, per-sweep processing time since the
   // last diagnostics.
   std::string last_reset_message_, last_reject_message_;

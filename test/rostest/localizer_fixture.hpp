@@ -26,10 +26,13 @@ class LocalizerInput : public ::testing::Test {
     odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 500);
     sub_ = nh_.subscribe("/diagnostics", 50, &LocalizerInput::onDiagnostics, this);
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
-    while (pub_.getNumSubscribers() == 0 && ros::WallTime::now() < deadline) {
+    // Both connections first: odometry published before the odom link is up is lost, and
+    // the sweeps it should bracket would be rejected for want of a travelled distance.
+    while ((pub_.getNumSubscribers() == 0 || odom_pub_.getNumSubscribers() == 0) && ros::WallTime::now() < deadline) {
       ros::WallDuration(0.05).sleep();
     }
     ASSERT_GT(pub_.getNumSubscribers(), 0u) << "localizer never subscribed to gpr/scan";
+    ASSERT_GT(odom_pub_.getNumSubscribers(), 0u) << "localizer never subscribed to odom";
     stamp_ = ros::Time::now();
   }
 

@@ -56,20 +56,20 @@ clean:
 	rm -rf $(BUILD_DIR) $(DEVEL_DIR)
 
 # make eval: the README results table from scratch (tens of minutes; not part of make test):
-# simulates the grounded_v1 test worlds, exports the scan core's windows, runs every method
-# and the online localizer (localize_bag) -> docs/results/grounded_v1/ (results.json, table.md, PNGs);
-# then the cmu_v1 suite -> docs/results/cmu_v1/.
+# simulates the test worlds of each suite, exports the scan core's windows, runs every method
+# and the online localizer (localize_bag) -> docs/results/<suite>/ (results.json, table.md, PNGs).
+# grounded_v1 runs the default weights and both ablations; cmu_v1 (one channel) runs the cmu
+# weights with their overlay (config/localizer_cmu.yaml: that model's confidence calibration).
 .PHONY: eval
 eval: build
 	$(PY) scripts/generate_suite.py config/suites/grounded_v1.yaml --cache ~/.cache/edenet/suites --sets test
 	$(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --out docs/results/grounded_v1 \
 	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --set window_spacing_m=0.05 --utm-zone 19N \
-	  --methods ncc,dec,edenet,edenet_600,edenet_conv_600,edenet_nodaa_600 \
-	  --weights edenet_600=config/weights/edenet_grounded_gabor_v1.edenet \
-	  --weights edenet_conv_600=config/weights/edenet_grounded_conv_v1.edenet \
-	  --weights edenet_nodaa_600=config/weights/edenet_grounded_nodaa_v1.edenet
-	@# cmu_v1: one channel; no EDENet weights exist for that sensor, so NCC and DEC only (no online run)
+	  --methods ncc,dec,edenet,edenet_conv,edenet_nodaa \
+	  --weights edenet_conv=config/weights/edenet_grounded_conv_v1.edenet \
+	  --weights edenet_nodaa=config/weights/edenet_grounded_nodaa_v1.edenet
 	$(PY) scripts/generate_suite.py config/suites/cmu_v1.yaml --cache ~/.cache/edenet/suites --sets test
 	$(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/cmu_v1 --out docs/results/cmu_v1 \
-	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --set window_spacing_m=0.05 \
-	  --methods ncc,dec --online off
+	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --set window_spacing_m=0.05 --utm-zone 19N \
+	  --methods ncc,dec,edenet --weights edenet=config/weights/edenet_cmu_v1.edenet \
+	  --overlay config/localizer_cmu.yaml

@@ -1,6 +1,6 @@
 <!-- GPR localizer: as a nodelet (default, in its own or an existing manager) or standalone.
      roslaunch edenet_localization localizer.launch map:=MAP.h5 [weights:=W.edenet]
-               [standalone:=true] [manager:=name start_manager:=false] [scan_topic:=...] [odom_topic:=...]
+               [overlay:=config/localizer_cmu.yaml] [standalone:=true] [manager:=name start_manager:=false] [scan_topic:=...] [odom_topic:=...]
 -->
 <launch>
   <arg name="standalone" default="false"/>
@@ -10,6 +10,9 @@
   <arg name="map"/>  <!-- map file from build_map (required) -->
   <arg name="weights" default="$(find edenet_localization)/config/weights/edenet_grounded_v1.edenet"/>
   <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
+  <!-- a partial yaml whose keys override config: the cmu weights need
+       overlay:=$(find edenet_localization)/config/localizer_cmu.yaml -->
+  <arg name="overlay" default=""/>
   <arg name="scan_topic" default="gpr/scan"/>
   <arg name="odom_topic" default="odom"/>  <!-- distance resampling, motion, map -> odom tf -->
   <arg name="fix_topic" default="gps/fix"/>  <!-- used with gps_prior: true -->
@@ -21,6 +24,7 @@
       <arg name="map" value="$(arg map)"/>
       <arg name="weights" value="$(arg weights)"/>
       <arg name="config" value="$(arg config)"/>
+      <arg name="overlay" value="$(arg overlay)"/>
       <arg name="scan_topic" value="$(arg scan_topic)"/>
       <arg name="odom_topic" value="$(arg odom_topic)"/>
       <arg name="fix_topic" value="$(arg fix_topic)"/>
@@ -36,6 +40,7 @@
       <arg name="map" value="$(arg map)"/>
       <arg name="weights" value="$(arg weights)"/>
       <arg name="config" value="$(arg config)"/>
+      <arg name="overlay" value="$(arg overlay)"/>
       <arg name="scan_topic" value="$(arg scan_topic)"/>
       <arg name="odom_topic" value="$(arg odom_topic)"/>
       <arg name="fix_topic" value="$(arg fix_topic)"/>

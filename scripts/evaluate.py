@@ -28,9 +28,11 @@ from evaluation.report import key as key_of  # noqa: E402
 from evaluation.methods import make, retrieve  # noqa: E402
 
 DEFAULT_WEIGHTS = os.path.join(data.ROOT, "config", "weights", "edenet_grounded_v1.edenet")
-LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)", "edenet": "EDENet (default weights, 3600 steps)",
-          "edenet_600": "EDENet (600 steps)", "edenet_conv_600": "EDENet, conv instead of Gabor (600 steps)",
-          "edenet_nodaa_600": "EDENet, no DAA (600 steps)"}
+# Every EDENet row is trained with the same recipe and budget (docs/edenet.md, Training): the
+# suite's training worlds, 12 epochs x 300 steps, seed 0; the weights file is in results.json.
+LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)", "edenet": "EDENet (3600 steps)",
+          "edenet_conv": "EDENet, conv instead of Gabor (3600 steps)",
+          "edenet_nodaa": "EDENet, no DAA (3600 steps)"}
 
 
 def parse(argv=None):
@@ -53,10 +55,16 @@ def parse(argv=None):
     p.add_argument("--cache", default=os.path.expanduser("~/.cache/edenet/eval_windows"), help="window exports")
     p.add_argument("--build", default=os.path.join(data.ROOT, "build"))
     p.add_argument("--config", default=os.path.join(data.ROOT, "config", "localizer.yaml"))
+    p.add_argument("--overlay", action="append", default=[], metavar="YAML",
+                   help="partial config over --config for build_map / localize_bag (config/localizer_cmu.yaml "
+                        "with the cmu weights)")
     p.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE",
                    help="config override for export_windows / build_map / localize_bag")
-    p.add_argument("--online", choices=["auto", "on", "off"], default="auto",
-                   help="run localize_bag for the online numbers (auto: when it is built)")
+    p.add_argument("--online", choices=["auto", "on", "off", "nodelet"], default="auto",
+                   help="online numbers from localize_bag (on; auto: when it is built) or from the real "
+                        "nodelet fed by rosbag play on a private roscore (nodelet)")
+    p.add_argument("--online-rate", type=float, default=1.0,
+                   help="--online nodelet: rosbag play rate (1 = the recorded rate, what a vehicle sends)")
     p.add_argument("--online-method", default="edenet", help="EDENet label whose weights the localizer runs")
     p.add_argument("--utm-zone", default=None, help="build_map --utm-zone (19N for the simulator)")
     p.add_argument("--confidence-threshold", type=float, default=0.5, help="confident false fix threshold")
@@ -242,12 +250,27 @@ def localize_cached(a, map_file, weights, bag):
     for p in (map_file, weights, bag):
         st = os.stat(p)
         h.update(f"{os.path.abspath(p)} {st.st_size} {st.st_mtime_ns};".encode())
-    h.update(open(a.config, "rb").read() + " ".join(a.sets).encode())
+    for path in [a.config] + a.overlay:
+        h.update(open(path, "rb").read())
+    h.update(" ".join(a.sets).encode())
+    if a.online == "nodelet":
+        h.update(f" nodelet {a.online_rate:g}".encode())
     cached = os.path.join(a.cache, "online", h.hexdigest() + ".csv")
     if not (a.reuse and os.path.exists(cached)):
-        online.localize(a.build, map_file, weights, bag, cached + ".tmp", a.config, a.sets)
+        if a.online == "nodelet":
+            from evaluation import nodelet_replay  # needs ROS (rosbag, roslaunch): only here
+            nodelet_replay.localize(a.build, map_file, weights, bag, cached + ".tmp", a.config, a.sets, a.overlay,
+                                    a.online_rate)
+        else:
+            online.localize(a.build, map_file, weights, bag, cached + ".tmp", a.config, a.sets, a.overlay)
         os.replace(cached + ".tmp", cached)
     return cached
+
+
+def online_source(a):
+    if a.online == "nodelet":
+        return f"nodelet (localizer.launch, rosbag play at {a.online_rate:g}x)"
+    return "localize_bag"
 
 
 def run_online(a, groups, specs, progress):
@@ -261,18 +284,19 @@ def run_online(a, groups, specs, progress):
         map_file = os.path.join(a.cache, "maps", world, os.path.basename(weights) + ".map.h5")
         progress(f"{world}: build_map", force=True)
         try:
-            online.build_map(a.build, bags, weights, map_file, a.config, a.sets, a.utm_zone)
+            online.build_map(a.build, bags, weights, map_file, a.config, a.sets, a.utm_zone, a.overlay)
         except RuntimeError as e:  # recorded; the offline results still get written
             errors.append(f"{world}: {e}")
             progress(f"{world}: online skipped: {str(e).splitlines()[0]}", force=True)
             continue
         for i, (q, cond) in enumerate(queries):
-            progress(f"{world}: localize_bag {os.path.basename(q)}", i, len(queries), force=True)
+            progress(f"{world}: {a.online if a.online == 'nodelet' else 'localize_bag'} {os.path.basename(q)}",
+                     i, len(queries), force=True)
             try:
                 out = localize_cached(a, map_file, weights, q)
             except RuntimeError as e:
                 errors.append(f"{world} {os.path.basename(q)}: {e}")
-                progress(f"{world}: localize_bag failed: {str(e).splitlines()[0]}", force=True)
+                progress(f"{world}: online run failed: {str(e).splitlines()[0]}", force=True)
                 continue
             cols = metrics.read_online_csv(out)
             m = metrics.online_metrics(cols, a.confidence_threshold, correct_m=a.calibration_m)
@@ -343,7 +367,7 @@ def main(argv=None):
     for world, maps, queries in groups:
         rows += evaluate_group(a, world, maps, queries, specs, progress, keep)
     pooled = report.pooled(rows)
-    use_online = a.online == "on" or (a.online == "auto" and online.available(a.build))
+    use_online = a.online in ("on", "nodelet") or (a.online == "auto" and online.available(a.build))
     online_rows, online_series, online_errors = run_online(a, groups, specs, progress) if use_online else ([], {}, [])
     online_pooled = pooled_online(online_rows) if online_rows else {}
     make_plots(a, keep, online_series)
@@ -356,10 +380,11 @@ def main(argv=None):
         "command": " ".join([os.path.relpath(sys.argv[0], data.ROOT) if sys.argv[0] else "evaluate.py"]
                             + (argv if argv is not None else sys.argv[1:])),
         "map_stride_m": a.stride, "query_stride_m": a.query_stride, "radii_m": a.radii, "sets": a.sets,
+        "overlays": a.overlay,
         "methods": {lbl: {"kind": kind, "weights": w and os.path.relpath(w, data.ROOT)} for lbl, kind, w in specs},
         "per_query_run": rows, "pooled": pooled, "online_per_query_run": online_rows, "online_pooled": online_pooled,
         "online_errors": online_errors,
-        "online": "localize_bag" if use_online else "not run (localize_bag not built)" if a.online == "auto" else "off",
+        "online": online_source(a) if use_online else "not run (localize_bag not built)" if a.online == "auto" else "off",
     }
     report.write_json(os.path.join(a.out, "results.json"), results)
     report.write_csv(os.path.join(a.out, "results.csv"), rows)
@@ -370,7 +395,7 @@ def main(argv=None):
         for rad, t in tables.items():
             f.write(f"R = {rad}:\n\n{t}\n\n")
         if online_pooled:
-            f.write(f"Online filter (localize_bag, {a.online_method} weights; confident = confidence > "
+            f.write(f"Online filter ({online_source(a)}, {a.online_method} weights; confident = confidence > "
                     f"{a.confidence_threshold:g}; calibration: correct = within {a.calibration_m:g} m; "
                     "worst world for percentiles):\n\n"
                     f"{report.online_table(online_pooled)}\n\n")

@@ -8,15 +8,21 @@ writes) the fraction of outputs that are TRACKING, the error percentiles against
 truth interpolated at each output's stamp, confident false fixes, the output rate, and
 for a spliced (kidnap) bag how the filter noticed the jump and found the vehicle again.
 The demo runs it; the rostest checker (test/rostest/localization_checker.py) asserts on
-the same summary.
+the same summary. With --csv it also writes one row per output in localize_bag's CSV
+format (scripts/evaluate.py --online nodelet scores it like localize_bag's), where
+latency_ms is end to end: the output's arrival here minus the arrival of the sweep with
+the stamp on --scan that produced it (ROS transport both ways plus the localizer's work).
 
 Usage: localization_monitor.py [--truth /ground_truth/pose] [--idle 3] [--timeout 600]
-                               [--confident 0.5] [--json OUT.json]
+                               [--confident 0.5] [--json OUT.json] [--csv OUT.csv] [--scan /gpr/scan]
 """
 import argparse
 import bisect
+import csv
 import json
 import math
+import os
+import struct
 import sys
 import time
 
@@ -45,8 +51,9 @@ def percentile(values, p):
 
 class Monitor:
     def __init__(self, truth_topic="/ground_truth/pose", output_topic="localization", odom_topic="/odom",
-                 map_frame="utm", odom_frame="odom"):
-        self.outputs = []   # (stamp, status, easting, northing, confidence, wall time)
+                 map_frame="utm", odom_frame="odom", scan_topic=None):
+        # (stamp, status, easting, northing, confidence, wall time, stddev, map entry, distance)
+        self.outputs = []
         self.truth = []     # (stamp, x, y)
         self.odom = []      # (stamp, x, y, yaw)
         self.map_odom = []  # tf map_frame -> odom_frame: (stamp, x, y, yaw)
@@ -55,9 +62,25 @@ class Monitor:
         self.truth_sub = rospy.Subscriber(truth_topic, PoseStamped, self.on_truth, queue_size=2000)
         self.odom_sub = rospy.Subscriber(odom_topic, Odometry, self.on_odom, queue_size=2000)
         self.tf_sub = rospy.Subscriber("/tf", TFMessage, self.on_tf, queue_size=500)
+        self.scan_stamps, self.scan_walls = [], []  # sweeps as they arrived: stamp (ns), wall time
+        if scan_topic:  # raw bytes: only the header stamp is read, the radar data is not decoded
+            self.scan_sub = rospy.Subscriber(scan_topic, rospy.AnyMsg, self.on_scan, queue_size=2000)
 
     def on_output(self, m):
-        self.outputs.append((m.header.stamp.to_sec(), m.status, m.easting, m.northing, m.confidence, time.time()))
+        self.outputs.append((m.header.stamp.to_sec(), m.status, m.easting, m.northing, m.confidence, time.time(),
+                             m.position_stddev_m, m.map_entry, m.descriptor_distance, m.header.stamp.to_nsec()))
+
+    def on_scan(self, m):
+        # A serialized message with a std_msgs/Header starts with seq, stamp.secs, stamp.nsecs.
+        _, secs, nsecs = struct.unpack_from("<3I", m._buff)
+        self.scan_stamps.append(secs * 1000000000 + nsecs)
+        self.scan_walls.append(time.time())
+
+    def arrival(self, stamp_ns):
+        """Wall time of the sweep that produced an output of this stamp: the first sweep at or
+        after it (in distance mode a column's stamp lies between two sweeps)."""
+        k = bisect.bisect_left(self.scan_stamps, stamp_ns)
+        return self.scan_walls[k] if k < len(self.scan_stamps) else None
 
     def on_odom(self, m):
         p, q = m.pose.pose.position, m.pose.pose.orientation
@@ -112,7 +135,7 @@ class Monitor:
         poses = sorted(self.truth)
         stamps = [p[0] for p in poses]
         rows = []
-        for stamp, status, e, n, conf, wall in sorted(self.outputs):
+        for stamp, status, e, n, conf, wall, *_ in sorted(self.outputs):
             t = self.truth_at(stamps, poses, stamp)
             rows.append((stamp, STATUS.get(status, "?"), conf, math.hypot(e - t[0], n - t[1]) if t else None, wall))
         scored = [r for r in rows if r[3] is not None]
@@ -139,6 +162,25 @@ class Monitor:
         s["tf_error_p50_m"] = percentile(tf_errors, 50)
         s.update(self.kidnap(poses, rows, confident))
         return s
+
+    def write_csv(self, path):
+        """localize_bag's columns (scripts/evaluation/metrics.py ONLINE_COLUMNS), written to a
+        temporary file and renamed: a reader never sees half a file."""
+        poses = sorted(self.truth)
+        stamps = [p[0] for p in poses]
+        tmp = path + ".tmp"
+        with open(tmp, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["stamp", "status", "easting", "northing", "confidence", "stddev_m", "map_entry",
+                        "descriptor_distance", "truth_easting", "truth_northing", "error_m", "latency_ms"])
+            for stamp, status, e, n, conf, wall, sd, entry, dist, ns in sorted(self.outputs):
+                t = self.truth_at(stamps, poses, stamp)
+                arrived = self.arrival(ns)
+                w.writerow(["%.6f" % stamp, STATUS.get(status, "?"), "%.3f" % e, "%.3f" % n, "%.4f" % conf,
+                            "%.3f" % sd, entry, "%.5f" % dist, "%.3f" % t[0] if t else "", "%.3f" % t[1] if t else "",
+                            "%.3f" % math.hypot(e - t[0], n - t[1]) if t else "",
+                            "%.3f" % (1000.0 * (wall - arrived)) if arrived else ""])
+        os.replace(tmp, path)
 
     def kidnap(self, poses, rows, confident):
         """Where the truth jumps: how far the vehicle drove until the filter stopped
@@ -190,15 +232,19 @@ def main(argv=None):
     p.add_argument("--timeout", type=float, default=600.0)
     p.add_argument("--confident", type=float, default=0.5)
     p.add_argument("--json")
+    p.add_argument("--csv", help="one row per output, localize_bag's columns")
+    p.add_argument("--scan", default="/gpr/scan", help="sweeps, for the end-to-end latency of --csv")
     a = p.parse_args(rospy.myargv(argv if argv is not None else sys.argv)[1:])
     rospy.init_node("localization_monitor", anonymous=True)
-    m = Monitor(a.truth, a.output)
+    m = Monitor(a.truth, a.output, scan_topic=a.scan if a.csv else None)
     m.wait(a.idle, a.timeout)
     s = m.summary(a.confident)
     print(report(s))
     if a.json:
         with open(a.json, "w") as f:
             json.dump(s, f, indent=1)
+    if a.csv:
+        m.write_csv(a.csv)
     return 0 if s["outputs"] > 0 else 1
 
 

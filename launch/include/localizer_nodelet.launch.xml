@@ -5,6 +5,7 @@
   <arg name="map"/>
   <arg name="weights" default="$(find edenet_localization)/config/weights/edenet_grounded_v1.edenet"/>
   <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
+  <arg name="overlay" default=""/>  <!-- keys that override config (config/localizer_cmu.yaml) -->
   <arg name="scan_topic" default="gpr/scan"/>
   <arg name="odom_topic" default="odom"/>
   <arg name="fix_topic" default="gps/fix"/>  <!-- used with gps_prior: true -->
@@ -14,6 +15,7 @@
   <node pkg="nodelet" type="nodelet" name="$(arg name)" output="screen" required="true"
         args="load edenet_localization/LocalizerNodelet $(arg manager) $(arg bond_flag)">
     <rosparam command="load" file="$(arg config)"/>
+    <rosparam if="$(eval overlay != '')" command="load" file="$(arg overlay)"/>
     <param name="map" value="$(arg map)"/>
     <param name="weights" value="$(arg weights)"/>
     <remap from="gpr/scan" to="$(arg scan_topic)"/>

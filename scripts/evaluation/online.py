@@ -10,26 +10,28 @@ def available(build):
     return os.access(tool(build, "localize_bag"), os.X_OK)
 
 
-def _common(config, sets):
+def _common(config, sets, overlays=()):
     args = ["--config", config]
+    for path in overlays:
+        args += ["--overlay", path]
     for kv in sets:
         args += ["--set", kv]
     return args + ["--quiet"]
 
 
-def build_map(build, bags, weights, out, config, sets, utm_zone=None):
+def build_map(build, bags, weights, out, config, sets, utm_zone=None, overlays=()):
     if os.path.exists(out) and all(os.path.getmtime(out) > os.path.getmtime(p) for p in list(bags) + [weights]):
         return out
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     args = sum((["--bag", b] for b in bags), []) + ["--weights", weights, "--out", out]
     if utm_zone:
         args += ["--utm-zone", utm_zone]
-    run_tool(build, "build_map", args + _common(config, sets))
+    run_tool(build, "build_map", args + _common(config, sets, overlays))
     return out
 
 
-def localize(build, map_file, weights, bag, out_csv, config, sets):
+def localize(build, map_file, weights, bag, out_csv, config, sets, overlays=()):
     os.makedirs(os.path.dirname(os.path.abspath(out_csv)), exist_ok=True)
     run_tool(build, "localize_bag", ["--map", map_file, "--weights", weights, "--bag", bag, "--out", out_csv]
-             + _common(config, sets))
+             + _common(config, sets, overlays))
     return out_csv

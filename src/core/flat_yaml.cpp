@@ -88,6 +88,11 @@ void FlatYaml::set(const std::string& key, const std::string& value) {
   values_[key] = Scalar{trim(value), false};
 }
 
+void FlatYaml::overlay(const FlatYaml& other) {
+  for (const auto& kv : other.values_) values_[kv.first] = kv.second;
+  where_ += " + " + other.where_;
+}
+
 bool FlatYaml::getBool(const std::string& key, bool* value) const {
   const Scalar& s = values_.at(key);
   if (s.quoted) return false;

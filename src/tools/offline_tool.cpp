@@ -14,6 +14,8 @@ namespace edenet_tools {
 bool parseCommonFlag(const std::string& flag, const std::function<std::string()>& value, CommonArgs* a) {
   if (flag == "--config") {
     a->config = value();
+  } else if (flag == "--overlay") {
+    a->overlays.push_back(value());
   } else if (flag == "--set") {
     const std::string kv = value();
     const size_t eq = kv.find('=');
@@ -57,6 +59,7 @@ edenet::LocalizerConfig loadConfig(const CommonArgs& args) {
   const std::string path =
       args.config.empty() ? ros::package::getPath("edenet_localization") + "/config/localizer.yaml" : args.config;
   edenet::FlatYaml yaml = edenet::FlatYaml::load(path);
+  for (const std::string& overlay : args.overlays) yaml.overlay(edenet::FlatYaml::load(overlay));
   for (const auto& kv : args.sets) yaml.set(kv.first, kv.second);
   edenet::ParamReader params(yaml);
   const edenet::LocalizerConfig config = edenet::readLocalizerConfig(params);

@@ -16,15 +16,18 @@
 
 namespace edenet_tools {
 
-/// --config YAML, --set key=value, --scan-topic/--odom-topic/--pose-topic/--fix-topic T, --quiet.
+/// --config YAML, --overlay YAML..., --set key=value, --scan-topic/--odom-topic/--pose-topic/--fix-topic T, --quiet.
 struct CommonArgs {
   std::string config;  ///< empty: the package's config/localizer.yaml
+  /// Partial files whose keys override the config's, in order (e.g. config/localizer_cmu.yaml:
+  /// what the cmu weights need beyond the defaults); --set still wins over them.
+  std::vector<std::string> overlays;
   std::vector<std::pair<std::string, std::string>> sets;
   edenet_ros::SurveyTopics topics;
   bool quiet = false;
 };
 constexpr char kCommonUsage[] =
-    "[--config YAML] [--set key=value]... [--scan-topic T] [--odom-topic T] [--pose-topic T] [--fix-topic T] [--quiet]";
+    "[--config YAML] [--overlay YAML]... [--set key=value]... [--scan-topic T] [--odom-topic T] [--pose-topic T] [--fix-topic T] [--quiet]";
 
 /// Takes `flag` (reading its value through `value`) when it is a common flag; false if not.
 /// Throws std::invalid_argument on a malformed --set.

@@ -105,3 +105,33 @@ TEST(FlatYaml, SetOverridesAValue) {
   EXPECT_DOUBLE_EQ(pre.crop_end_ns, 20.0);
   EXPECT_THROW(y.set("bad key", "1"), ConfigError);
 }
+
+TEST(FlatYaml, OverlayReplacesItsKeysOnlyAndNamesBothFiles) {
+  FlatYaml y = FlatYaml::parse("depth_bins: 64\ncrop_end_ns: 32\n", "base.yaml");
+  y.overlay(FlatYaml::parse("depth_bins: 32\nfilter_confidence_calibration: '0.1:0.2 0.9:0.8'\n", "cmu.yaml"));
+  int bins = 0;
+  double crop = 0;
+  std::string knots;
+  EXPECT_TRUE(y.getInt("depth_bins", &bins));
+  EXPECT_EQ(bins, 32);
+  EXPECT_TRUE(y.getDouble("crop_end_ns", &crop));  // untouched by the overlay
+  EXPECT_DOUBLE_EQ(crop, 32.0);
+  EXPECT_TRUE(y.getString("filter_confidence_calibration", &knots));  // quoting kept
+  EXPECT_EQ(knots, "0.1:0.2 0.9:0.8");
+  EXPECT_EQ(y.where(), "base.yaml + cmu.yaml");
+}
+
+TEST(FlatYaml, ShippedCmuOverlayAppliesToTheShippedConfig) {
+  FlatYaml y = FlatYaml::load(std::string(EDENET_SOURCE_DIR) + "/config/localizer.yaml");
+  const FlatYaml cmu = FlatYaml::load(std::string(EDENET_SOURCE_DIR) + "/config/localizer_cmu.yaml");
+  // Only what the cmu weights need differently: the preprocessing stays the shipped one,
+  // since those weights were trained on the shipped preprocessing.
+  for (const std::string& key : cmu.keys()) {
+    EXPECT_TRUE(y.has(key)) << key << " is not a localizer key";
+    EXPECT_EQ(key.rfind("filter_", 0), 0u) << key;
+  }
+  y.overlay(cmu);
+  ParamReader p(y);
+  edenet::readLocalizerConfig(p);
+  p.rejectUnknownKeys();
+}

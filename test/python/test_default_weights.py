@@ -1,10 +1,12 @@
-"""The committed default weights: small, consistent with the shipped configuration, and
-run by the C++ engine (full and incremental) to PyTorch's descriptors within 1e-4."""
+"""The committed weights (the default, the cmu sensor's, the two ablations): small, consistent
+with the shipped configuration, trained, and run by the C++ engine (full and incremental) to
+PyTorch's descriptors within 1e-4."""
 import os
 import subprocess
 import sys
 
 import numpy as np
+import pytest
 import torch
 import yaml
 
@@ -15,22 +17,34 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from edenet.fixtures import zscore_window  # noqa: E402
 from edenet.weights_io import PREPROCESS_KEYS, load_model  # noqa: E402
 
-WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_v1.edenet")
+# file -> input channels (grounded: the 11-channel array; cmu: one channel)
+COMMITTED = {"edenet_grounded_v1.edenet": 11, "edenet_cmu_v1.edenet": 1,
+             "edenet_grounded_conv_v1.edenet": 11, "edenet_grounded_nodaa_v1.edenet": 11}
 
 
-def test_default_weights_are_small_and_match_the_shipped_preprocessing():
+def test_every_committed_weights_file_is_checked():
+    shipped = {f for f in os.listdir(os.path.join(ROOT, "config", "weights")) if f.endswith(".edenet")}
+    assert shipped == set(COMMITTED)
+
+
+@pytest.mark.parametrize("name", sorted(COMMITTED))
+def test_weights_are_small_trained_and_match_the_shipped_preprocessing(name):
+    WEIGHTS = os.path.join(ROOT, "config", "weights", name)
     assert os.path.getsize(WEIGHTS) <= 10 * 1024 * 1024
     _, header = load_model(WEIGHTS)
     with open(os.path.join(ROOT, "config", "localizer.yaml")) as f:
         shipped = yaml.safe_load(f)
     for key in PREPROCESS_KEYS:
         assert header["preprocess"][key] == shipped[key], key
-    assert header["input_shape"] == [11, 64, shipped["window_length"]]
+    assert header["input_shape"] == [COMMITTED[name], 64, shipped["window_length"]]
+    assert header["meta"]["window_spacing_m"] == shipped["window_spacing_m"]
     # Trained, not just initialised: an untrained model scores ~0.04 on the same validation.
     assert header["meta"]["val"]["r@1_3m"] > 0.15
 
 
-def test_engine_runs_the_default_weights_like_pytorch(tmp_path):
+@pytest.mark.parametrize("name", sorted(COMMITTED))
+def test_engine_runs_the_weights_like_pytorch(name, tmp_path):
+    WEIGHTS = os.path.join(ROOT, "config", "weights", name)
     model, _ = load_model(WEIGHTS)
     model.eval()
     cfg = model.cfg

@@ -61,3 +61,35 @@ def test_copy_with_noise_is_found_and_another_world_is_chance(tmp_path):
     for f in ("results.csv", "table.md", "recall_curves_3m.png", "trajectory_edenet.png"):
         assert os.path.getsize(str(out / f)) > 0
     assert "| NCC (raw, exhaustive) | 1.00/1.00/1.00 |" in open(str(out / "table.md")).read()
+
+
+def test_online_numbers_from_the_real_nodelet_match_localize_bag(tmp_path):
+    """--online nodelet replays the query into the shipped localizer.launch on a private
+    roscore; scored by the same metrics, it must agree with localize_bag (the same core
+    driven from the bag) on a query whose answer is known: the map run with 1 % noise."""
+    world = tmp_path / "world_13"
+    map_bag = str(world / "map_sunny.bag")
+    simulate(map_bag, 13)
+    rng = np.random.default_rng(1)
+    noisy = str(world / "query_sunny.bag")
+    rewrite(map_bag, noisy, SCAN, perturb_scans(rng, 0.01 * float(np.std(messages(map_bag, SCAN)[0].data))))
+    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
+    online = {}
+    for mode in ("on", "nodelet"):
+        out = tmp_path / mode
+        r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "evaluate.py"), "--map", map_bag,
+                            "--query", noisy, "--methods", "ncc", "--out", str(out), "--cache", str(tmp_path / "cache"),
+                            "--set", "window_spacing_m=0.05", "--utm-zone", "19N", "--online", mode, "--threads", "1"],
+                           capture_output=True, text=True, timeout=300, env=env)
+        assert r.returncode == 0, r.stderr[-3000:]
+        res = json.load(open(str(out / "results.json")))
+        assert not res["online_errors"], res["online_errors"]
+        online[mode] = res["online_per_query_run"][0]
+    assert json.load(open(str(tmp_path / "nodelet" / "results.json")))["online"].startswith("nodelet")
+    bag, node = online["on"], online["nodelet"]
+    assert bag["outputs"] > 200
+    assert node["outputs"] >= 0.95 * bag["outputs"], (node["outputs"], bag["outputs"])  # no sweep lost
+    assert abs(node["fraction_localized"] - bag["fraction_localized"]) < 0.1, (node, bag)
+    for run in (bag, node):
+        assert run["fraction_localized"] > 0.5 and run["error_p50_m"] < 1.0, run
+    assert node["latency_p50_ms"] > 0  # end to end, measured by the monitor

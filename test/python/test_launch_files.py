@@ -38,3 +38,25 @@ def test_localizer_without_a_map_is_refused_by_name():
     r = subprocess.run(["roslaunch", "--nodes", os.path.join(ROOT, "launch", "localizer.launch")],
                        capture_output=True, text=True)
     assert r.returncode != 0 and "map" in r.stderr + r.stdout
+
+
+def test_overlay_replaces_only_its_keys():
+    import yaml
+    launch = os.path.join(ROOT, "launch", "localizer.launch")
+    overlay = os.path.join(ROOT, "config", "localizer_cmu.yaml")
+
+    def params(*extra):
+        r = subprocess.run(["roslaunch", "--dump-params", launch, *REQUIRED_ARGS["localizer.launch"], *extra],
+                           capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        return yaml.safe_load(r.stdout)
+
+    base, cmu = params(), params(f"overlay:={overlay}")
+    with open(overlay) as f:
+        wanted = yaml.safe_load(f)
+    assert wanted, "the overlay sets nothing"
+    for key, value in wanted.items():
+        assert cmu[f"/localizer/{key}"] == value
+        assert base[f"/localizer/{key}"] != value, f"{key}: the overlay repeats the default"
+    untouched = {k for k in base if k.rsplit("/", 1)[-1] not in wanted}
+    assert untouched and all(cmu[k] == base[k] for k in untouched)

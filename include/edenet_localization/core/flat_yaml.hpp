@@ -23,6 +23,9 @@ class FlatYaml : public ParamSource {
   /// Overrides or adds `key` with `value` (typed as a yaml scalar would be), e.g. from a
   /// command-line `--set key=value`.
   void set(const std::string& key, const std::string& value);
+  /// Every key of `other` replaces or adds the same key here (a sensor's overlay file on
+  /// the shipped defaults); where() then names both files.
+  void overlay(const FlatYaml& other);
 
   bool has(const std::string& key) const override { return values_.count(key) > 0; }
   bool getBool(const std::string& key, bool* value) const override;

@@ -151,6 +151,10 @@ bool SurveyBag::poseAt(double stamp, TimedPose* pose, double max_gap_s) const {
     return true;
   }
   const TimedPose& a = poses_[i];
+  if (a.stamp == stamp) {  // measured at this very stamp: no interpolation, so no gap limit
+    *pose = a;
+    return true;
+  }
   const TimedPose& b = poses_[i + 1];
   if (b.stamp - a.stamp > max_gap_s) return false;
   const double w = (stamp - a.stamp) / (b.stamp - a.stamp);

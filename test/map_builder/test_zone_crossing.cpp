@@ -108,3 +108,27 @@ TEST_F(ZoneCrossing, AZoneTooFarAwayIsRefusedNamingIt) {
     EXPECT_NE(std::string(e.what()).find(path_), std::string::npos) << e.what();
   }
 }
+
+// Sparse positions (a push-cart survey with a fix per trace, ~16 s apart): a sweep stamped
+// exactly at a fix gets it, one between two fixes farther apart than the gap limit gets none.
+TEST(SurveyBagPoses, ExactStampIgnoresTheGapLimitInterpolationDoesNot) {
+  ros::Time::init();
+  const std::string path = sw::tempBag("sparse_poses");
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Write);
+    for (int i = 0; i < 3; ++i) sw::scan(bag, kT0 + 16.0 * i);
+    for (int i = 0; i < 3; ++i) sw::pose(bag, kT0 + 16.0 * i, 10.0 * i, 1.0);
+  }
+  const SurveyBag bag(path, edenet_ros::SurveyTopics(), UtmZone{19, true});
+  TimedPose p;
+  ASSERT_TRUE(bag.poseAt(kT0 + 16.0, &p));
+  EXPECT_DOUBLE_EQ(p.x, 10.0);
+  EXPECT_DOUBLE_EQ(p.y, 1.0);
+  EXPECT_TRUE(bag.poseAt(kT0, &p));
+  EXPECT_TRUE(bag.poseAt(kT0 + 32.0, &p));
+  EXPECT_DOUBLE_EQ(p.x, 20.0);
+  EXPECT_FALSE(bag.poseAt(kT0 + 8.0, &p));          // 16 s between the fixes > 1 s
+  EXPECT_TRUE(bag.poseAt(kT0 + 8.0, &p, 20.0));     // unless the caller allows it
+  EXPECT_DOUBLE_EQ(p.x, 5.0);
+  std::remove(path.c_str());
+}

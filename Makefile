@@ -73,3 +73,5 @@ eval: build
 	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --set window_spacing_m=0.05 --utm-zone 19N \
 	  --methods ncc,dec,edenet --weights edenet=config/weights/edenet_cmu_v1.edenet \
 	  --overlay config/localizer_cmu.yaml
+	@echo "== README results table (paste into README.md, Evaluation; test_readme_results.py checks it)"
+	@$(PY) scripts/evaluation/readme_table.py

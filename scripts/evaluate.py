@@ -28,11 +28,7 @@ from evaluation.report import key as key_of  # noqa: E402
 from evaluation.methods import make, retrieve  # noqa: E402
 
 DEFAULT_WEIGHTS = os.path.join(data.ROOT, "config", "weights", "edenet_grounded_v1.edenet")
-# Every EDENet row is trained with the same recipe and budget (docs/edenet.md, Training): the
-# suite's training worlds, 12 epochs x 300 steps, seed 0; the weights file is in results.json.
-LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)", "edenet": "EDENet (3600 steps)",
-          "edenet_conv": "EDENet, conv instead of Gabor (3600 steps)",
-          "edenet_nodaa": "EDENet, no DAA (3600 steps)"}
+LABELS = report.LABELS
 
 
 def parse(argv=None):
@@ -381,7 +377,8 @@ def main(argv=None):
                             + (argv if argv is not None else sys.argv[1:])),
         "map_stride_m": a.stride, "query_stride_m": a.query_stride, "radii_m": a.radii, "sets": a.sets,
         "overlays": a.overlay,
-        "methods": {lbl: {"kind": kind, "weights": w and os.path.relpath(w, data.ROOT)} for lbl, kind, w in specs},
+        "methods": {lbl: {"kind": kind, "label": labels[lbl], "weights": w and os.path.relpath(w, data.ROOT)}
+                    for lbl, kind, w in specs},
         "per_query_run": rows, "pooled": pooled, "online_per_query_run": online_rows, "online_pooled": online_pooled,
         "online_errors": online_errors,
         "online": online_source(a) if use_online else "not run (localize_bag not built)" if a.online == "auto" else "off",

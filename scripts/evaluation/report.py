@@ -8,6 +8,12 @@ from .data import CONDITIONS
 
 KS = (1, 5, 10)
 
+# Every EDENet row is trained with the same recipe and budget (docs/edenet.md, Training): the
+# suite's training worlds, 12 epochs x 300 steps, seed 0; the weights file is in results.json.
+LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)", "edenet": "EDENet (3600 steps)",
+          "edenet_conv": "EDENet, conv instead of Gabor (3600 steps)",
+          "edenet_nodaa": "EDENet, no DAA (3600 steps)"}
+
 
 def pool(rows, keys):
     """Query-weighted mean of `keys` over rows (query runs of several worlds)."""

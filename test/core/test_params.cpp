@@ -124,11 +124,12 @@ TEST(FlatYaml, OverlayReplacesItsKeysOnlyAndNamesBothFiles) {
 TEST(FlatYaml, ShippedCmuOverlayAppliesToTheShippedConfig) {
   FlatYaml y = FlatYaml::load(std::string(EDENET_SOURCE_DIR) + "/config/localizer.yaml");
   const FlatYaml cmu = FlatYaml::load(std::string(EDENET_SOURCE_DIR) + "/config/localizer_cmu.yaml");
-  // Only what the cmu weights need differently: the preprocessing stays the shipped one,
-  // since those weights were trained on the shipped preprocessing.
+  // Only what the cmu model and sensor need differently (filter keys that scale with its
+  // descriptor distances, the sensor's sweep rate): the preprocessing and window stay the
+  // shipped ones, since those weights were trained on them.
   for (const std::string& key : cmu.keys()) {
     EXPECT_TRUE(y.has(key)) << key << " is not a localizer key";
-    EXPECT_EQ(key.rfind("filter_", 0), 0u) << key;
+    EXPECT_TRUE(key.rfind("filter_", 0) == 0 || key == "expected_rate_hz") << key;
   }
   y.overlay(cmu);
   ParamReader p(y);

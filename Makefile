@@ -75,3 +75,13 @@ eval: build
 	  --overlay config/localizer_cmu.yaml
 	@echo "== README results table (paste into README.md, Evaluation; test_readme_results.py checks it)"
 	@$(PY) scripts/evaluation/readme_table.py
+
+# make eval-nodelet: the online numbers of grounded_v1 world 101 from the real nodelet (the
+# shipped launch file on a private roscore, the bags played at their recorded rate: ~20 min)
+# -> docs/results/grounded_v1_nodelet/, to set beside localize_bag's in docs/results/grounded_v1.
+.PHONY: eval-nodelet
+eval-nodelet: build
+	$(PY) scripts/generate_suite.py config/suites/grounded_v1.yaml --cache ~/.cache/edenet/suites --sets test
+	$(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --worlds 101 --out docs/results/grounded_v1_nodelet \
+	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --set window_spacing_m=0.05 --utm-zone 19N \
+	  --methods edenet --online nodelet

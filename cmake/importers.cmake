@@ -46,7 +46,8 @@ if(CATKIN_ENABLE_TESTING)
     test/io/test_real_files.cpp
     test/io/test_synthetic_roundtrip.cpp
     test/io/test_fuzz.cpp
-    test/io/test_array_export.cpp)
+    test/io/test_array_export.cpp
+    test/io/test_odometry_from_positions.cpp)
   target_link_libraries(test_io_readers edenet_io ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_io_readers PRIVATE ${EDENET_IO_TEST_DEFS})
 

@@ -1,5 +1,7 @@
 #include "edenet_localization/io/recording.hpp"
 
+#include <cmath>
+
 #include "edenet_localization/io/import_error.hpp"
 
 namespace edenet::io {
@@ -49,6 +51,29 @@ void checkRecording(const GprRecording& rec, const std::string& source) {
     if (p.valid && rec.position_kind == PositionKind::kGeodetic && (std::fabs(p.x) > 90.0 || std::fabs(p.y) > 180.0))
       throw ImportError(source, "position " + std::to_string(i), "latitude/longitude out of range");
   }
+}
+
+void odometryFromPositions(GprRecording* rec, const std::string& source) {
+  if (!rec->odometry.empty()) throw ImportError(source, "odometry", "the recording has its own already");
+  if (rec->position_kind != PositionKind::kProjected && rec->position_kind != PositionKind::kLocal)
+    throw ImportError(source, "positions",
+                      std::string("odometry needs metric (projected or local) positions, these are ") +
+                          positionKindName(rec->position_kind));
+  std::vector<OdometrySample> odometry;
+  double distance = 0.0;
+  const TracePosition* last = nullptr;
+  for (size_t i = 0; i < rec->positions.size(); ++i) {
+    const TracePosition& p = rec->positions[i];
+    if (!p.valid) continue;
+    if (last) distance += std::hypot(p.x - last->x, p.y - last->y);
+    odometry.push_back({rec->sweeps[i].stamp, distance});
+    last = &p;
+  }
+  if (odometry.size() < 2)
+    throw ImportError(source, "positions", "odometry needs at least two valid positions, found " +
+                                               std::to_string(odometry.size()));
+  rec->odometry = std::move(odometry);
+  rec->metadata["odometry_source"] = "distance along the positions";
 }
 
 }  // namespace edenet::io

@@ -27,6 +27,8 @@ const char kUsage[] =
     "  --positions FILE       DT1: E,N,Z points or one row per trace; DZT: distance,elevation\n"
     "                         rows; GROUNDED: the [N,C,2] UTM .npy\n"
     "  --no-positions         write scans only\n"
+    "  --odometry-from-positions  write odometry: the distance along the (metric) positions,\n"
+    "                         for lines without an odometer (the localizer's distance mode)\n"
     "  --keep-header-samples  DZT: keep samples 0-1 (trace number, mark word) as recorded\n";
 
 double number(const std::string& flag, const char* text) {
@@ -40,6 +42,7 @@ double number(const std::string& flag, const char* text) {
 int main(int argc, char** argv) {
   edenet::io::ImportOptions opt;
   std::string format, out, input, frame_id = "gpr_array";
+  bool odometry_from_positions = false;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
       else if (a == "--speed") opt.speed_mps = number(a, value());
       else if (a == "--positions") opt.positions_file = value();
       else if (a == "--no-positions") opt.no_positions = true;
+      else if (a == "--odometry-from-positions") odometry_from_positions = true;
       else if (a == "--keep-header-samples") opt.keep_header_samples = true;
       else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
       else if (input.empty()) input = a;
@@ -75,13 +79,16 @@ int main(int argc, char** argv) {
   }
   try {
     const edenet::io::Format f = format.empty() ? edenet::io::detectFormat(input) : edenet::io::parseFormat(format);
-    const edenet::io::GprRecording rec = edenet::io::importRecording(f, input, opt);
+    edenet::io::GprRecording rec = edenet::io::importRecording(f, input, opt);
+    if (odometry_from_positions) edenet::io::odometryFromPositions(&rec, input);
     edenet_tools::writeRecordingBag(out, rec, frame_id);
     const edenet::Sweep& s0 = rec.sweeps.front();
-    std::printf("%s: %zu traces x %d channel(s) x %d samples, %.6g ns/sample, %.3f..%.3f s; %zu of %zu positions (%s, %s)\n",
+    std::printf("%s: %zu traces x %d channel(s) x %d samples, %.6g ns/sample, %.3f..%.3f s; %zu of %zu positions (%s, %s)"
+                "; %zu odometry samples\n",
                 out.c_str(), rec.sweeps.size(), s0.channels, s0.samples, s0.sample_interval_ns, s0.stamp,
                 rec.sweeps.back().stamp, rec.validPositions(), rec.positions.size(),
-                edenet::io::positionKindName(rec.position_kind), rec.crs.empty() ? "-" : rec.crs.c_str());
+                edenet::io::positionKindName(rec.position_kind), rec.crs.empty() ? "-" : rec.crs.c_str(),
+                rec.odometry.size());
     return 0;
   } catch (const std::exception& e) {  // ImportError names file, field, fault
     std::cerr << "import_gpr: " << e.what() << " (nothing written to " << out << ")\n";

@@ -53,4 +53,11 @@ struct GprRecording {
 /// and finite where valid. Importers call it last, so no reader returns a half-good result.
 void checkRecording(const GprRecording& rec, const std::string& source);
 
+/// Odometry made from the positions: the travelled distance along the valid metric
+/// positions (projected or local, in x/y), one sample per positioned trace. For survey lines
+/// without an odometer (a survey wheel triggered the traces, or a total station tracked
+/// them), so that the localizer's distance resampling can run. Throws ImportError naming
+/// `source` when the recording has odometry already, or fewer than two metric positions.
+void odometryFromPositions(GprRecording* rec, const std::string& source);
+
 }  // namespace edenet::io

@@ -1,0 +1,20 @@
+# Overlay for the cmu weights (config/weights/edenet_cmu_v1.edenet, one channel): only the
+# keys whose values differ from config/localizer.yaml. The preprocessing and the window stay
+# the shipped ones (the weights were trained on them; the localizer checks it at start).
+#   roslaunch edenet_localization localizer.launch map:=... weights:=.../edenet_cmu_v1.edenet \
+#       overlay:=$(find edenet_localization)/config/localizer_cmu.yaml
+#   localize_bag / build_map / export_windows ... --overlay config/localizer_cmu.yaml
+
+expected_rate_hz: 20.0             # the Noggin-500-style unit's sweep rate (diagnostics)
+
+# The filter's descriptor-distance scales, x 1.4: on replays of cmu_v1 worlds 2004 and 2005
+# (sunny, rainy, snowy, multi-lane queries against a sunny map), outputs within 2 m of the
+# truth matched at a median descriptor distance of 0.23-0.38 (the grounded weights: 0.17-0.26).
+# With the grounded values the weather queries were within 2 m for 67-84 % of outputs; with
+# these, 92-96 % (docs/evaluation.md, "cmu").
+filter_likelihood_sigma: 0.35
+filter_outlier_distance: 1.05
+filter_null_distance: 0.45
+# Raw -> calibrated confidence knots, scripts/calibrate_confidence.py on those replays
+# (run with the three values above).
+filter_confidence_calibration: "0.031:0.161 0.159:0.558 0.373:0.701 0.541:0.818 0.652:0.897 0.729:0.912 0.783:0.922 0.821:0.922 0.852:0.924 0.879:0.942 0.901:0.942 0.923:0.981"

@@ -85,11 +85,12 @@ def localize(build, map_file, weights, bag, out_csv, config, sets, overlays=(), 
                ROS_HOME=os.path.join(work, "ros_home"), PYTHONDONTWRITEBYTECODE="1")
     with rosbag.Bag(bag) as b:
         duration = b.get_end_time() - b.get_start_time()
-    procs = []
+    procs, logs = [], []
 
     def start(name, args):
-        log = open(os.path.join(work, name + ".log"), "w")
-        p = subprocess.Popen([env_sh] + args, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        logs.append(open(os.path.join(work, name + ".log"), "w"))
+        p = subprocess.Popen([env_sh] + args, env=env, stdout=logs[-1], stderr=subprocess.STDOUT,
+                             start_new_session=True)
         procs.append((name, p))
         return p
 
@@ -102,11 +103,10 @@ def localize(build, map_file, weights, bag, out_csv, config, sets, overlays=(), 
                   "scan_topic:=/gpr/scan", "odom_topic:=/odom"]
         if overlays or sets:
             launch.append("overlay:=" + merged_overlay(overlays, sets, os.path.join(work, "overlay.yaml")))
-        start("localizer", launch)
+        localizer = start("localizer", launch)
         monitor = start("monitor", ["/usr/bin/python3", os.path.join(ROOT, "scripts", "localization_monitor.py"),
                                     "--csv", os.path.abspath(out_csv), "--idle", "5",
                                     "--timeout", str(duration / rate + 120)])
-        # The bag starts only once the localizer (map loaded) and the monitor listen.
         # The bag starts only once the localizer (map loaded) and the monitor (anonymous) listen.
         _wait_for(lambda: all(_subscribed(master, t, n) for t, n in (
             ("/gpr/scan", LOCALIZER), ("/odom", LOCALIZER), ("/localization", ("/localization_monitor",)))),
@@ -114,7 +114,11 @@ def localize(build, map_file, weights, bag, out_csv, config, sets, overlays=(), 
         play = start("rosbag_play", ["rosbag", "play", "--quiet", "--delay", "1", "--rate", str(rate), bag])
         if play.wait() != 0:
             raise RuntimeError(f"rosbag play {bag} failed:\n{_tail(os.path.join(work, 'rosbag_play.log'))}")
-        if monitor.wait(timeout=180) != 0 or not os.path.exists(out_csv):
+        monitor_rc = monitor.wait(timeout=180)
+        if localizer.poll() is not None:  # required="true": the launch ends when the localizer dies
+            raise RuntimeError(f"the localizer exited ({localizer.returncode}) during the replay of {bag}:\n"
+                               f"{_tail(os.path.join(work, 'localizer.log'))}")
+        if monitor_rc != 0 or not os.path.exists(out_csv):
             raise RuntimeError(f"no localization output from the nodelet for {bag}:\n"
                                f"{_tail(os.path.join(work, 'localizer.log'))}{_tail(os.path.join(work, 'monitor.log'))}")
     finally:
@@ -127,5 +131,7 @@ def localize(build, map_file, weights, bag, out_csv, config, sets, overlays=(), 
             except subprocess.TimeoutExpired:
                 os.killpg(p.pid, signal.SIGKILL)
                 p.wait()
+        for f in logs:
+            f.close()
         shutil.rmtree(work, ignore_errors=True)
     return out_csv

@@ -28,7 +28,6 @@ from evaluation.report import key as key_of  # noqa: E402
 from evaluation.methods import make, retrieve  # noqa: E402
 
 DEFAULT_WEIGHTS = os.path.join(data.ROOT, "config", "weights", "edenet_grounded_v1.edenet")
-LABELS = report.LABELS
 
 
 def parse(argv=None):
@@ -338,7 +337,7 @@ def make_plots(a, keep, online_series):
         panels = {c: (k["xy"][0], k["err"][0]) for c, k in per.items()}  # first world's runs
         map_xy = next(iter(per.values()))["map_xy"]
         plots.trajectory(os.path.join(a.out, f"trajectory_{label}.png"), map_xy, panels,
-                         f"{LABELS.get(label, label)}: queries over the map (first world)")
+                         f"{report.LABELS.get(label, label)}: queries over the map (first world)")
     series = {f"{label} {c}": (cat(k["score"]), cat(k["err"])) for label, per in keep.items()
               for c, k in per.items() if label == a.online_method or len(keep) == 1}
     if series:
@@ -369,7 +368,7 @@ def main(argv=None):
     make_plots(a, keep, online_series)
     title = a.title or (f"{manifest['suite']} (version {manifest['version']}, {a.subset} worlds "
                         f"{', '.join(g[0] for g in groups)})" if manifest else "own bags")
-    labels = {lbl: LABELS.get(lbl, lbl) for lbl, _, _ in specs}
+    labels = {lbl: report.LABELS.get(lbl, lbl) for lbl, _, _ in specs}
     tables = {f"{rad:g}m": report.table(pooled, rad, labels) for rad in a.radii}
     results = {
         "data": title, "suite": manifest and {k: manifest[k] for k in ("suite", "version", "sensor")},

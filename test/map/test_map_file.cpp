@@ -84,6 +84,16 @@ std::string errorOf(const std::string& path, const MapExpectations& expect = {})
   return "";
 }
 
+// Where the raw floats of the (contiguous) descriptors dataset start in the file.
+haddr_t descriptorsOffset(const std::string& path) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t set = H5Dopen2(file, "descriptors", H5P_DEFAULT);
+  const haddr_t offset = H5Dget_offset(set);
+  H5Dclose(set);
+  H5Fclose(file);
+  return offset;
+}
+
 }  // namespace
 
 TEST(MapFile, RoundTripIsExactAndLoadsItsIndex) {
@@ -120,14 +130,7 @@ TEST(MapFile, DetectsFlippedBytesTruncationAndWrongVersion) {
   const DescriptorMap map = makeMap(500, 16, 3, false);
   const std::string path = tempPath("corrupt");
   edenet::writeMapFile(path, map);
-  haddr_t offset;
-  {
-    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    const hid_t set = H5Dopen2(file, "descriptors", H5P_DEFAULT);
-    offset = H5Dget_offset(set);  // contiguous storage: raw floats start here
-    H5Dclose(set);
-    H5Fclose(file);
-  }
+  const haddr_t offset = descriptorsOffset(path);
   ASSERT_NE(offset, HADDR_UNDEF);
   std::ifstream in(path, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -211,14 +214,7 @@ TEST(MapFile, LargeDescriptorsReadWhileHashingAndOtherLayouts) {
   edenet::writeMapFile(path, map);
   expectSame(map, edenet::readMapFile(path));
 
-  haddr_t offset;
-  {
-    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    const hid_t set = H5Dopen2(file, "descriptors", H5P_DEFAULT);
-    offset = H5Dget_offset(set);
-    H5Dclose(set);
-    H5Fclose(file);
-  }
+  const haddr_t offset = descriptorsOffset(path);
   ASSERT_NE(offset, HADDR_UNDEF);
   std::ifstream in(path, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -341,14 +337,7 @@ TEST(MapFile, TruncatedMappedFileIsRefused) {
   const DescriptorMap map = makeMap(140000, 64, 10, false);
   const std::string path = tempPath("mapped_cut");
   edenet::writeMapFile(path, map);
-  haddr_t offset;
-  {
-    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    const hid_t set = H5Dopen2(file, "descriptors", H5P_DEFAULT);
-    offset = H5Dget_offset(set);
-    H5Dclose(set);
-    H5Fclose(file);
-  }
+  const haddr_t offset = descriptorsOffset(path);
   ASSERT_NE(offset, HADDR_UNDEF);
   const size_t size = map.descriptorCount() * sizeof(float);
   for (size_t cut : {offset + 1, offset + size / 3, offset + size - 4096, offset + size - 1, offset + size}) {

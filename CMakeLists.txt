@@ -9,6 +9,18 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
+# make sanitize (build-asan/): ASan + UBSan (LSan comes with ASan), every finding fatal.
+# make fuzz (build-fuzz/, clang): the same, plus libFuzzer's coverage instrumentation.
+option(EDENET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(EDENET_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
+if(EDENET_SANITIZE OR EDENET_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(EDENET_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 set(CATKIN_DEPS
   roscpp roslib nodelet pluginlib rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
   diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_eigen tf2_geometry_msgs
@@ -37,6 +49,7 @@ add_library(edenet_core
   src/core/rolling_window.cpp
   src/core/scan_pipeline.cpp
   src/core/travelled_distance.cpp
+  src/core/odometry_check.cpp
   src/core/sha256.cpp
   src/core/params.cpp
   src/core/flat_yaml.cpp
@@ -114,6 +127,7 @@ foreach(module ${EDENET_MODULES})
   include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${module}.cmake OPTIONAL)
 endforeach()
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/map_builder.cmake)  # build_map: needs the EDENet module
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/fuzz.cmake)  # fuzz targets and the corpus replay of make test
 
 # ---- Benchmarks (make bench) ---------------------------------------------------------
 if(benchmark_FOUND)

@@ -85,3 +85,26 @@ eval-nodelet: build
 	$(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --worlds 101 --out docs/results/grounded_v1_nodelet \
 	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --set window_spacing_m=0.05 --utm-zone 19N \
 	  --methods edenet --online nodelet
+
+# make sanitize: every gtest, rostest and Python test against an ASan + UBSan (+ LSan)
+# build in build-asan/; any finding fails (CI runs it after make test).
+SAN_BUILD_DIR ?= build-asan
+.PHONY: sanitize
+sanitize: deps
+	$(MAKE) build-tests BUILD_DIR=$(SAN_BUILD_DIR) \
+	  CMAKE_FLAGS="-DEDENET_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo $(CMAKE_FLAGS)"
+	@scripts/run_sanitized_tests.sh $(SAN_BUILD_DIR)
+
+# make fuzz: each libFuzzer target for FUZZ_SECONDS (clang, build-fuzz/), starting from and
+# adding to its committed corpus test/fuzz/corpus/<target>; crashes land in
+# build-fuzz/findings/ (add each to the corpus with its fix: make test replays them).
+FUZZ_BUILD_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 60
+.PHONY: fuzz
+fuzz: deps
+	@mkdir -p $(FUZZ_BUILD_DIR)-devel/lib/python3/dist-packages
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD_DIR) -DPYTHON_EXECUTABLE=$(PY) -DPython3_EXECUTABLE=$(PY) \
+	  -DCATKIN_DEVEL_PREFIX=$(abspath $(FUZZ_BUILD_DIR))-devel -DCATKIN_ENABLE_TESTING=OFF -DEDENET_FUZZ=ON \
+	  -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+	cmake --build $(FUZZ_BUILD_DIR) -j$(JOBS) --target fuzzers
+	@scripts/run_fuzzers.sh $(FUZZ_BUILD_DIR) $(FUZZ_SECONDS)

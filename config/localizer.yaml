@@ -81,6 +81,9 @@ confidence_error: 0.2        # diagnostics ERROR below
 expected_rate_hz: 126.0      # input rate the array should deliver
 rate_tolerance: 0.5          # warn when the rate is off by more than this fraction
 input_timeout_s: 1.0         # no sweep for this long is an error
+output_timeout_s: 5.0        # sweeps arriving but no estimate for this long is an error
+                             #   (a window that cannot fill, a stationary vehicle)
+odom_timeout_s: 1.0          # distance mode: no usable odometry for this long is an error
 diagnostics_period_s: 1.0    # how often /diagnostics is published
 odom_max_extrapolation_s: 0.1  # distance mode: a sweep may be this much newer than the
                              #   newest odometry (extrapolated at the last speed)

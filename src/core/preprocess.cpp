@@ -53,26 +53,29 @@ std::string bad(const char* name, double value, const char* allowed) {
 }  // namespace
 
 std::string PreprocessConfig::validate() const {
-  if (!finite(dewow_window_ns) || dewow_window_ns < 0)
-    return bad("dewow_window_ns", dewow_window_ns, "must be >= 0 (0 disables dewow)");
-  if (!finite(time_zero_ns) || time_zero_ns < 0)
-    return bad("time_zero_ns", time_zero_ns, "must be >= 0");
+  // Upper bounds are physical: GPR time windows are at most a few microseconds, and a gain
+  // beyond 10 dB/ns or 1e6 overall only amplifies numerical noise (1e308 dB/ns once gave
+  // degenerate ~1e-36 descriptors). A value outside is a typo or a corrupted file.
+  if (!finite(dewow_window_ns) || dewow_window_ns < 0 || dewow_window_ns > 1e4)
+    return bad("dewow_window_ns", dewow_window_ns, "must be in [0, 1e4] (0 disables dewow)");
+  if (!finite(time_zero_ns) || time_zero_ns < 0 || time_zero_ns > 1e5)
+    return bad("time_zero_ns", time_zero_ns, "must be in [0, 1e5]");
   if (!finite(first_break_threshold) || first_break_threshold <= 0 || first_break_threshold > 1)
     return bad("first_break_threshold", first_break_threshold, "must be in (0, 1]");
-  if (!finite(first_break_offset_ns) || first_break_offset_ns < 0)
-    return bad("first_break_offset_ns", first_break_offset_ns, "must be >= 0");
+  if (!finite(first_break_offset_ns) || first_break_offset_ns < 0 || first_break_offset_ns > 1e4)
+    return bad("first_break_offset_ns", first_break_offset_ns, "must be in [0, 1e4]");
   if (!finite(crop_start_ns) || crop_start_ns < 0)
     return bad("crop_start_ns", crop_start_ns, "must be >= 0");
-  if (!finite(crop_end_ns) || crop_end_ns <= crop_start_ns)
-    return bad("crop_end_ns", crop_end_ns, "must be > crop_start_ns");
+  if (!finite(crop_end_ns) || crop_end_ns <= crop_start_ns || crop_end_ns > 1e5)
+    return bad("crop_end_ns", crop_end_ns, "must be > crop_start_ns and <= 1e5");
   if (depth_bins < 2 || depth_bins > 4096)
     return bad("depth_bins", depth_bins, "must be in [2, 4096]");
-  if (!finite(gain_linear_per_ns) || gain_linear_per_ns < 0)
-    return bad("gain_linear_per_ns", gain_linear_per_ns, "must be >= 0");
-  if (!finite(gain_exp_db_per_ns) || gain_exp_db_per_ns < 0)
-    return bad("gain_exp_db_per_ns", gain_exp_db_per_ns, "must be >= 0");
-  if (!finite(gain_max) || gain_max < 1)
-    return bad("gain_max", gain_max, "must be >= 1");
+  if (!finite(gain_linear_per_ns) || gain_linear_per_ns < 0 || gain_linear_per_ns > 100)
+    return bad("gain_linear_per_ns", gain_linear_per_ns, "must be in [0, 100]");
+  if (!finite(gain_exp_db_per_ns) || gain_exp_db_per_ns < 0 || gain_exp_db_per_ns > 10)
+    return bad("gain_exp_db_per_ns", gain_exp_db_per_ns, "must be in [0, 10]");
+  if (!finite(gain_max) || gain_max < 1 || gain_max > 1e6)
+    return bad("gain_max", gain_max, "must be in [1, 1e6]");
   return "";
 }
 

@@ -125,6 +125,8 @@ void compress(std::uint32_t h[8], const std::uint8_t* block, std::size_t blocks)
 Sha256::Sha256() : h_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19} {}
 
 void Sha256::update(const void* data, std::size_t size) {
+  // An empty vector's data() may be null, and memcpy from null is undefined even for 0 bytes.
+  if (size == 0) return;
   const auto* p = static_cast<const std::uint8_t*>(data);
   total_ += size;
   if (buffered_ > 0) {  // complete the partial block first

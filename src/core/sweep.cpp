@@ -37,11 +37,12 @@ std::string describe(SweepFault fault, const Sweep& s, size_t bad_index) {
           << " x " << s.samples << " = " << static_cast<size_t>(s.channels) * s.samples;
       break;
     case SweepFault::kBadSampleInterval:
-      msg << "sample_interval_ns = " << s.sample_interval_ns << ", must be finite and > 0";
+      msg << "sample_interval_ns = " << s.sample_interval_ns << ", must be in [" << kMinSampleIntervalNs << ", "
+          << kMaxSampleIntervalNs << "]";
       break;
     case SweepFault::kBadChannelSpacing:
       msg << "channel_spacing_m = " << s.channel_spacing_m << " with " << s.channels
-          << " channels: must be finite, >= 0, and > 0 when there is more than one channel";
+          << " channels: must be in [0, " << kMaxChannelSpacingM << "], and > 0 when there is more than one channel";
       break;
     case SweepFault::kNonFinite:
       msg << "data[" << bad_index << "] (channel " << bad_index / s.samples << ", sample "
@@ -59,10 +60,11 @@ SweepFault findFault(const Sweep& s, size_t* bad_index) {
   if (s.data.size() != static_cast<size_t>(s.channels) * static_cast<size_t>(s.samples)) {
     return SweepFault::kSizeMismatch;
   }
-  if (!std::isfinite(s.sample_interval_ns) || s.sample_interval_ns <= 0.0) {
+  // Written so that NaN fails too.
+  if (!(s.sample_interval_ns >= kMinSampleIntervalNs && s.sample_interval_ns <= kMaxSampleIntervalNs)) {
     return SweepFault::kBadSampleInterval;
   }
-  if (!std::isfinite(s.channel_spacing_m) || s.channel_spacing_m < 0.0 ||
+  if (!(s.channel_spacing_m >= 0.0 && s.channel_spacing_m <= kMaxChannelSpacingM) ||
       (s.channels > 1 && s.channel_spacing_m == 0.0)) {
     return SweepFault::kBadChannelSpacing;
   }

@@ -3,21 +3,24 @@
 #include <algorithm>
 #include <cmath>
 
+#include "edenet_localization/core/odometry_check.hpp"
+
 namespace edenet {
 
-bool TravelledDistance::add(double stamp, double x, double y) {
+TravelledDistance::Added TravelledDistance::add(double stamp, double x, double y) {
+  if (checkOdometry(stamp, x, y, 0.0) != OdometryFault::kNone) return Added::kRefused;
   if (!samples_.empty() && stamp <= samples_.back().stamp) {
     carried_ = samples_.back().distance;
     samples_.clear();
     samples_.push_back({stamp, x, y, carried_});
-    return false;
+    return Added::kRestarted;
   }
   const double distance = samples_.empty()
                               ? carried_
                               : samples_.back().distance + std::hypot(x - samples_.back().x, y - samples_.back().y);
   samples_.push_back({stamp, x, y, distance});
   while (samples_.size() > 2 && samples_.front().stamp < stamp - history_s_) samples_.pop_front();
-  return true;
+  return Added::kAppended;
 }
 
 bool TravelledDistance::at(double stamp, double* distance) const {

@@ -2,6 +2,8 @@
 
 #include <flann/flann.hpp>
 
+#include "flann_deterministic.hpp"  // before any use of the kd-tree index
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -129,7 +131,9 @@ DescriptorIndex::DescriptorIndex(const float* descriptors, size_t n, int dim, co
   if (config.type == "kdtree") {
     params = flann::KDTreeIndexParams(config.trees);
   } else {
-    params = flann::KMeansIndexParams(config.branching, config.iterations);
+    // k-means++ centres draw from rand() (seeded below); FLANN's default random centres
+    // draw from std::random_device and would make every build differ.
+    params = flann::KMeansIndexParams(config.branching, config.iterations, flann::FLANN_CENTERS_KMEANSPP);
   }
   flann::seed_random(config.seed);  // FLANN draws from rand(): seed right before building
   // As flann::Index(dataset, params) + buildIndex() do: the same index, the same draws.

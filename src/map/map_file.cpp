@@ -113,7 +113,10 @@ void writeMapFile(const std::string& path, const DescriptorMap& m) {
     w.dataset("heading", m.heading, {n});
     w.dataset("run", m.run, {n});
     w.dataset("stamp", m.stamp, {n});
-    if (!m.index_blob.empty()) w.dataset("index", m.index_blob, {m.index_blob.size()});
+    if (!m.index_blob.empty()) {
+      w.dataset("index", m.index_blob, {m.index_blob.size()});
+      w.attr("index_sha256", toHex(digestOf(m.index_blob)));
+    }
     const MapMetadata& meta = m.meta;
     w.attr("format", kFormat);
     w.attr("version", kMapFormatVersion);
@@ -165,11 +168,16 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
   // Each dataset is hashed while it is read: the bytes are touched once, in cache.
   PartDigests parts;
   // The stored index first: it can then be loaded on a second thread over the mapped
-  // descriptors while they are hashed (FLANN does not read descriptor values to load). It
-  // is only kept if the checksum over everything, the index included, holds.
+  // descriptors while they are hashed (FLANN does not read descriptor values to load).
+  // FLANN's loader trusts every byte (a changed byte is a wild read), so the index is
+  // checked against its own SHA-256 before it is parsed, and it is only kept if the
+  // checksum over everything, the index included, holds too.
   if (r.hasDataset("index")) {
     Hashing h(&parts[kIndex]);
     m.index_blob = h.done(r.bytes("index", r.dims("index"), h.sink()));
+    if (toHex(parts[kIndex]) != r.text("index_sha256")) {
+      r.fail("dataset 'index' does not match its SHA-256 (index_sha256): the file is corrupt or was edited");
+    }
   } else {
     parts[kIndex] = digestOf(m.index_blob);
   }

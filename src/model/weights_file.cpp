@@ -275,6 +275,10 @@ WeightsFile parseWeightsFile(const std::string& path, const std::vector<std::uin
       const std::uint32_t u = readU32(&bytes[spans[i].first + 4 * j]);
       std::memcpy(&t.data[j], &u, 4);
       if (!std::isfinite(t.data[j])) fail(path, "tensor '" + expected[i].first + "' holds a non-finite value");
+      if (std::fabs(t.data[j]) > kMaxWeightMagnitude) {
+        fail(path, "tensor '" + expected[i].first + "' holds " + std::to_string(t.data[j]) + " at " + std::to_string(j) +
+                       ": outside +-" + std::to_string(kMaxWeightMagnitude) + " (corrupted or diverged training)");
+      }
     }
     w.tensors.emplace(expected[i].first, std::move(t));
   }

@@ -91,9 +91,10 @@ void LocalizerRos::countPush(const edenet::PushResult& result) {
     last_reject_message_ = result.message;
     return;
   }
-  ++accepted_;
+  if (accepted_++ == 0) first_accept_wall_ = ros::WallTime::now().toSec();
   last_stamp_ = sweep_.stamp;
   window_fill_ = localizer_->pipeline().window().fill();
+  if (window_fill_ >= 1.0) last_window_full_wall_ = ros::WallTime::now().toSec();
   if (result.reset != edenet::ResetReason::kNone) {
     ++resets_[static_cast<size_t>(result.reset)];
     ROS_WARN_STREAM_THROTTLE(2.0, name_ << ": window reset (" << edenet::resetReasonName(result.reset)
@@ -105,6 +106,7 @@ void LocalizerRos::countPush(const edenet::PushResult& result) {
 
 void LocalizerRos::publish(const edenet::LocalizerOutput& out) {
   ++outputs_;
+  last_output_wall_ = ros::WallTime::now().toSec();
   confidence_ = out.estimate.confidence;
   status_ = static_cast<int>(out.estimate.status);
   const edenet::DescriptorMap& map = localizer_->map();
@@ -129,9 +131,18 @@ void LocalizerRos::odomCallback(const nav_msgs::OdometryConstPtr& msg) {
   ++odom_received_;
   const double stamp = msg->header.stamp.toSec();
   const geometry_msgs::Point& p = msg->pose.pose.position;
+  const double yaw = tf2::getYaw(msg->pose.pose.orientation);
+  const edenet::OdometryFault fault = edenet::checkOdometry(stamp, p.x, p.y, yaw);
+  if (fault != edenet::OdometryFault::kNone) {  // refused before it touches any state
+    ++odom_rejected_[static_cast<size_t>(fault)];
+    ROS_WARN_STREAM_THROTTLE(2.0, name_ << ": rejected odometry (" << edenet::odometryFaultName(fault)
+                                        << "): stamp " << stamp << ", x " << p.x << ", y " << p.y << ", yaw " << yaw);
+    return;
+  }
+  last_odom_wall_ = ros::WallTime::now().toSec();
   std::lock_guard<std::mutex> lock(odom_mutex_);
-  odom_poses_.add({stamp, p.x, p.y, tf2::getYaw(msg->pose.pose.orientation)});
-  if (!travelled_.add(stamp, p.x, p.y)) {
+  odom_poses_.add({stamp, p.x, p.y, yaw});
+  if (travelled_.add(stamp, p.x, p.y) == edenet::TravelledDistance::Added::kRestarted) {
     ROS_WARN_STREAM_THROTTLE(2.0, name_ << ": odometry stamp went backwards; travelled distance restarts");
   }
 }
@@ -150,6 +161,11 @@ void LocalizerRos::fixCallback(const sensor_msgs::NavSatFixConstPtr& msg) {
   if (msg->position_covariance_type != sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN) {
     sigma = std::sqrt(std::max(msg->position_covariance[0], msg->position_covariance[4]));
   }
+  if (!std::isfinite(utm.easting) || !std::isfinite(utm.northing)) {
+    ++fixes_ignored_;
+    return;
+  }
+  last_fix_wall_ = ros::WallTime::now().toSec();
   std::lock_guard<std::mutex> lock(odom_mutex_);
   fix_ = {msg->header.stamp.toSec(), utm.easting, utm.northing, std::isfinite(sigma) ? sigma : 0.0};
   have_fix_ = true;
@@ -172,9 +188,19 @@ void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("input rate (Hz)", rate);
   status.add("expected rate (Hz)", params_.expected_rate_hz);
   status.add("odometry messages", static_cast<uint64_t>(odom_received_));
+  uint64_t odom_rejected_total = 0;
+  for (size_t f = 1; f < odom_rejected_.size(); ++f) {
+    const uint64_t n = odom_rejected_[f];
+    odom_rejected_total += n;
+    status.add(std::string("odometry rejected ") + edenet::odometryFaultName(static_cast<edenet::OdometryFault>(f)), n);
+  }
+  const double odom_age = last_odom_wall_ > 0 ? now - last_odom_wall_ : INFINITY;
+  if (localizer_->pipeline().distanceMode()) status.add("seconds since usable odometry", odom_age);
+  const double fix_age = last_fix_wall_ > 0 ? now - last_fix_wall_ : INFINITY;
   if (params_.gps_prior.enabled) {
     status.add("gps fixes", static_cast<uint64_t>(fixes_received_));
     status.add("gps fixes ignored (no fix)", static_cast<uint64_t>(fixes_ignored_));
+    status.add("seconds since usable gps fix", fix_age);
   }
   const double silence = received > 0 ? now - last_receipt_wall_ : INFINITY;
   status.add("seconds since last sweep", silence);
@@ -184,6 +210,12 @@ void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& st
     if (!last_reject_message_.empty()) status.add("last rejection", last_reject_message_);
   }
 
+  // Faults since the previous update: the state now, not the history of the run.
+  const uint64_t recent_rejected = rejected_total - reported_rejected_;
+  const uint64_t recent_odom_rejected = odom_rejected_total - reported_odom_rejected_;
+  reported_rejected_ = rejected_total;
+  reported_odom_rejected_ = odom_rejected_total;
+
   const double low = params_.expected_rate_hz * (1.0 - params_.rate_tolerance);
   const double high = params_.expected_rate_hz * (1.0 + params_.rate_tolerance);
   if (silence > params_.input_timeout_s) {
@@ -192,12 +224,21 @@ void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& st
   } else if (localizer_->pipeline().distanceMode() && odom_received_ == 0) {
     status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "no odometry on %s (window_spacing_m > 0 needs it)",
                     odom_sub_.getTopic().c_str());
+  } else if (localizer_->pipeline().distanceMode() && odom_age > params_.odom_timeout_s) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "no usable odometry on %s for %.1f s (%lu rejected)",
+                    odom_sub_.getTopic().c_str(), odom_age, static_cast<unsigned long>(odom_rejected_total));
+  } else if (recent_odom_rejected > 0) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%lu odometry messages rejected",
+                    static_cast<unsigned long>(recent_odom_rejected));
   } else if (rate < low || rate > high) {
     status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "input rate %.1f Hz, expected %.1f Hz",
                     rate, params_.expected_rate_hz);
-  } else if (rejected_total > 0) {
+  } else if (recent_rejected > 0) {
     status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%lu sweeps rejected",
-                    static_cast<unsigned long>(rejected_total));
+                    static_cast<unsigned long>(recent_rejected));
+  } else if (params_.gps_prior.enabled && fix_age > params_.gps_prior.max_age_s) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "no usable GPS fix for %.1f s (the prior is off)",
+                    fix_age);
   } else {
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, "receiving sweeps");
   }
@@ -219,8 +260,15 @@ void LocalizerRos::diagnoseWindow(diagnostic_updater::DiagnosticStatusWrapper& s
     std::lock_guard<std::mutex> lock(messages_mutex_);
     if (!last_reset_message_.empty()) status.add("last reset", last_reset_message_);
   }
+  const double now = ros::WallTime::now().toSec();
+  const bool input_flowing = received_ > 0 && now - last_receipt_wall_ <= params_.input_timeout_s;
+  const double filling_since = std::max(last_window_full_wall_.load(), first_accept_wall_.load());
   if (fill >= 1.0) {
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, "window full");
+  } else if (input_flowing && filling_since > 0 && now - filling_since > params_.output_timeout_s) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR,
+                    "window not full for %.1f s while sweeps arrive (%.0f%%; vehicle stationary, or sweeps rejected?)",
+                    now - filling_since, 100.0 * fill);
   } else {
     status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "window filling (%.0f%%)", 100.0 * fill);
   }
@@ -256,7 +304,18 @@ void LocalizerRos::diagnoseLocalization(diagnostic_updater::DiagnosticStatusWrap
   status.add("weights", params_.weights);
   status.add("weights fingerprint", weights_id_);
   const edenet::OutputConfig& o = params_.output;
-  if (outputs == 0) {
+  // Sweeps arriving and no estimate for output_timeout_s: the node is alive but silent
+  // (a window that cannot fill, input it rejects). The last status would be stale.
+  const bool input_flowing = received_ > 0 && now - last_receipt_wall_ <= params_.input_timeout_s;
+  const double since_output = outputs > 0 ? now - last_output_wall_ : (first_accept_wall_ > 0 ? now - first_accept_wall_ : 0.0);
+  status.add("seconds since last estimate", since_output);
+  if (input_flowing && since_output > params_.output_timeout_s) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "no estimate for %.1f s while sweeps arrive%s",
+                    since_output, outputs > 0 ? "" : " (window never filled)");
+  } else if (outputs > 0 && !input_flowing) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "no input: last estimate (%s) is %.1f s old",
+                    edenet::filterStatusName(filter_status), now - last_output_wall_.load());
+  } else if (outputs == 0) {
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no estimate yet (window filling)");
   } else if (confidence < o.confidence_error) {
     status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "%s, confidence %.2f < %.2f",

@@ -188,6 +188,25 @@ TEST(PreprocessConfig, ValidateNamesTheParameter) {
   EXPECT_THROW({ Preprocessor p(c); }, std::invalid_argument);
 }
 
+// Finite but absurd values were accepted (gain_exp_db_per_ns = 1e308 from a weights file
+// gave degenerate descriptors): each is refused naming the field.
+TEST(PreprocessConfig, AbsurdValuesAreRefusedByName) {
+  const std::vector<std::pair<const char*, void (*)(PreprocessConfig&)>> cases = {
+      {"gain_exp_db_per_ns", [](PreprocessConfig& c) { c.gain_exp_db_per_ns = 1e308; }},
+      {"gain_linear_per_ns", [](PreprocessConfig& c) { c.gain_linear_per_ns = 1e300; }},
+      {"gain_max", [](PreprocessConfig& c) { c.gain_max = 1e30; }},
+      {"crop_end_ns", [](PreprocessConfig& c) { c.crop_end_ns = 1e300; }},
+      {"dewow_window_ns", [](PreprocessConfig& c) { c.dewow_window_ns = 1e300; }},
+      {"time_zero_ns", [](PreprocessConfig& c) { c.time_zero_ns = 1e300; }},
+      {"first_break_offset_ns", [](PreprocessConfig& c) { c.first_break_offset_ns = 1e300; }},
+  };
+  for (const auto& [name, spoil] : cases) {
+    PreprocessConfig c;
+    spoil(c);
+    EXPECT_NE(c.validate().find(name), std::string::npos) << name << ": " << c.validate();
+  }
+}
+
 TEST(PreprocessConfig, CanonicalTextTellsConfigsApart) {
   PreprocessConfig a, b;
   EXPECT_EQ(a.canonical(), b.canonical());

@@ -28,6 +28,19 @@ TEST(Sha256, PublishedVectors) {
             "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
 
+// An empty vector's data() is null: hashing it must be a no-op, not a memcpy from null
+// (undefined behaviour that UBSan reports; writeMapFile hashes the empty index of a
+// linear map). Fails under `make sanitize` without the guard.
+TEST(Sha256, NullPointerWithZeroBytesIsANoOp) {
+  edenet::Sha256 h;
+  h.update(nullptr, 0);
+  h.update("ab", 2);  // a partial block buffered
+  h.update(nullptr, 0);
+  h.update("c", 1);
+  EXPECT_EQ(edenet::toHex(h.finish()), hex("abc"));
+  EXPECT_EQ(edenet::toHex(edenet::sha256(nullptr, 0)), hex(""));
+}
+
 TEST(Sha256, PaddingBoundaries) {
   EXPECT_EQ(hex(std::string(55, 'a')), "9f4390f8d30c2dd92ec9f095b65e2b9ae9b0a925a5258e241c9f1e910f734318");
   EXPECT_EQ(hex(std::string(56, 'a')), "b35439a4ac6f0948b6d6f9e3c6af0f5f590ce20f1bde7090ef7970686ec6738a");

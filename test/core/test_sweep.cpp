@@ -47,6 +47,25 @@ TEST(ValidateSweep, NamesEachFault) {
   s.sample_interval_ns = 0.0;
   EXPECT_EQ(validateSweep(s).fault, SweepFault::kBadSampleInterval);
 
+  // Finite but absurd intervals were accepted and reset every window (1e300) or blew up
+  // the depth resampling (1e-300); the message names the field and the allowed range.
+  for (double absurd : {1e300, 1e-300, 1e4, 1e-4, -1.0, std::nan("")}) {
+    s = constantSweep(11, 369, 1.0f);
+    s.sample_interval_ns = absurd;
+    const edenet::SweepCheck check = validateSweep(s);
+    EXPECT_EQ(check.fault, SweepFault::kBadSampleInterval) << absurd;
+    EXPECT_NE(check.message.find("sample_interval_ns"), std::string::npos) << check.message;
+  }
+  for (double plausible : {0.01, 0.1, 0.8, 10.0}) {
+    s = constantSweep(11, 369, 1.0f);
+    s.sample_interval_ns = plausible;
+    EXPECT_TRUE(validateSweep(s).ok()) << plausible;
+  }
+
+  s = constantSweep(11, 369, 1.0f);
+  s.channel_spacing_m = 1e300;
+  EXPECT_EQ(validateSweep(s).fault, SweepFault::kBadChannelSpacing);
+
   s = constantSweep(11, 369, 1.0f);
   s.channel_spacing_m = 0.0;  // eleven channels cannot sit at one place
   EXPECT_EQ(validateSweep(s).fault, SweepFault::kBadChannelSpacing);

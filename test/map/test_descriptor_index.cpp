@@ -124,3 +124,20 @@ TEST(IndexConfig, ValidateNamesTheParameter) {
   EXPECT_THROW(DescriptorIndex(&one, 1, 1, c), std::invalid_argument);
   EXPECT_THROW(DescriptorIndex(&one, 0, 1, IndexConfig()), std::invalid_argument);
 }
+
+// The same descriptors and seed give the same index bytes (FLANN's own kd-tree build
+// shuffles from std::random_device: every map build differed, and so did its replays).
+TEST(DescriptorIndex, TheSameDescriptorsAndSeedGiveTheSameIndex) {
+  const std::vector<float> d = randomDescriptors(3000, 32, 5);
+  for (const char* type : {"kdtree", "kmeans"}) {
+    IndexConfig c = config(type);
+    c.trees = 4;
+    c.branching = 8;
+    const std::vector<uint8_t> a = DescriptorIndex(d.data(), 3000, 32, c).serialize();
+    const std::vector<uint8_t> b = DescriptorIndex(d.data(), 3000, 32, c).serialize();
+    ASSERT_FALSE(a.empty());
+    EXPECT_TRUE(a == b) << type << ": " << a.size() << " vs " << b.size() << " bytes";
+    c.seed = 2;
+    EXPECT_FALSE(DescriptorIndex(d.data(), 3000, 32, c).serialize() == a) << type << ": the seed is not used";
+  }
+}

@@ -84,15 +84,17 @@ std::string errorOf(const std::string& path, const MapExpectations& expect = {})
   return "";
 }
 
-// Where the raw floats of the (contiguous) descriptors dataset start in the file.
-haddr_t descriptorsOffset(const std::string& path) {
+// Where the raw bytes of a (contiguous) dataset start in the file.
+haddr_t datasetOffset(const std::string& path, const char* name) {
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  const hid_t set = H5Dopen2(file, "descriptors", H5P_DEFAULT);
+  const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
   const haddr_t offset = H5Dget_offset(set);
   H5Dclose(set);
   H5Fclose(file);
   return offset;
 }
+
+haddr_t descriptorsOffset(const std::string& path) { return datasetOffset(path, "descriptors"); }
 
 }  // namespace
 
@@ -150,11 +152,11 @@ TEST(MapFile, DetectsFlippedBytesTruncationAndWrongVersion) {
 
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   const hid_t attr = H5Aopen(file, "version", H5P_DEFAULT);
-  const double two = 2.0;
-  H5Awrite(attr, H5T_NATIVE_DOUBLE, &two);
+  const double future = 99.0;
+  H5Awrite(attr, H5T_NATIVE_DOUBLE, &future);
   H5Aclose(attr);
   H5Fclose(file);
-  EXPECT_NE(errorOf(path).find("format version 2"), std::string::npos) << errorOf(path);
+  EXPECT_NE(errorOf(path).find("format version 99"), std::string::npos) << errorOf(path);
   EXPECT_NE(errorOf("/nonexistent/map.h5").find("cannot be read"), std::string::npos);
   std::remove(path.c_str());
   std::remove(bad.c_str());
@@ -329,6 +331,47 @@ TEST(MapFile, LoadsTheStoredIndexAlongsideTheChecksum) {
   edenet::writeMapFile(path, linear);
   EXPECT_EQ(edenet::readMapFile(path, with_index).index, nullptr);
   std::remove(path.c_str());
+}
+
+// One changed byte in the stored FLANN index used to crash the reader: the index was
+// parsed on the loader thread before the checksum was checked, and FLANN follows the
+// bytes it reads (a wild read in KDTreeIndex::Node::serialize). Every mutant must now be
+// refused by name before FLANN sees it, with the index loaded or not.
+TEST(MapFile, CorruptedIndexIsRefusedBeforeItIsParsed) {
+  const DescriptorMap map = makeMap(3000, 32, 21, true);
+  const std::string path = tempPath("index_ok");
+  edenet::writeMapFile(path, map);
+  const haddr_t offset = datasetOffset(path, "index");
+  ASSERT_NE(offset, HADDR_UNDEF);
+  const size_t size = map.index_blob.size();
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  edenet::MapExpectations with_index;
+  with_index.load_index = true;
+  const std::string bad = tempPath("index_bad");
+  int refused = 0, mutants = 0;
+  for (size_t k = 0; k < 200; ++k) {
+    const size_t at = offset + k * (size - 1) / 199;
+    for (const char value : {char(0x45), char(0x00), char(0xff)}) {
+      std::string mutated = bytes;
+      if (mutated[at] == value) continue;
+      mutated[at] = value;
+      ++mutants;
+      std::ofstream(bad, std::ios::binary | std::ios::trunc) << mutated;
+      const std::string e = errorOf(bad, with_index);
+      refused += e.find("dataset 'index' does not match its SHA-256") != std::string::npos;
+      EXPECT_NE(e.find("map file " + bad), std::string::npos) << "byte " << at - offset << ": " << e;
+    }
+  }
+  EXPECT_EQ(refused, mutants);
+  // A map whose index digest attribute is gone is refused too: nothing unverified is parsed.
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  H5Adelete(file, "index_sha256");
+  H5Fclose(file);
+  EXPECT_NE(errorOf(path, with_index).find("index_sha256"), std::string::npos) << errorOf(path, with_index);
+  std::remove(path.c_str());
+  std::remove(bad.c_str());
 }
 
 // A file cut anywhere inside (or right after) the mapped descriptors is refused with the

@@ -3,6 +3,7 @@
 // wrong tensor shape, and an engine request that disagrees with the file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
@@ -102,6 +103,27 @@ TEST(WeightsFile, TensorShapeDisagreeingWithArchIsRefused) {
   }
   const std::string e = errorOf(edenet_test::encodeWeights(a, tensors));
   EXPECT_TRUE(contains(e, "'bank0.mix' has shape [ 16 5 ]") && contains(e, "[ 16 4 ]")) << e;
+}
+
+// Finite but absurd weights (a corrupted file with a recomputed fingerprint, a diverged
+// training) were accepted and gave degenerate descriptors (~1e-36): refused by name.
+TEST(WeightsFile, AbsurdWeightValuesAreRefused) {
+  const auto a = fileArch();
+  auto largest = [](edenet_test::NamedTensors& t) {
+    return std::max_element(t.begin(), t.end(), [](const auto& x, const auto& y) {
+      return x.second.data.size() < y.second.data.size();
+    });
+  };
+  for (const float absurd : {3e38f, -3e38f, 2e4f}) {
+    auto tensors = edenet_test::randomTensors(a, 7);
+    const auto t = largest(tensors);
+    t->second.data[3] = absurd;
+    const std::string e = errorOf(edenet_test::encodeWeights(a, tensors));
+    EXPECT_TRUE(contains(e, "tensor '" + t->first + "'") && contains(e, "outside +-")) << absurd << ": " << e;
+  }
+  auto tensors = edenet_test::randomTensors(a, 7);
+  largest(tensors)->second.data[3] = 9e3f;  // large but possible
+  EXPECT_EQ(errorOf(edenet_test::encodeWeights(a, tensors)), "");
 }
 
 TEST(WeightsFile, MissingFileIsNamed) {

@@ -245,3 +245,28 @@ def test_launch_wrapper_runs_build_map(tmp_path):
     x, meta = arrays(out)
     assert meta["runs"].decode().split() == ["a.bag", "b.bag"]
     np.testing.assert_allclose(np.diff(x["easting"][x["run"] == 0]), 1.0, atol=0.06)  # stride:=1.0
+
+
+def test_the_same_bag_weights_and_config_give_the_same_map(tmp_path):
+    """Two builds are identical but for their creation time (and the checksum that covers
+    it): before, FLANN shuffled its kd-trees from std::random_device, so every build had
+    another index and replays against it differed."""
+    bag = str(tmp_path / "survey.bag")
+    write_survey(bag, speed=2.0, seconds=20.0)
+    for index in (("--index-type", "kdtree", "--index-trees", "4"),
+                  ("--index-type", "kmeans", "--index-branching", "4")):
+        maps = []
+        for k in range(2):
+            out = str(tmp_path / f"map{k}.h5")
+            r = build(bag, out, "--utm-zone", "19N", *SPACING, "--stride-m", "0.2", *index)
+            assert r.returncode == 0, r.stderr
+            with h5py.File(out, "r") as f:
+                maps.append(({k: f[k][:] for k in f}, dict(f.attrs)))
+        (data_a, attrs_a), (data_b, attrs_b) = maps
+        assert sorted(data_a) == sorted(data_b) and "index" in data_a and len(data_a["descriptors"]) > 50
+        for name in data_a:
+            np.testing.assert_array_equal(data_a[name], data_b[name], err_msg=f"{index}: dataset {name}")
+        for name in set(attrs_a) | set(attrs_b):
+            if name in ("build_time", "checksum"):
+                continue
+            assert attrs_a[name] == attrs_b[name], f"{index}: attribute {name}"

@@ -67,3 +67,22 @@ def test_a_map_from_other_weights_or_no_map_is_refused_and_writes_nothing(survey
             "--set", "filter_particles=3")
     assert r.returncode == 1 and "filter_particles = 3" in r.stderr, r.stderr
     assert not out.exists()
+
+
+def test_two_builds_and_two_replays_give_identical_outputs(survey):
+    """The map is rebuilt from the same bag, and each map replayed: every output column but
+    the measured latency is identical (a world-7 rainy replay once gave an error p95 of
+    204 m against one build and 11.8 m against another)."""
+    r = run("build_map", "--bag", str(survey / "map.bag"), "--weights", WEIGHTS, "--out", str(survey / "again.h5"),
+            "--utm-zone", "19N", "--quiet")
+    assert r.returncode == 0, r.stderr
+    outputs = []
+    for m in ("map.h5", "again.h5", "again.h5"):
+        out = survey / f"replay_{len(outputs)}.csv"
+        r = run("localize_bag", "--map", str(survey / m), "--weights", WEIGHTS, "--bag", str(survey / "query.bag"),
+                "--out", str(out), "--quiet")
+        assert r.returncode == 0, r.stderr
+        rows = list(csv.DictReader(open(out)))
+        outputs.append([{k: v for k, v in row.items() if k != "latency_ms"} for row in rows])
+    assert len(outputs[0]) > 1000
+    assert outputs[0] == outputs[1] == outputs[2]

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """rostest: bad input never stops the localizer. Relays a replayed query bag's sweeps
 (gpr/scan_bag -> gpr/scan) and, part way, injects every kind of fault: a truncated sweep,
-a NaN, zero channels, ten sweeps of a 10-channel array, a stamp 10 s in the past (a
+a NaN, zero channels, ten sweeps of a 10-channel array, absurd sample intervals (1e300 and
+1e-300 ns), odometry with NaN, Inf and -1e300 m positions (each of which used to silence the
+localizer until restart), a stamp 10 s in the past (a
 stale message: odometry has moved on, so it is rejected for want of a travelled
 distance; a looped bag, where odometry loops too, resets the window instead: see
 localizer_input_checker) and one second of silence (a gap). Then asserts that each fault is counted
@@ -18,6 +20,7 @@ import rospkg
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
+from nav_msgs.msg import Odometry
 
 from edenet_localization.msg import GprScan
 
@@ -32,7 +35,16 @@ class FaultRelay:
         self.pub = rospy.Publisher("gpr/scan", GprScan, queue_size=500)
         self.count = 0
         self.lock = threading.Lock()
+        self.odom = rospy.Publisher("odom", Odometry, queue_size=10)
         self.sub = rospy.Subscriber("gpr/scan_bag", GprScan, self.relay, queue_size=500)
+
+    def bad_odometry(self, stamp):
+        """Three odometry messages beside the bag's: NaN, Inf and -1e300 m."""
+        for x, y in ((float("nan"), 0.0), (0.0, float("inf")), (-1e300, 0.0)):
+            o = Odometry()
+            o.header.stamp, o.header.frame_id = stamp, "odom"
+            o.pose.pose.position.x, o.pose.pose.position.y, o.pose.pose.orientation.w = x, y, 1.0
+            self.odom.publish(o)
 
     def relay(self, m):
         with self.lock:
@@ -57,6 +69,12 @@ class FaultRelay:
             small.data = list(m.data[:small.channels * m.samples])
             self.pub.publish(small)                    # model_channels (another array)
             return
+        elif k in (100, 110):
+            bad = copy.deepcopy(m)
+            bad.sample_interval_ns = 1e300 if k == 100 else 1e-300
+            self.pub.publish(bad)                      # bad_sample_interval
+        elif k == 150:
+            self.bad_odometry(m.header.stamp)          # odometry rejected: non_finite x2, absurd
         elif k == 200:
             back = copy.deepcopy(m)
             back.header.stamp -= rospy.Duration(10.0)
@@ -86,6 +104,9 @@ class FaultReplay(unittest.TestCase):
                     "rejected missing_distance"):
             self.assertEqual(inp.get(key), "1", "%s: %s" % (key, inp))
         self.assertEqual(inp.get("rejected model_channels"), "10", inp)
+        self.assertEqual(inp.get("rejected bad_sample_interval"), "2", inp)
+        self.assertEqual(inp.get("odometry rejected non_finite"), "2", inp)
+        self.assertEqual(inp.get("odometry rejected absurd_position"), "1", inp)
         self.assertEqual(win.get("resets time_gap"), "1", win)  # the silence
         self.assertEqual(s["final_status"], "tracking", report(s))
         self.assertLessEqual(s["final_error_m"], rospy.get_param("~max_final_error_m", 3.0), report(s))

@@ -20,6 +20,14 @@ struct Sweep {
   float at(int c, int d) const { return data[static_cast<size_t>(c) * samples + d]; }
 };
 
+/// Physical ranges a sweep must be in. GPR units sample between ~0.01 ns (multi-GHz
+/// antennas) and ~10 ns (10 MHz); an array spans at most a few metres. A value outside is
+/// a corrupted message or a driver bug, and would reset every window or blow up the depth
+/// resampling, so it is refused by name rather than processed.
+constexpr double kMinSampleIntervalNs = 1e-3;
+constexpr double kMaxSampleIntervalNs = 1e3;
+constexpr double kMaxChannelSpacingM = 10.0;
+
 /// Why a sweep was rejected. Stable values: they are counted on diagnostics by name.
 enum class SweepFault : uint8_t {
   kNone = 0,
@@ -27,8 +35,8 @@ enum class SweepFault : uint8_t {
   kTooFewSamples,     ///< samples < 2
   kSizeMismatch,      ///< data.size() != channels * samples
   kNonFinite,         ///< NaN or Inf in data
-  kBadSampleInterval, ///< sample_interval_ns not finite and > 0
-  kBadChannelSpacing, ///< negative / non-finite, or 0 with more than one channel
+  kBadSampleInterval, ///< sample_interval_ns outside [kMinSampleIntervalNs, kMaxSampleIntervalNs]
+  kBadChannelSpacing, ///< negative / non-finite / > kMaxChannelSpacingM, or 0 with more than one channel
   kBadStamp,          ///< stamp not finite
   kMissingDistance,   ///< distance resampling is on but the sweep has no travelled distance
   kModelChannels,     ///< the sweep's channel count is not the one the model was trained on

@@ -18,10 +18,13 @@ class TravelledDistance {
   explicit TravelledDistance(double history_s = 5.0, double max_extrapolation_s = 0.1)
       : history_s_(history_s), max_extrapolation_s_(max_extrapolation_s) {}
 
+  enum class Added { kAppended, kRestarted, kRefused };
+
   /// Adds an odometry position (metres, any planar frame). Distance grows by the
   /// straight-line step from the previous sample, so it never decreases. A stamp that
-  /// does not increase clears the history (a looped bag) and returns false.
-  bool add(double stamp, double x, double y);
+  /// does not increase clears the history (a looped bag): kRestarted. A sample that
+  /// checkOdometry refuses (non-finite, absurd) leaves everything as it was: kRefused.
+  Added add(double stamp, double x, double y);
 
   /// Distance at `stamp`; false when the stamp is older than the history or further
   /// past the newest sample than max_extrapolation_s.

@@ -50,6 +50,8 @@ struct LocalizerConfig {
   double expected_rate_hz = 126.0;        ///< input rate diagnostics compare against
   double rate_tolerance = 0.5;            ///< accepted fraction below/above expected_rate_hz
   double input_timeout_s = 1.0;           ///< no sweep for this long is an error
+  double output_timeout_s = 5.0;          ///< sweeps arriving and no estimate for this long is an error
+  double odom_timeout_s = 1.0;            ///< distance mode: no usable odometry for this long is an error
   double diagnostics_period_s = 1.0;
   double odom_max_extrapolation_s = 0.1;  ///< distance mode: lookups past the newest odometry
 };

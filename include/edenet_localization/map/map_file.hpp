@@ -15,7 +15,8 @@
 
 namespace edenet {
 
-constexpr int kMapFormatVersion = 1;
+/// 2: the stored index carries its own SHA-256 (index_sha256), checked before FLANN parses it.
+constexpr int kMapFormatVersion = 2;
 
 /// A map file that cannot be used: names the file and the fault.
 class MapFileError : public std::runtime_error {

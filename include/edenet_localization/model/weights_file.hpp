@@ -18,6 +18,10 @@ namespace edenet {
 
 constexpr std::uint32_t kWeightsFormatVersion = 1;
 constexpr char kWeightsMagic[9] = "EDENETWT";
+/// Largest |value| a tensor may hold. Trained EDENet parameters stay within a few units
+/// (the shipped models: 2.3 at most); 1e4 leaves room for other recipes and refuses what
+/// only corruption or a diverged training writes (3e38 overflows the first convolution).
+constexpr float kMaxWeightMagnitude = 1e4f;
 
 class WeightsFileError : public std::runtime_error {
  public:

@@ -25,6 +25,7 @@
 #include <sensor_msgs/NavSatFix.h>
 
 #include "edenet_localization/GprScan.h"
+#include "edenet_localization/core/odometry_check.hpp"
 #include "edenet_localization/core/travelled_distance.hpp"
 #include "edenet_localization/localize/localizer.hpp"
 #include "edenet_localization/localize/localizer_config.hpp"
@@ -71,6 +72,11 @@ class LocalizerRos {
   std::atomic<uint64_t> fixes_received_{0}, fixes_ignored_{0};
   std::mutex odom_mutex_;
   std::atomic<uint64_t> odom_received_{0};
+  std::array<std::atomic<uint64_t>, static_cast<size_t>(edenet::OdometryFault::kCount)> odom_rejected_{};
+  // Wall clock of the last usable odometry sample, GPS fix and estimate (0: none yet): the
+  // watchdogs compare them with now, so a source that stops shows up while it is silent.
+  std::atomic<double> last_odom_wall_{0.0}, last_fix_wall_{0.0}, last_output_wall_{0.0};
+  std::atomic<double> first_accept_wall_{0.0}, last_window_full_wall_{0.0};
   diagnostic_updater::Updater updater_;
   ros::Timer diagnostics_timer_;
 
@@ -97,6 +103,9 @@ class LocalizerRos {
     }
   };
   RateMeter input_rate_, output_rate_;
+  // Totals at the previous diagnostics update (diagnostics timer only): faults are judged
+  // on what happened since then, so one rejected sweep at start does not WARN for good.
+  uint64_t reported_rejected_ = 0, reported_odom_rejected_ = 0;
   // Guarded by messages_mutex_: the last fault texts, per-sweep processing time since the
   // last diagnostics.
   std::string last_reset_message_, last_reject_message_;

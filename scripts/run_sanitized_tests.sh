@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Runs every test (scripts/run_tests.sh) against a sanitizer build (make sanitize): any
+# ASan, UBSan or LSan report aborts the process under test, which fails its test.
+# The nodelet manager is Debian's uninstrumented binary: the launch files put
+# $EDENET_LAUNCH_PREFIX in front of it, here a preload of the sanitizer runtimes so the
+# instrumented plugin can load. Usage: scripts/run_sanitized_tests.sh [build_dir]
+set -uo pipefail
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+ASAN_LIB=$(gcc -print-file-name=libasan.so)
+UBSAN_LIB=$(gcc -print-file-name=libubsan.so)
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:detect_odr_violation=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# Leaks of third-party code we cannot fix, each with its reason, in the suppressions file.
+export LSAN_OPTIONS="suppressions=$ROOT/test/sanitizer/lsan.supp:print_suppressions=0"
+# Debian's nodelet manager: its own (uninstrumented) allocations at exit are not ours.
+export EDENET_LAUNCH_PREFIX="env LD_PRELOAD=$ASAN_LIB:$UBSAN_LIB ASAN_OPTIONS=detect_leaks=0:halt_on_error=1"
+exec "$ROOT/scripts/run_tests.sh" "$@"

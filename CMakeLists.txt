@@ -201,6 +201,8 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(bench_localizer localizer_test_data)
     add_dependencies(benchmarks bench_localizer)
   endif()
+  add_executable(pad_map EXCLUDE_FROM_ALL bench/pad_map.cpp)  # make soak's 1M-entry map
+  target_link_libraries(pad_map edenet_map)
 
   add_executable(localizer_odometry_checker EXCLUDE_FROM_ALL test/rostest/localizer_odometry_checker.cpp)
   target_link_libraries(localizer_odometry_checker edenet_ros ${GTEST_LIBRARIES})

@@ -108,3 +108,13 @@ fuzz: deps
 	  -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
 	cmake --build $(FUZZ_BUILD_DIR) -j$(JOBS) --target fuzzers
 	@scripts/run_fuzzers.sh $(FUZZ_BUILD_DIR) $(FUZZ_SECONDS)
+
+# make soak: the nodelet against a 1M-entry map (the rostests' map padded with distractor
+# runs), the rainy query bag looped at its recorded rate for SOAK_MINUTES; reports memory,
+# estimates per sweep, the longest gap and lost sweeps -> docs/results/soak.json.
+SOAK_MINUTES ?= 10
+.PHONY: soak
+soak: build-tests
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target pad_map
+	$(BUILD_DIR)/devel/env.sh $(PY) scripts/soak.py --build $(BUILD_DIR) --minutes $(SOAK_MINUTES) \
+	  --json docs/results/soak.json

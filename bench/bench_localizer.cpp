@@ -22,6 +22,7 @@
 #include "edenet_localization/localize/localizer.hpp"
 #include "edenet_localization/map/map_file.hpp"
 #include "edenet_localization/ros/survey_bag.hpp"
+#include "padded_map.hpp"
 
 namespace {
 
@@ -44,31 +45,6 @@ struct Result {
 double pct(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   return v.empty() ? NAN : v[static_cast<size_t>(std::min<double>(v.size() - 1, p / 100.0 * (v.size() - 1)))];
-}
-
-// Distractor runs of 2000 entries each: a random walk of unit descriptors.
-void pad(edenet::DescriptorMap* map, size_t total, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> g;
-  const int d = map->dim;
-  std::vector<float> v(d), unit(d);
-  const float sigma = static_cast<float>(0.05 / std::sqrt(double(d)));
-  for (size_t i = map->size(), k = 0; i < total; ++i, ++k) {
-    if (k % 2000 == 0) {
-      for (float& x : v) x = g(rng);
-      map->meta.runs.push_back("distractor");
-    }
-    double n = 0.0;
-    for (float& x : v) {
-      x += sigma * g(rng) * std::sqrt(float(d));
-      n += double(x) * x;
-    }
-    const float inv = static_cast<float>(1.0 / std::sqrt(n));
-    for (int j = 0; j < d; ++j) unit[j] = v[j] * inv;
-    const uint16_t run = static_cast<uint16_t>(map->meta.runs.size() - 1);
-    map->add(unit.data(), 500000.0 + 0.5 * (k % 2000), 4000000.0 + 10.0 * (k / 2000), 0.0f, run, 1e9 + k * 0.05);
-  }
-  map->index_blob.clear();  // the Localizer builds the index over all entries
 }
 
 Result replay(const edenet::LocalizerConfig& config, const edenet::WeightsFile& weights, edenet::DescriptorMap map,
@@ -135,7 +111,7 @@ int main(int argc, char** argv) {
     print("real map", model.map.size(), small);
     edenet::DescriptorMap big = model.map;
     const auto t0 = Clock::now();
-    pad(&big, entries, 7);
+    edenet_bench::padMap(&big, entries, 7);
     const size_t big_size = big.size();
     std::printf("  (padded to %zu entries in %.1f s; the index is built inside the Localizer)\n", big_size,
                 std::chrono::duration<double>(Clock::now() - t0).count());

@@ -9,6 +9,7 @@
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define EDENET_SHA256_X86 1
+#include <cpuid.h>
 #include <immintrin.h>
 #else
 #define EDENET_SHA256_X86 0
@@ -102,9 +103,13 @@ __attribute__((target("sha,sse4.1"))) void compressShaNi(std::uint32_t h[8], con
   h[7] = static_cast<std::uint32_t>(_mm_extract_epi32(cdgh, 0));
 }
 
+// CPUID directly (clang does not know __builtin_cpu_supports("sha")): leaf 7 EBX bit 29
+// is SHA, leaf 1 ECX bit 19 is SSE4.1.
 bool cpuHasShaNi() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("sha") && __builtin_cpu_supports("sse4.1");
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (!__get_cpuid(1, &a, &b, &c, &d) || !(c & (1u << 19))) return false;
+  if (!__get_cpuid_count(7, 0, &a, &b, &c, &d)) return false;
+  return (b & (1u << 29)) != 0;
 }
 #else
 bool cpuHasShaNi() { return false; }

@@ -119,6 +119,25 @@ class LocalizerInput : public ::testing::Test {
     return last;
   }
 
+  // Runs `publish` (a sweep, and odometry as it wants) until statuses `a` and `b` satisfy
+  // their conditions or `timeout` s pass; returns the last of each seen.
+  std::pair<Status, Status> publishUntil(const std::function<void()>& publish, const std::string& a,
+                                         const std::function<bool(const Status&)>& ok_a, const std::string& b,
+                                         const std::function<bool(const Status&)>& ok_b, double timeout) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
+    std::pair<Status, Status> last;
+    while (ros::WallTime::now() < deadline) {
+      publish();
+      ros::spinOnce();
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (latest_.count(a)) last.first = latest_[a];
+      if (latest_.count(b)) last.second = latest_[b];
+      if (ok_a(last.first) && ok_b(last.second)) return last;
+    }
+    ADD_FAILURE() << "timed out: '" << a << "': " << last.first.message << "; '" << b << "': " << last.second.message;
+    return last;
+  }
+
   static double value(const Status& s, const std::string& key) {
     for (const auto& kv : s.values)
       if (kv.key == key) return std::stod(kv.value);

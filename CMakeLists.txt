@@ -68,6 +68,7 @@ target_link_libraries(edenet_geo ${GeographicLib_LIBRARIES})
 find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(edenet_map
   src/map/descriptor_index.cpp
+  src/map/file_seal.cpp
   src/map/descriptor_map.cpp
   src/map/map_file.cpp
   src/map/h5_file.cpp)

@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "edenet_localization/core/sha256.hpp"
-#include "edenet_localization/map/h5_file.hpp"
+#include "edenet_localization/map/file_seal.hpp"
 #include "edenet_localization/map/map_file.hpp"
 
 namespace {
@@ -132,15 +132,18 @@ void benchSynthetic(const Options& o) {
   t0 = Clock::now();
   edenet::writeMapFile(path, map);
   const double write_s = since(t0);
-  // As the localizer loads a map: verified, with the stored index loaded on the second
-  // core while the descriptors are hashed (MapExpectations::load_index).
+  // As the localizer loads a map: the seal checked over the whole file (two threads),
+  // then the datasets and the stored index (MapExpectations::load_index).
   edenet::MapExpectations with_index;
   with_index.load_index = true;
   t0 = Clock::now();
   const edenet::DescriptorMap loaded = edenet::readMapFile(path, with_index);
   const double full_load_s = since(t0);
   if (!loaded.index) throw std::runtime_error("readMapFile did not load the stored index");
-  // The two parts alone: the verified read without the index, then the index by itself.
+  // The parts alone: the seal check, the read without the index, then the index by itself.
+  t0 = Clock::now();
+  (void)edenet::openSealed(path, "EDENET-MAP-SEAL\n");
+  const double seal_s = since(t0);
   t0 = Clock::now();
   const edenet::DescriptorMap plain = edenet::readMapFile(path);
   const double read_s = since(t0);
@@ -148,21 +151,7 @@ void benchSynthetic(const Options& o) {
   const edenet::DescriptorIndex separate(plain.descriptorData(), plain.size(), kDim, plain.meta.index,
                                          plain.index_blob);
   const double index_load_s = since(t0);
-  // Where the load time goes: the HDF5 read of the descriptors alone, the same read with
-  // the SHA-256 hashed while reading (what readMapFile does), and SHA-256 of them in memory
-  // with the CPU's SHA extensions and with the portable code.
-  t0 = Clock::now();
-  (void)edenet::H5Reader(path, "map file").floats("descriptors", {loaded.size(), static_cast<hsize_t>(kDim)});
-  const double raw_s = since(t0);
-  t0 = Clock::now();
-  {
-    edenet::Sha256 sha;
-    (void)edenet::H5Reader(path, "map file")
-        .floats("descriptors", {loaded.size(), static_cast<hsize_t>(kDim)},
-                [&sha](const void* p, size_t n) { sha.update(p, n); });
-    (void)sha.finish();
-  }
-  const double hashed_read_s = since(t0);
+  // SHA-256 of the descriptors in memory with the CPU's SHA extensions and without.
   const double bytes = loaded.descriptorCount() * sizeof(float);
   t0 = Clock::now();
   (void)edenet::sha256(loaded.descriptorData(), loaded.descriptorCount() * sizeof(float));
@@ -173,13 +162,12 @@ void benchSynthetic(const Options& o) {
   const double sha_portable_s = since(t0);
   edenet::setSha256Acceleration(accelerated);
   std::remove(path.c_str());
-  std::printf("map write: %.2f s; map load (verified, stored index loaded alongside): %.2f s (target <= 2 s: %s); "
-              "one after the other: file + checksum %.2f s + stored index %.2f s\n"
-              "  of which: HDF5 read of the descriptors %.2f s alone, %.2f s with their SHA-256 hashed while "
-              "reading; SHA-256 of them in memory %.2f s (%.0f MB/s, %s), portable code %.2f s (%.0f MB/s)\n",
-              write_s, full_load_s, full_load_s <= 2.0 ? "met" : "MISSED", read_s, index_load_s,
-              raw_s, hashed_read_s, sha_s, bytes / 1e6 / sha_s, accelerated ? "SHA extensions" : "no SHA extensions",
-              sha_portable_s, bytes / 1e6 / sha_portable_s);
+  std::printf("map write: %.2f s; map load (seal checked, stored index loaded): %.2f s (target <= 2 s: %s); "
+              "the parts alone: seal check %.2f s, read without the index %.2f s, stored index %.2f s\n"
+              "  SHA-256 of the descriptors in memory %.2f s (%.0f MB/s, %s), portable code %.2f s (%.0f MB/s)\n",
+              write_s, full_load_s, full_load_s <= 2.0 ? "met" : "MISSED", seal_s, read_s, index_load_s, sha_s,
+              bytes / 1e6 / sha_s, accelerated ? "SHA extensions" : "no SHA extensions", sha_portable_s,
+              bytes / 1e6 / sha_portable_s);
 
   // Queries: a fifth run over random places; the exact neighbour from the linear index.
   edenet::IndexConfig linear_config;

@@ -24,8 +24,8 @@ PACKAGES=(
   python3-tf2-msgs
   # core libraries
   libopencv-dev libeigen3-dev libflann-dev libgeographiclib-dev libhdf5-dev
-  # tests and benchmarks
-  libgtest-dev libbenchmark-dev python3-pytest
+  # tests and benchmarks; clang and its runtimes for make fuzz (libFuzzer)
+  libgtest-dev libbenchmark-dev python3-pytest clang libclang-rt-14-dev
   # Python: training, analysis, plots
   python3-numpy python3-matplotlib python3-h5py python3-torch python3-yaml
 )

@@ -109,6 +109,13 @@ PushResult ScanPipeline::push(const Sweep& sweep, double distance_m) {
                      "came without one (is odometry arriving?)";
     return result;
   }
+  // A million kilometres is no journey: such a distance is a caller's bug, and it would
+  // overflow the column grid index.
+  if (distanceMode() && std::fabs(distance_m) > kMaxTravelledDistanceM) {
+    result.fault = SweepFault::kMissingDistance;
+    result.message = "travelled distance " + std::to_string(distance_m) + " m is outside +-1e9 m";
+    return result;
+  }
   result.accepted = true;
   result.reset = checkContinuity(sweep, distance_m, &result.message);
   if (result.reset != ResetReason::kNone) reset();

@@ -6,12 +6,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
-#include <condition_variable>
 #include <cstdio>
-#include <exception>
-#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -67,9 +63,14 @@ bool preadAll(int fd, char* out, std::size_t size, off_t offset) {
 
 }  // namespace
 
-H5Writer::H5Writer(const std::string& path) : path_(path), tmp_(path + ".tmp." + std::to_string(getpid())) {
+H5Writer::H5Writer(const std::string& path, std::size_t userblock)
+    : path_(path), tmp_(path + ".tmp." + std::to_string(getpid())) {
   quiet();
-  file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  H5Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+  if (!fcpl.ok() || (userblock > 0 && H5Pset_userblock(fcpl, userblock) < 0)) {
+    throw H5Error("cannot reserve a user block of " + std::to_string(userblock) + " bytes for " + path);
+  }
+  file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
   if (file_ < 0) throw H5Error("cannot create " + tmp_ + " (is the directory writable?)");
 }
 
@@ -121,12 +122,13 @@ void H5Writer::dataset(const char* name, const std::vector<uint8_t>& v, const st
   write(name, H5T_STD_U8LE, H5T_NATIVE_UINT8, v.data(), dims);
 }
 
-void H5Writer::commit() {
+void H5Writer::commit(const std::function<void(const std::string&)>& before_rename) {
   if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0 || H5Fclose(file_) < 0) {
     file_ = -1;
     throw H5Error("cannot flush " + tmp_);
   }
   file_ = -1;
+  if (before_rename) before_rename(tmp_);
   // The rename is atomic only once the bytes are on disk.
   const int fd = open(tmp_.c_str(), O_RDONLY);
   const bool synced = fd >= 0 && fsync(fd) == 0;
@@ -195,9 +197,7 @@ bool H5Reader::directRegion(const char* name, hid_t set, hid_t mem_type, std::si
   if (!dcpl.ok() || H5Pget_layout(dcpl) != H5D_CONTIGUOUS || H5Pget_nfilters(dcpl) != 0) return false;
   H5Handle type(H5Dget_type(set), H5Tclose);
   if (!type.ok() || H5Tequal(type, mem_type) <= 0) return false;
-  H5Handle fcpl(H5Fget_create_plist(file_), H5Pclose);
-  hsize_t userblock = 0;
-  if (!fcpl.ok() || H5Pget_userblock(fcpl, &userblock) < 0 || userblock != 0) return false;
+  // H5Dget_offset counts from the start of the file, a user block included.
   const haddr_t offset = H5Dget_offset(set);
   if (offset == HADDR_UNDEF || H5Dget_storage_size(set) != size) return false;
 
@@ -218,74 +218,18 @@ bool H5Reader::directRegion(const char* name, hid_t set, hid_t mem_type, std::si
   return true;
 }
 
-bool H5Reader::readDirect(const char* name, hid_t set, hid_t mem_type, void* out, std::size_t size,
-                          const ByteSink* sink) const {
+bool H5Reader::readDirect(const char* name, hid_t set, hid_t mem_type, void* out, std::size_t size) const {
   haddr_t offset = 0;
   int fd = -1;
   if (!directRegion(name, set, mem_type, size, &offset, &fd)) return false;
-  const std::string read_error = std::string("cannot read dataset '") + name + "' (truncated or corrupt?)";
-  char* dst = static_cast<char*>(out);
-  if (sink == nullptr || !*sink) {
-    if (!preadAll(fd, dst, size, static_cast<off_t>(offset))) fail(read_error);
-    return true;
+  if (!preadAll(fd, static_cast<char*>(out), size, static_cast<off_t>(offset))) {
+    fail(std::string("cannot read dataset '") + name + "' (truncated or corrupt?)");
   }
-  if (size < (8u << 20)) {  // small: not worth a thread
-    if (!preadAll(fd, dst, size, static_cast<off_t>(offset))) fail(read_error);
-    (*sink)(dst, size);
-    return true;
-  }
-  // A helper thread reads piece after piece; this thread hands each finished piece to the
-  // sink while it is still in cache, so reading and consuming overlap on two cores.
-  constexpr std::size_t kPiece = 4u << 20;
-  std::mutex mutex;
-  std::condition_variable cv;
-  std::size_t done = 0;  // bytes read so far (guarded by mutex)
-  bool failed = false;
-  std::atomic<bool> stop{false};
-  std::thread reader([&] {
-    for (std::size_t at = 0; at < size && !stop.load(std::memory_order_relaxed);) {
-      const std::size_t piece = std::min(kPiece, size - at);
-      const bool ok = preadAll(fd, dst + at, piece, static_cast<off_t>(offset + at));
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!ok) {
-        failed = true;
-      } else {
-        at += piece;
-        done = at;
-      }
-      cv.notify_one();
-      if (!ok) return;
-    }
-  });
-  std::exception_ptr sink_error;
-  bool read_failed = false;
-  for (std::size_t consumed = 0; consumed < size;) {
-    std::size_t ready;
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      cv.wait(lock, [&] { return done > consumed || failed; });
-      ready = done;
-      read_failed = failed && done == consumed;
-    }
-    if (read_failed) break;
-    try {
-      (*sink)(dst + consumed, ready - consumed);
-    } catch (...) {
-      sink_error = std::current_exception();
-      stop = true;
-      break;
-    }
-    consumed = ready;
-  }
-  reader.join();
-  if (sink_error) std::rethrow_exception(sink_error);
-  if (read_failed) fail(read_error);
   return true;
 }
 
 template <typename T>
-std::vector<T> H5Reader::read(const char* name, hid_t mem_type, const std::vector<hsize_t>& expected,
-                              const ByteSink* sink) const {
+std::vector<T> H5Reader::read(const char* name, hid_t mem_type, const std::vector<hsize_t>& expected) const {
   const std::vector<hsize_t> d = dims(name);
   if (d != expected) fail(std::string("dataset '") + name + "' has shape " + shape(d) + ", expected " + shape(expected));
   hsize_t count = 1;
@@ -296,115 +240,34 @@ std::vector<T> H5Reader::read(const char* name, hid_t mem_type, const std::vecto
   v.reserve(count);
   prepareLargeBuffer(v.data(), count * sizeof(T));
   v.resize(count);
-  if (count == 0) {
-    if (sink != nullptr && *sink) (*sink)(v.data(), 0);
-    return v;
-  }
-  if (readDirect(name, set, mem_type, v.data(), count * sizeof(T), sink)) return v;
+  if (count == 0) return v;
+  if (readDirect(name, set, mem_type, v.data(), count * sizeof(T))) return v;
   if (H5Dread(set, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
     fail(std::string("cannot read dataset '") + name + "' (truncated or corrupt?)");
   }
-  if (sink != nullptr && *sink) (*sink)(v.data(), v.size() * sizeof(T));
   return v;
 }
 
-H5Reader::Mapped H5Reader::mapFloats(const char* name, const std::vector<hsize_t>& expected,
-                                     const ByteSink& sink, const ByteSink& on_mapped) const {
+std::size_t H5Reader::floatsOffset(const char* name, const std::vector<hsize_t>& expected) const {
   const std::vector<hsize_t> d = dims(name);
   if (d != expected) fail(std::string("dataset '") + name + "' has shape " + shape(d) + ", expected " + shape(expected));
   hsize_t count = 1;
   for (hsize_t x : d) count *= x;
-  if (count == 0 || count > SIZE_MAX / sizeof(float)) return {};
-  const std::size_t size = static_cast<std::size_t>(count) * sizeof(float);
+  if (count == 0 || count > SIZE_MAX / sizeof(float)) return SIZE_MAX;
   H5Handle set(H5Dopen2(file_, name, H5P_DEFAULT), H5Dclose);
   if (!set.ok()) fail(std::string("cannot open dataset '") + name + "'");
   haddr_t offset = 0;
   int fd = -1;
-  if (!directRegion(name, set, H5T_NATIVE_FLOAT, size, &offset, &fd)) return {};  // checked: inside the file
-  const long page_size = sysconf(_SC_PAGESIZE);
-  const haddr_t page = page_size > 0 ? static_cast<haddr_t>(page_size) : 4096;
-  const haddr_t start = offset / page * page;
-  const std::size_t skip = static_cast<std::size_t>(offset - start), length = skip + size;
-  void* base = mmap(nullptr, length, PROT_READ, MAP_PRIVATE, fd, static_cast<off_t>(start));
-  if (base == MAP_FAILED) return {};  // e.g. no address space: the copying read still works
-  std::shared_ptr<const void> owner(base, [length](const void* p) { munmap(const_cast<void*>(p), length); });
-  const char* data = static_cast<const char*>(base) + skip;
-  if (on_mapped) on_mapped(data, size);
-#ifdef MADV_WILLNEED
-  madvise(base, length, MADV_WILLNEED);  // read-ahead where the file is not in the page cache
-#endif
-  // The sink reads the mapping piece by piece while a helper thread maps the next pieces'
-  // pages in (MADV_POPULATE_READ), so the page-table work and the hashing overlap.
-  constexpr std::size_t kPiece = 8u << 20;
-  if (sink && size < (32u << 20)) {
-    sink(data, size);
-  } else if (sink) {
-    std::mutex mutex;
-    std::condition_variable cv;
-    std::size_t ready = 0;  // bytes mapped in so far (guarded by mutex)
-    bool failed = false;
-    std::atomic<bool> stop{false};
-    std::thread populate([&] {
-      for (std::size_t at = 0; at < length && !stop.load(std::memory_order_relaxed);) {
-        const std::size_t piece = std::min(kPiece, length - at);
-        bool bad = false;
-#ifdef MADV_POPULATE_READ
-        if (madvise(static_cast<char*>(base) + at, piece, MADV_POPULATE_READ) == 0) {
-          at += piece;
-        } else if (errno == EINTR || errno == EAGAIN) {
-          continue;
-        } else if (errno == EINVAL) {
-          at = length;  // not supported here: the sink faults the pages in itself
-        } else {
-          bad = true;  // a page that cannot be read (the file shrank, an I/O error): no SIGBUS later
-        }
-#else
-        at = length;
-#endif
-        std::lock_guard<std::mutex> lock(mutex);
-        ready = at;
-        failed = bad;
-        cv.notify_one();
-        if (bad) return;
-      }
-    });
-    std::exception_ptr sink_error;
-    bool read_failed = false;
-    for (std::size_t consumed = 0; consumed < size;) {
-      std::size_t until;
-      {
-        std::unique_lock<std::mutex> lock(mutex);
-        cv.wait(lock, [&] { return ready > skip + consumed || failed; });
-        if (ready <= skip + consumed) {
-          read_failed = true;
-          break;
-        }
-        until = std::min(ready - skip, size);
-      }
-      try {
-        sink(data + consumed, until - consumed);
-      } catch (...) {
-        sink_error = std::current_exception();
-        stop = true;
-        break;
-      }
-      consumed = until;
-    }
-    populate.join();
-    if (sink_error) std::rethrow_exception(sink_error);
-    if (read_failed) fail(std::string("cannot read dataset '") + name + "' (truncated or corrupt?)");
+  if (!directRegion(name, set, H5T_NATIVE_FLOAT, static_cast<std::size_t>(count) * sizeof(float), &offset, &fd)) {
+    return SIZE_MAX;
   }
-  return {std::move(owner), data, size};
+  return static_cast<std::size_t>(offset);
 }
 
-std::vector<float> H5Reader::floats(const char* n, const std::vector<hsize_t>& e) const { return read<float>(n, H5T_NATIVE_FLOAT, e, nullptr); }
-std::vector<double> H5Reader::doubles(const char* n, const std::vector<hsize_t>& e) const { return read<double>(n, H5T_NATIVE_DOUBLE, e, nullptr); }
-std::vector<uint16_t> H5Reader::uint16s(const char* n, const std::vector<hsize_t>& e) const { return read<uint16_t>(n, H5T_NATIVE_UINT16, e, nullptr); }
-std::vector<int32_t> H5Reader::int32s(const char* n, const std::vector<hsize_t>& e) const { return read<int32_t>(n, H5T_NATIVE_INT32, e, nullptr); }
-std::vector<uint8_t> H5Reader::bytes(const char* n, const std::vector<hsize_t>& e) const { return read<uint8_t>(n, H5T_NATIVE_UINT8, e, nullptr); }
-std::vector<float> H5Reader::floats(const char* n, const std::vector<hsize_t>& e, const ByteSink& s) const { return read<float>(n, H5T_NATIVE_FLOAT, e, &s); }
-std::vector<double> H5Reader::doubles(const char* n, const std::vector<hsize_t>& e, const ByteSink& s) const { return read<double>(n, H5T_NATIVE_DOUBLE, e, &s); }
-std::vector<uint16_t> H5Reader::uint16s(const char* n, const std::vector<hsize_t>& e, const ByteSink& s) const { return read<uint16_t>(n, H5T_NATIVE_UINT16, e, &s); }
-std::vector<uint8_t> H5Reader::bytes(const char* n, const std::vector<hsize_t>& e, const ByteSink& s) const { return read<uint8_t>(n, H5T_NATIVE_UINT8, e, &s); }
+std::vector<float> H5Reader::floats(const char* n, const std::vector<hsize_t>& e) const { return read<float>(n, H5T_NATIVE_FLOAT, e); }
+std::vector<double> H5Reader::doubles(const char* n, const std::vector<hsize_t>& e) const { return read<double>(n, H5T_NATIVE_DOUBLE, e); }
+std::vector<uint16_t> H5Reader::uint16s(const char* n, const std::vector<hsize_t>& e) const { return read<uint16_t>(n, H5T_NATIVE_UINT16, e); }
+std::vector<int32_t> H5Reader::int32s(const char* n, const std::vector<hsize_t>& e) const { return read<int32_t>(n, H5T_NATIVE_INT32, e); }
+std::vector<uint8_t> H5Reader::bytes(const char* n, const std::vector<hsize_t>& e) const { return read<uint8_t>(n, H5T_NATIVE_UINT8, e); }
 
 }  // namespace edenet

@@ -2,21 +2,21 @@
 
 #include <array>
 #include <exception>
-#include <functional>
 #include <memory>
 #include <string>
-#include <thread>
 #include <sstream>
 #include <utility>
 #include <vector>
 
 #include "edenet_localization/core/sha256.hpp"
+#include "edenet_localization/map/file_seal.hpp"
 #include "edenet_localization/map/h5_file.hpp"
 
 namespace edenet {
 namespace {
 
 constexpr const char* kFormat = "edenet_map";
+constexpr char kSealMagic[17] = "EDENET-MAP-SEAL\n";
 
 std::string joinLines(const std::vector<std::string>& lines) {
   std::string out;
@@ -52,42 +52,18 @@ Sha256Digest digestOf(const std::vector<T>& v) {
   return sha256(v.data(), v.size() * sizeof(T));
 }
 
-// The SHA-256 of each dataset's bytes, in the order the checksum takes them.
-enum Part { kDescriptors, kEasting, kNorthing, kHeading, kRun, kStamp, kIndex, kParts };
-using PartDigests = std::array<Sha256Digest, kParts>;
-
-std::string checksum(const PartDigests& parts, const DescriptorMap& m) {
-  std::vector<uint8_t> all;
-  auto append = [&all](const Sha256Digest& d) { all.insert(all.end(), d.begin(), d.end()); };
-  for (const Sha256Digest& d : parts) append(d);
-  const std::string meta = metadataText(m);
-  append(sha256(meta.data(), meta.size()));
-  return toHex(sha256(all.data(), all.size()));
-}
-
+// The content checksum: the SHA-256 over each dataset's SHA-256 (in this order) and the
+// metadata text's. It names the map in diagnostics and outputs.
 std::string checksum(const DescriptorMap& m) {
-  return checksum({sha256(m.descriptorData(), m.descriptorCount() * sizeof(float)), digestOf(m.easting), digestOf(m.northing), digestOf(m.heading),
-                   digestOf(m.run), digestOf(m.stamp), digestOf(m.index_blob)},
-                  m);
+  const std::array<Sha256Digest, 8> parts = {
+      sha256(m.descriptorData(), m.descriptorCount() * sizeof(float)), digestOf(m.easting), digestOf(m.northing),
+      digestOf(m.heading), digestOf(m.run), digestOf(m.stamp), digestOf(m.index_blob),
+      [&m] {
+        const std::string meta = metadataText(m);
+        return sha256(meta.data(), meta.size());
+      }()};
+  return toHex(sha256(parts.data(), parts.size() * sizeof(Sha256Digest)));
 }
-
-// Hashes a dataset's bytes as H5Reader reads them (one pass over the data, in cache).
-class Hashing {
- public:
-  explicit Hashing(Sha256Digest* out) : out_(out) {}
-  H5Reader::ByteSink sink() {
-    return [this](const void* p, std::size_t n) { sha_.update(p, n); };
-  }
-  template <typename T>
-  T done(T&& value) {
-    *out_ = sha_.finish();
-    return std::forward<T>(value);
-  }
-
- private:
-  Sha256 sha_;
-  Sha256Digest* out_;
-};
 
 void checkShape(const DescriptorMap& m) {
   const size_t n = m.size();
@@ -105,7 +81,7 @@ void checkShape(const DescriptorMap& m) {
 void writeMapFile(const std::string& path, const DescriptorMap& m) {
   try {
     checkShape(m);
-    H5Writer w(path);
+    H5Writer w(path, kSealBlockSize);
     const hsize_t n = m.size();
     w.dataset("descriptors", m.descriptorData(), {n, static_cast<hsize_t>(m.dim)});
     w.dataset("easting", m.easting, {n});
@@ -113,10 +89,7 @@ void writeMapFile(const std::string& path, const DescriptorMap& m) {
     w.dataset("heading", m.heading, {n});
     w.dataset("run", m.run, {n});
     w.dataset("stamp", m.stamp, {n});
-    if (!m.index_blob.empty()) {
-      w.dataset("index", m.index_blob, {m.index_blob.size()});
-      w.attr("index_sha256", toHex(digestOf(m.index_blob)));
-    }
+    if (!m.index_blob.empty()) w.dataset("index", m.index_blob, {m.index_blob.size()});
     const MapMetadata& meta = m.meta;
     w.attr("format", kFormat);
     w.attr("version", kMapFormatVersion);
@@ -137,7 +110,7 @@ void writeMapFile(const std::string& path, const DescriptorMap& m) {
     w.attr("index_checks", meta.index.checks);
     w.attr("index_seed", meta.index.seed);
     w.attr("checksum", checksum(m));
-    w.commit();
+    w.commit([](const std::string& tmp) { sealFile(tmp, kSealMagic); });
   } catch (const std::runtime_error& e) {
     throw MapFileError("writing map " + path + ": " + e.what());
   }
@@ -146,6 +119,13 @@ void writeMapFile(const std::string& path, const DescriptorMap& m) {
 namespace {
 
 DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expect) {
+  // Every byte is checked against the seal before libhdf5, FLANN or this code parses any.
+  SealedFile sealed;
+  try {
+    sealed = openSealed(path, kSealMagic);
+  } catch (const SealError& e) {
+    throw MapFileError("map file " + path + ": " + e.what());
+  }
   const H5Reader r(path, "map file");
   if (r.text("format") != kFormat) r.fail("format is '" + r.text("format") + "', not '" + kFormat + "'");
   const int version = static_cast<int>(r.number("version"));
@@ -165,77 +145,21 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
   meta.index.iterations = static_cast<int>(r.number("index_iterations"));
   meta.index.checks = static_cast<int>(r.number("index_checks"));
   meta.index.seed = static_cast<unsigned>(r.number("index_seed"));
-  // Each dataset is hashed while it is read: the bytes are touched once, in cache.
-  PartDigests parts;
-  // The stored index first: it can then be loaded on a second thread over the mapped
-  // descriptors while they are hashed (FLANN does not read descriptor values to load).
-  // FLANN's loader trusts every byte (a changed byte is a wild read), so the index is
-  // checked against its own SHA-256 before it is parsed, and it is only kept if the
-  // checksum over everything, the index included, holds too.
-  if (r.hasDataset("index")) {
-    Hashing h(&parts[kIndex]);
-    m.index_blob = h.done(r.bytes("index", r.dims("index"), h.sink()));
-    if (toHex(parts[kIndex]) != r.text("index_sha256")) {
-      r.fail("dataset 'index' does not match its SHA-256 (index_sha256): the file is corrupt or was edited");
-    }
+  if (r.hasDataset("index")) m.index_blob = r.bytes("index", r.dims("index"));
+  // Stored in the memory layout (what writeMapFile writes), the descriptors are a view of
+  // the sealed mapping itself: no copy, and the pages the seal check read are the ones used.
+  const std::size_t offset = r.floatsOffset("descriptors", shape);
+  const std::size_t count = static_cast<std::size_t>(n) * static_cast<std::size_t>(m.dim);
+  if (offset != SIZE_MAX && offset <= sealed.size && count * sizeof(float) <= sealed.size - offset) {
+    m.setDescriptorView(sealed.mapping, reinterpret_cast<const float*>(sealed.data + offset), count);
   } else {
-    parts[kIndex] = digestOf(m.index_blob);
+    m.descriptors = r.floats("descriptors", shape);
   }
-  std::thread index_loader;
-  std::shared_ptr<const DescriptorIndex> loaded;
-  std::exception_ptr load_error;
-  auto join = [&index_loader] {
-    if (index_loader.joinable()) index_loader.join();
-  };
-  struct Joiner {
-    std::function<void()> f;
-    ~Joiner() { f(); }
-  } joiner{join};  // never leave with the loader running (it reads the mapping)
-  const bool load = expect.load_index && meta.index.type != "linear" && !m.index_blob.empty() && n > 0 &&
-                    m.dim > 0 && meta.index.validate().empty();
-  {
-    // Mapped from the file where it is stored in the memory layout (what writeMapFile
-    // writes): no copy, no fresh memory to fault in; copied otherwise.
-    Hashing h(&parts[kDescriptors]);
-    H5Reader::Mapped mapped = r.mapFloats("descriptors", shape, h.sink(), [&](const void* data, size_t) {
-      if (!load) return;
-      index_loader = std::thread([&, data] {
-        try {
-          loaded = std::make_shared<const DescriptorIndex>(static_cast<const float*>(data), static_cast<size_t>(n),
-                                                           m.dim, meta.index, m.index_blob);
-        } catch (...) {
-          load_error = std::current_exception();
-        }
-      });
-    });
-    if (mapped.owner) {
-      h.done(0);
-      m.setDescriptorView(std::move(mapped.owner), static_cast<const float*>(mapped.data),
-                          mapped.size / sizeof(float));
-    } else {
-      m.descriptors = h.done(r.floats("descriptors", shape, h.sink()));
-    }
-  }
-  {
-    Hashing h(&parts[kEasting]);
-    m.easting = h.done(r.doubles("easting", {n}, h.sink()));
-  }
-  {
-    Hashing h(&parts[kNorthing]);
-    m.northing = h.done(r.doubles("northing", {n}, h.sink()));
-  }
-  {
-    Hashing h(&parts[kHeading]);
-    m.heading = h.done(r.floats("heading", {n}, h.sink()));
-  }
-  {
-    Hashing h(&parts[kRun]);
-    m.run = h.done(r.uint16s("run", {n}, h.sink()));
-  }
-  {
-    Hashing h(&parts[kStamp]);
-    m.stamp = h.done(r.doubles("stamp", {n}, h.sink()));
-  }
+  m.easting = r.doubles("easting", {n});
+  m.northing = r.doubles("northing", {n});
+  m.heading = r.floats("heading", {n});
+  m.run = r.uint16s("run", {n});
+  m.stamp = r.doubles("stamp", {n});
 
   meta.utm_zone = static_cast<int>(r.number("utm_zone"));
   meta.northern = r.number("northern") != 0.0;
@@ -248,8 +172,9 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
   meta.build_time = r.text("build_time");
   meta.builder = r.text("builder");
 
+  // The content checksum names the map (diagnostics, outputs). It is not hashed again:
+  // the seal has vouched for every byte, the checksum's included.
   m.checksum = r.text("checksum");
-  if (checksum(parts, m) != m.checksum) r.fail("checksum mismatch: the file is corrupt or was edited");
   try {
     checkShape(m);
   } catch (const MapFileError& e) {
@@ -266,19 +191,28 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
   if (expect.dim && expect.dim != m.dim) {
     r.fail("descriptors have dimension " + std::to_string(m.dim) + ", the engine produces " + std::to_string(expect.dim));
   }
-  join();
-  if (load_error) {
+  const bool load = expect.load_index && meta.index.type != "linear" && !m.index_blob.empty() && n > 0 &&
+                    meta.index.validate().empty();
+  if (load) {
     try {
-      std::rethrow_exception(load_error);
+      m.index = std::make_shared<const DescriptorIndex>(m.descriptorData(), static_cast<size_t>(n), m.dim, meta.index,
+                                                        m.index_blob);
     } catch (const std::exception& e) {
       r.fail(std::string("the stored index cannot be loaded: ") + e.what());
     }
   }
-  m.index = std::move(loaded);
   return m;
 }
 
 }  // namespace
+
+void sealMapFile(const std::string& path) {
+  try {
+    sealFile(path, kSealMagic);
+  } catch (const std::runtime_error& e) {
+    throw MapFileError(e.what());
+  }
+}
 
 DescriptorMap readMapFile(const std::string& path, const MapExpectations& expect) {
   try {

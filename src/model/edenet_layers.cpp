@@ -47,9 +47,15 @@ void maxPool(const float* in, int height, int chans, int ph, int pw, int out_w, 
 // each kernel load serves R multiply-adds, and the R x N sums stay in registers; the inner
 // loop runs over the N directions, contiguous in kernels and columns. target_clones: GCC
 // emits an x86-64-v3 (AVX2 + FMA) and a baseline version and picks one at load time, so the
-// binary stays portable.
+// binary stays portable. (Clang cannot clone templates: its builds, the fuzzers, get the
+// baseline only.)
+#if defined(__clang__)
+#define EDENET_AVX2_CLONES
+#else
+#define EDENET_AVX2_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#endif
 template <int N, int R>
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void lgfRows(
+EDENET_AVX2_CLONES void lgfRows(
     const float* kernel_t, int k, int n, const float* const* cols, int y, float* out) {
   const int nn = N > 0 ? N : n;
   float acc_fixed[N > 0 ? R * N : 1] = {};

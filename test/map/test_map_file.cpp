@@ -156,6 +156,8 @@ TEST(MapFile, DetectsFlippedBytesTruncationAndWrongVersion) {
   H5Awrite(attr, H5T_NATIVE_DOUBLE, &future);
   H5Aclose(attr);
   H5Fclose(file);
+  EXPECT_NE(errorOf(path).find("checksum mismatch"), std::string::npos) << errorOf(path);  // edited: the seal breaks
+  edenet::sealMapFile(path);
   EXPECT_NE(errorOf(path).find("format version 99"), std::string::npos) << errorOf(path);
   EXPECT_NE(errorOf("/nonexistent/map.h5").find("cannot be read"), std::string::npos);
   std::remove(path.c_str());
@@ -206,8 +208,8 @@ TEST(MapFile, RefusesInconsistentMapsBeforeWriting) {
   EXPECT_NE(access(path.c_str(), F_OK), 0) << "nothing may be left at the target";
 }
 
-// A map whose descriptors exceed 8 MiB takes the pipelined read (read on a helper thread,
-// hashed in pieces while it goes on): exact round trip, a flipped bit in the last piece and
+// A map whose descriptors exceed 64 MiB is sealed in several chunks hashed on two threads:
+// exact round trip, a flipped bit in any chunk and
 // a cut inside the descriptors refused. The same file with the descriptors rewritten
 // chunked and compressed takes the H5Dread path and still loads.
 TEST(MapFile, LargeDescriptorsReadWhileHashingAndOtherLayouts) {
@@ -251,6 +253,7 @@ TEST(MapFile, LargeDescriptorsReadWhileHashingAndOtherLayouts) {
     H5Sclose(space);
     H5Fclose(file);
   }
+  edenet::sealMapFile(path);
   expectSame(map, edenet::readMapFile(path));
   std::remove(path.c_str());
   std::remove(bad.c_str());
@@ -258,7 +261,7 @@ TEST(MapFile, LargeDescriptorsReadWhileHashingAndOtherLayouts) {
 
 // writeMapFile's layout is mapped, not copied: the read map holds a read-only view of the
 // file's bytes, equal to the copying read (H5Reader::floats) and to the written map, also
-// past 32 MiB (hashed while a helper thread maps the pages in). Copies share the view; it
+// past 32 MiB (a view of the sealed file's mapping). Copies share the view; it
 // stays valid when the file is replaced by rename or removed; add() copies it first
 // (copy-on-write) and the extended map writes and verifies.
 TEST(MapFile, MappedDescriptorsEqualTheCopiedReadAndCopyOnWrite) {
@@ -302,8 +305,8 @@ TEST(MapFile, MappedDescriptorsEqualTheCopiedReadAndCopyOnWrite) {
 }
 
 TEST(MapFile, LoadsTheStoredIndexAlongsideTheChecksum) {
-  // load_index: the stored FLANN index comes back loaded (built on a second thread while
-  // the descriptors were hashed) and answers exactly as one loaded from the bytes after
+  // load_index: the stored FLANN index comes back loaded (once the seal held) and answers
+  // exactly as one loaded from the bytes after
   // the read; without load_index, for a linear map, or once the descriptors change: none.
   const DescriptorMap map = makeMap(140000, 64, 11, true);
   const std::string path = tempPath("with_index");
@@ -336,7 +339,7 @@ TEST(MapFile, LoadsTheStoredIndexAlongsideTheChecksum) {
 // One changed byte in the stored FLANN index used to crash the reader: the index was
 // parsed on the loader thread before the checksum was checked, and FLANN follows the
 // bytes it reads (a wild read in KDTreeIndex::Node::serialize). Every mutant must now be
-// refused by name before FLANN sees it, with the index loaded or not.
+// refused by name by the seal, before libhdf5 or FLANN sees a byte.
 TEST(MapFile, CorruptedIndexIsRefusedBeforeItIsParsed) {
   const DescriptorMap map = makeMap(3000, 32, 21, true);
   const std::string path = tempPath("index_ok");
@@ -360,16 +363,16 @@ TEST(MapFile, CorruptedIndexIsRefusedBeforeItIsParsed) {
       ++mutants;
       std::ofstream(bad, std::ios::binary | std::ios::trunc) << mutated;
       const std::string e = errorOf(bad, with_index);
-      refused += e.find("dataset 'index' does not match its SHA-256") != std::string::npos;
+      refused += e.find("checksum mismatch") != std::string::npos;
       EXPECT_NE(e.find("map file " + bad), std::string::npos) << "byte " << at - offset << ": " << e;
     }
   }
   EXPECT_EQ(refused, mutants);
-  // A map whose index digest attribute is gone is refused too: nothing unverified is parsed.
-  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  H5Adelete(file, "index_sha256");
-  H5Fclose(file);
-  EXPECT_NE(errorOf(path, with_index).find("index_sha256"), std::string::npos) << errorOf(path, with_index);
+  // An unsealed file (another writer, an older format) is refused before it is parsed.
+  std::string unsealed = bytes;
+  unsealed[0] ^= 0x01;
+  std::ofstream(bad, std::ios::binary | std::ios::trunc) << unsealed;
+  EXPECT_NE(errorOf(bad, with_index).find("no seal"), std::string::npos) << errorOf(bad, with_index);
   std::remove(path.c_str());
   std::remove(bad.c_str());
 }
@@ -389,12 +392,12 @@ TEST(MapFile, TruncatedMappedFileIsRefused) {
     EXPECT_NE(e.find("map file " + path), std::string::npos) << "cut at " << cut << ": " << e;
     edenet::writeMapFile(path, map);
   }
-  // The H5Reader refuses to map a dataset past the end of the file by itself.
+  // The H5Reader refuses to place a dataset past the end of the file by itself.
   ASSERT_EQ(truncate(path.c_str(), static_cast<off_t>(offset + size / 2)), 0);
   bool refused = false;
   try {
     const edenet::H5Reader r(path, "map file");
-    (void)r.mapFloats("descriptors", {map.size(), 64}, [](const void*, size_t) {});
+    (void)r.floatsOffset("descriptors", {map.size(), 64});
   } catch (const edenet::H5Error& e) {
     refused = true;
   }

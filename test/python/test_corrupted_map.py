@@ -1,7 +1,7 @@
 """A corrupted map file is refused by name, by the offline tool and by the nodelet, and
 never crashes the process that hosts it: one changed byte in the stored FLANN index used
 to kill the whole nodelet manager with SIGSEGV (FLANN parsed the index before the
-checksum was checked). Corruptions: a byte of the index, a byte of the descriptors, a
+checksum was checked). Now the file's seal is checked before any parser reads a byte. Corruptions: a byte of the index, a byte of the descriptors, a
 metadata attribute edited without its checksum."""
 import os
 import shutil
@@ -45,7 +45,7 @@ def maps(tmp_path_factory):
     assert r.returncode == 0, r.stderr
     bad = {}
     for k, fraction in enumerate((0.1, 0.35, 0.5, 0.8)):
-        bad[f"index byte {fraction}"] = (str(d / f"index{k}.h5"), "dataset 'index' does not match its SHA-256")
+        bad[f"index byte {fraction}"] = (str(d / f"index{k}.h5"), "checksum mismatch")
         corrupt_byte(good, bad[f"index byte {fraction}"][0], "index", fraction, 0x45)
     bad["descriptor byte"] = (str(d / "descriptors.h5"), "checksum mismatch")
     corrupt_byte(good, bad["descriptor byte"][0], "descriptors", 0.5, 0x45)
@@ -53,7 +53,7 @@ def maps(tmp_path_factory):
     shutil.copy(good, meta)
     with h5py.File(meta, "r+") as f:
         f.attrs["window_spacing_m"] = 0.5
-    bad["edited metadata"] = (meta, "checksum mismatch")
+    bad["edited metadata"] = (meta, ("checksum mismatch", "truncated or extended"))  # h5py may grow the file
     return d, bag, good, bad
 
 
@@ -64,7 +64,8 @@ def test_localize_bag_refuses_each_corruption_by_name(maps):
                             "--config", CONFIG, "--out", str(d / "out.csv"), "--quiet"],
                            capture_output=True, text=True, timeout=120)
         assert r.returncode == 1, f"{what}: exit {r.returncode} {r.stderr}"
-        assert path in r.stderr and fault in r.stderr, f"{what}: {r.stderr}"
+        faults = fault if isinstance(fault, tuple) else (fault,)
+        assert path in r.stderr and any(f in r.stderr for f in faults), f"{what}: {r.stderr}"
         assert not os.path.exists(d / "out.csv")
 
 

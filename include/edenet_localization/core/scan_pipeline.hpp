@@ -49,6 +49,9 @@ struct PushResult {
   std::string message;          ///< why it was rejected or reset (empty otherwise)
 };
 
+/// Largest |travelled distance| a sweep may carry (m); beyond it the sweep is refused.
+constexpr double kMaxTravelledDistanceM = 1e9;
+
 class ScanPipeline {
  public:
   /// Throws std::invalid_argument naming the bad parameter.

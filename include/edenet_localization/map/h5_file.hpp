@@ -41,7 +41,9 @@ class H5Handle {
 /// a crash), the temporary is removed and `path` is untouched.
 class H5Writer {
  public:
-  explicit H5Writer(const std::string& path);
+  /// `userblock`: bytes reserved before the HDF5 data (0, or a power of two >= 512) for
+  /// the caller to fill in commit()'s `before_rename` (the map file's seal).
+  explicit H5Writer(const std::string& path, std::size_t userblock = 0);
   ~H5Writer();
   H5Writer(const H5Writer&) = delete;
   H5Writer& operator=(const H5Writer&) = delete;
@@ -55,7 +57,9 @@ class H5Writer {
   void dataset(const char* name, const std::vector<uint16_t>& v, const std::vector<hsize_t>& dims);
   void dataset(const char* name, const std::vector<int32_t>& v, const std::vector<hsize_t>& dims);
   void dataset(const char* name, const std::vector<uint8_t>& v, const std::vector<hsize_t>& dims);
-  void commit();
+  /// Closes the temporary, runs `before_rename(temporary path)` if given, fsyncs and
+  /// renames it over the target.
+  void commit(const std::function<void(const std::string&)>& before_rename = {});
 
   const std::string& path() const { return path_; }
 
@@ -69,11 +73,6 @@ class H5Writer {
 /// Reads an HDF5 file; every failure is an H5Error "<what> <path>: <fault>".
 class H5Reader {
  public:
-  /// Receives a dataset's bytes (as they are in memory) piece by piece, in order, while
-  /// they are read (e.g. to hash them while they are in cache). Called from one thread at
-  /// a time, not necessarily the caller's; an exception it throws fails the read.
-  using ByteSink = std::function<void(const void* bytes, std::size_t size)>;
-
   /// `what` names the kind of file in messages ("map file", "window file").
   H5Reader(const std::string& path, const std::string& what);
   ~H5Reader();
@@ -92,45 +91,18 @@ class H5Reader {
   std::vector<uint16_t> uint16s(const char* name, const std::vector<hsize_t>& expected) const;
   std::vector<int32_t> int32s(const char* name, const std::vector<hsize_t>& expected) const;
   std::vector<uint8_t> bytes(const char* name, const std::vector<hsize_t>& expected) const;
-  /// The same, every byte read also passed to `sink`. A contiguous, uncompressed dataset
-  /// stored in the memory layout (the files this package writes) is read straight from
-  /// the file into the result, in pieces, on a helper thread while `sink` consumes the
-  /// pieces already read; any other dataset goes through H5Dread, then `sink`.
-  std::vector<float> floats(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink) const;
-  std::vector<double> doubles(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink) const;
-  std::vector<uint16_t> uint16s(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink) const;
-  std::vector<uint8_t> bytes(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink) const;
-
-  /// A dataset's bytes seen in place in the file: `data` lies in a read-only private
-  /// mapping of the file, kept until the last copy of `owner` goes. Empty (`owner` null)
-  /// when not mapped.
-  struct Mapped {
-    std::shared_ptr<const void> owner;
-    const void* data = nullptr;
-    std::size_t size = 0;
-  };
-  /// Maps a float dataset of shape `expected` (checked as floats() does) instead of
-  /// copying it, every byte passed to `sink` (read from the mapping, which faults the
-  /// pages in). Only a non-empty, contiguous, uncompressed dataset stored in the memory
-  /// layout (what H5Writer writes) is mapped; for any other an empty Mapped comes back
-  /// and nothing is passed to `sink`: read it with floats(). Fails (H5Error) when the
-  /// dataset's bytes would lie past the end of the file, so a truncated file is refused
-  /// rather than mapped (touching a page past the end would raise SIGBUS). The mapping
-  /// follows the file's pages as long as it lives: files are to be replaced by rename
-  /// (as H5Writer does), never truncated or rewritten in place while mapped.
-  /// `on_mapped(data, size)`, if set, is called once the mapping exists and before any
-  /// byte goes to `sink` (the map reader starts loading the search index over it then).
-  Mapped mapFloats(const char* name, const std::vector<hsize_t>& expected, const ByteSink& sink,
-                   const ByteSink& on_mapped = {}) const;
+  /// The byte offset in the file of a float dataset of shape `expected` stored in the
+  /// memory layout (contiguous, uncompressed: what H5Writer writes), SIZE_MAX when it is
+  /// stored otherwise; fails when its bytes would lie past the end of the file. The map
+  /// reader views such descriptors in place in its mapping of the (sealed) file.
+  std::size_t floatsOffset(const char* name, const std::vector<hsize_t>& expected) const;
 
  private:
   template <typename T>
-  std::vector<T> read(const char* name, hid_t mem_type, const std::vector<hsize_t>& expected,
-                      const ByteSink* sink) const;
+  std::vector<T> read(const char* name, hid_t mem_type, const std::vector<hsize_t>& expected) const;
   /// Reads `size` bytes of a contiguous dataset straight from the file into `out`;
   /// false when the dataset is not stored so (the caller falls back to H5Dread).
-  bool readDirect(const char* name, hid_t set, hid_t mem_type, void* out, std::size_t size,
-                  const ByteSink* sink) const;
+  bool readDirect(const char* name, hid_t set, hid_t mem_type, void* out, std::size_t size) const;
   /// Where a dataset stored so lies: its file offset and HDF5's file descriptor; false when
   /// it is not stored in the memory layout; fails when it lies past the end of the file.
   bool directRegion(const char* name, hid_t set, hid_t mem_type, std::size_t size, haddr_t* offset, int* fd) const;

@@ -15,7 +15,7 @@
 
 namespace edenet {
 
-/// 2: the stored index carries its own SHA-256 (index_sha256), checked before FLANN parses it.
+/// 2: sealed (file_seal.hpp): the whole file is checked before any parser reads it.
 constexpr int kMapFormatVersion = 2;
 
 /// A map file that cannot be used: names the file and the fault.
@@ -34,13 +34,17 @@ struct MapExpectations {
   std::string weights_fingerprint;
   std::string preprocessing;
   int dim = 0;
-  /// Also load the stored search index into DescriptorMap::index (on a second thread,
-  /// while the descriptors are hashed; only for mapped descriptors and a FLANN index).
+  /// Also load the stored search index into DescriptorMap::index (a FLANN index only),
+  /// once the file's seal has been checked.
   bool load_index = false;
 };
 
 /// Reads and verifies version, sizes, checksum and expectations. Throws MapFileError
 /// naming the file and the fault (e.g. "built with weights 3fa2..., the engine has 9c01...").
 DescriptorMap readMapFile(const std::string& path, const MapExpectations& expect = {});
+
+/// Seals a map file again after its HDF5 content was edited in place (h5py, tests): the
+/// reader refuses any file whose bytes differ from what its seal says.
+void sealMapFile(const std::string& path);
 
 }  // namespace edenet

@@ -48,7 +48,9 @@ int fuzzCmu(const uint8_t* data, size_t size) {
 }
 
 int fuzzNpy(const uint8_t* data, size_t size) {
-  return readParts(Format::kGrounded, data, size, {"run.npy", "run_UTM_point.npy"});
+  edenet::io::ImportOptions options;
+  options.sample_interval_ns = 0.1;  // GROUNDED arrays hold none
+  return readParts(Format::kGrounded, data, size, {"run.npy", "run_UTM_point.npy"}, options);
 }
 
 }  // namespace edenet_fuzz

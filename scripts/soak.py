@@ -149,7 +149,11 @@ def main():
             if player.poll() is not None or manager_pid() != pid:
                 sys.exit("soak: the player or the manager stopped")
             rss.append(rss_kb(pid))
-        time.sleep(2.0)  # one more diagnostics period
+        # Stop the input, then wait out a diagnostics period: the localizer's counts and the
+        # watch's then cover the same sweeps.
+        os.killpg(player.pid, signal.SIGINT)
+        player.wait(timeout=20)
+        time.sleep(2.5)
         inp, win = watch.diag.get("GPR input", {}), watch.diag.get("Rolling window", {})
         rejected = {k[len("rejected "):]: int(v) for k, v in inp.items() if k.startswith("rejected ") and v != "0"}
         resets = {k[len("resets "):]: int(v) for k, v in win.items() if k.startswith("resets ") and v != "0"}

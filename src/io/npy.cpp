@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 
 namespace edenet::io {
@@ -9,24 +10,46 @@ namespace edenet::io {
 namespace {
 constexpr char kMagic[] = "\x93NUMPY";
 
-// The value text after 'key': in the header dict, up to the delimiter that ends it.
-std::string dictValue(const ByteBuffer& b, const std::string& header, const std::string& key) {
-  const size_t k = header.find("'" + key + "'");
-  if (k == std::string::npos) b.fail("npy header '" + key + "'", "missing");
-  size_t p = header.find(':', k);
-  if (p == std::string::npos) b.fail("npy header '" + key + "'", "has no value");
+// The header dict {'descr': '<f4', 'fortran_order': False, 'shape': (3, 4), } as key ->
+// value text. Parsed in order, not searched: numpy takes the last of a repeated key, a
+// substring search the first, so a repeated (or unknown) key is refused outright.
+std::map<std::string, std::string> parseDict(const ByteBuffer& b, const std::string& header) {
+  std::map<std::string, std::string> dict;
+  size_t p = header.find('{');
+  if (p == std::string::npos || header.find('}') == std::string::npos) b.fail("npy header", "is not a dictionary");
+  const auto skip = [&]() {
+    while (p < header.size() && (header[p] == ' ' || header[p] == ',')) ++p;
+  };
   ++p;
-  while (p < header.size() && header[p] == ' ') ++p;
-  if (p >= header.size()) b.fail("npy header '" + key + "'", "has no value");
-  const char open = header[p];
-  if (open == '\'' || open == '(') {
-    const size_t e = header.find(open == '(' ? ')' : '\'', p + 1);
-    if (e == std::string::npos) b.fail("npy header '" + key + "'", "is not closed");
-    return header.substr(p + 1, e - p - 1);
+  for (skip(); p < header.size() && header[p] != '}'; skip()) {
+    if (header[p] != '\'') b.fail("npy header", "a key is not a quoted string");
+    const size_t key_end = header.find('\'', p + 1);
+    if (key_end == std::string::npos) b.fail("npy header", "a key is not closed");
+    const std::string key = header.substr(p + 1, key_end - p - 1), field = "npy header '" + key + "'";
+    if (key != "descr" && key != "fortran_order" && key != "shape") b.fail(field, "is not a key of the .npy format");
+    p = header.find_first_not_of(' ', key_end + 1);
+    if (p == std::string::npos || header[p] != ':') b.fail(field, "has no value");
+    p = header.find_first_not_of(' ', p + 1);
+    if (p == std::string::npos) b.fail(field, "has no value");
+    const char open = header[p];
+    size_t value_begin = p, value_end = 0;
+    if (open == '\'' || open == '(') {
+      const size_t close = header.find(open == '(' ? ')' : '\'', p + 1);
+      if (close == std::string::npos) b.fail(field, "is not closed");
+      value_begin = p + 1, value_end = close, p = close + 1;
+    } else {
+      value_end = header.find_first_of(",}", p);
+      if (value_end == std::string::npos) b.fail(field, "is not terminated");
+      p = value_end;
+    }
+    std::string value = header.substr(value_begin, value_end - value_begin);
+    if (open != '\'' && open != '(') value = value.substr(0, value.find_last_not_of(' ') + 1);
+    if (!dict.emplace(key, value).second) b.fail(field, "appears twice (numpy would take the last one)");
   }
-  const size_t e = header.find_first_of(",}", p);
-  if (e == std::string::npos) b.fail("npy header '" + key + "'", "is not terminated");
-  return header.substr(p, e - p);
+  if (p >= header.size()) b.fail("npy header", "the dictionary is not closed");
+  for (const char* key : {"descr", "fortran_order", "shape"})
+    if (!dict.count(key)) b.fail(std::string("npy header '") + key + "'", "missing");
+  return dict;
 }
 
 std::vector<size_t> parseShape(const ByteBuffer& b, const std::string& text) {
@@ -54,7 +77,8 @@ NpyArray NpyArray::parse(ByteBuffer bytes) {
   const ByteBuffer& b = a.bytes_;
   b.require(0, 8, "npy magic");
   if (std::memcmp(b.data(), kMagic, 6) != 0) b.fail("npy magic", "not a .npy file (no \\x93NUMPY)");
-  const uint8_t major = b.read<uint8_t>(6, "npy version");
+  const uint8_t major = b.read<uint8_t>(6, "npy version"), minor = b.read<uint8_t>(7, "npy version");
+  if (minor != 0) b.fail("npy version", std::to_string(major) + "." + std::to_string(minor) + " is not 1.0, 2.0 or 3.0");
   size_t header_len = 0, header_start = 0;
   if (major == 1) {
     header_len = b.read<uint16_t>(8, "npy header length");
@@ -67,13 +91,12 @@ NpyArray NpyArray::parse(ByteBuffer bytes) {
   }
   b.require(header_start, header_len, "npy header");
   const std::string header(reinterpret_cast<const char*>(b.data() + header_start), header_len);
-  if (header.find('{') == std::string::npos || header.find('}') == std::string::npos)
-    b.fail("npy header", "is not a dictionary");
-  a.descr_ = dictValue(b, header, "descr");
-  const std::string order = dictValue(b, header, "fortran_order");
+  const std::map<std::string, std::string> dict = parseDict(b, header);
+  a.descr_ = dict.at("descr");
+  const std::string& order = dict.at("fortran_order");
   if (order == "True") a.fortran_ = true;
   else if (order != "False") b.fail("npy header 'fortran_order'", "'" + order + "' is not True or False");
-  a.shape_ = parseShape(b, dictValue(b, header, "shape"));
+  a.shape_ = parseShape(b, dict.at("shape"));
 
   const std::string& d = a.descr_;
   if (d.size() < 3 || (d[0] != '<' && d[0] != '|' && d[0] != '='))

@@ -8,6 +8,36 @@
 
 using namespace edenet::io;
 
+namespace {
+// A valid 3-element .npy and the ImportError field of reading a damaged copy of it.
+struct DamagedNpy {
+  iotest::TempDir dir;
+  std::vector<uint8_t> good;
+  size_t header_size = 0;
+  DamagedNpy() {
+    writeNpy(dir.file("ok.npy"), {3}, std::vector<float>{1, 2, 3});
+    good = iotest::readBytes(dir.file("ok.npy"));
+    header_size = good[8];
+  }
+  std::string fieldOf(const std::vector<uint8_t>& bytes) const {
+    iotest::writeBytes(dir.file("bad.npy"), bytes);
+    try {
+      NpyArray::load(dir.file("bad.npy"));
+    } catch (const ImportError& e) {
+      return e.field();
+    }
+    return "(no error)";
+  }
+  // The good file with its header dict replaced by `h` (padded to the same length).
+  std::vector<uint8_t> withHeader(std::string h) const {
+    h.resize(header_size, ' ');
+    std::vector<uint8_t> b = good;
+    std::copy(h.begin(), h.end(), b.begin() + 10);
+    return b;
+  }
+};
+}  // namespace
+
 TEST(Npy, FloatAndDoubleRoundTrip) {
   iotest::TempDir dir;
   const std::vector<float> f = {1.5f, -2.25f, 3e7f, -0.f, 5.f, 6.f};
@@ -47,25 +77,10 @@ TEST(Npy, IntegerTypesAndFortranOrder) {
 }
 
 TEST(Npy, MalformedHeadersNameTheField) {
-  iotest::TempDir dir;
-  writeNpy(dir.file("ok.npy"), {3}, std::vector<float>{1, 2, 3});
-  const std::vector<uint8_t> good = iotest::readBytes(dir.file("ok.npy"));
-  const std::string header(good.begin() + 10, good.begin() + 10 + good[8]);
-  auto fieldOf = [&](std::vector<uint8_t> bytes) -> std::string {
-    iotest::writeBytes(dir.file("bad.npy"), bytes);
-    try {
-      NpyArray::load(dir.file("bad.npy"));
-    } catch (const ImportError& e) {
-      return e.field();
-    }
-    return "(no error)";
-  };
-  auto withHeader = [&](std::string h) {
-    h.resize(header.size(), ' ');
-    std::vector<uint8_t> b = good;
-    std::copy(h.begin(), h.end(), b.begin() + 10);
-    return b;
-  };
+  const DamagedNpy npy;
+  const std::vector<uint8_t>& good = npy.good;
+  const auto fieldOf = [&npy](const std::vector<uint8_t>& bytes) { return npy.fieldOf(bytes); };
+  const auto withHeader = [&npy](const std::string& h) { return npy.withHeader(h); };
   std::vector<uint8_t> b = good;
   b[1] = 'X';
   EXPECT_EQ(fieldOf(b), "npy magic");
@@ -113,4 +128,29 @@ TEST(Npy, WriterMatchesNumpyByteForByte) {
   numpy_header.append(117 - numpy_header.size(), ' ');
   EXPECT_EQ(std::string(b.begin() + 10, b.begin() + 128), numpy_header + "\n");
   EXPECT_EQ(b[128], 1);  // first element, little-endian
+}
+
+TEST(Npy, RepeatedKeysAndMinorVersionsAreRefused) {
+  // numpy's header is a Python dict literal: a repeated key means its last value (numpy
+  // reads it with ast.literal_eval), a substring search the first. Neither guess is
+  // safe, so the header is refused; numpy itself only reads versions 1.0, 2.0 and 3.0.
+  const DamagedNpy npy;
+  const std::vector<uint8_t>& good = npy.good;
+  const auto fieldOf = [&npy](const std::vector<uint8_t>& bytes) { return npy.fieldOf(bytes); };
+  const auto withHeader = [&npy](const std::string& h) { return npy.withHeader(h); };
+  EXPECT_EQ(fieldOf(withHeader("{'descr': '<f4', 'fortran_order': False, 'shape': (3,), 'shape': (1,), }")),
+            "npy header 'shape'");
+  EXPECT_EQ(fieldOf(withHeader("{'shape': (1,), 'descr': '<f4', 'fortran_order': False, 'shape': (3,), }")),
+            "npy header 'shape'");
+  EXPECT_EQ(fieldOf(withHeader("{'descr': '<f4', 'descr': '<i4', 'fortran_order': False, 'shape': (3,), }")),
+            "npy header 'descr'");
+  EXPECT_EQ(fieldOf(withHeader("{'descr': '<f4', 'fortran_order': False, 'shape': (3,), 'extra': 1, }")),
+            "npy header 'extra'");
+  EXPECT_EQ(fieldOf(withHeader("{'descr': '<f4', 'fortran_order': False, }")), "npy header 'shape'");
+  EXPECT_EQ(fieldOf(withHeader("{'shape': (3,), 'fortran_order': False, 'descr': '<f4'}")), "(no error)");  // any order
+  std::vector<uint8_t> b = good;
+  b[7] = 255;  // version (1, 255)
+  EXPECT_EQ(fieldOf(b), "npy version");
+  b[6] = 2, b[7] = 1;
+  EXPECT_EQ(fieldOf(b), "npy version");
 }

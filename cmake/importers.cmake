@@ -1,4 +1,4 @@
-# Importers (issue 8): ROS-free readers of vendor GPR formats (edenet_io), the two bag
+# Importers: ROS-free readers of vendor GPR formats (edenet_io), the two bag
 # tools, and their tests. Included by CMakeLists.txt after edenet_core / edenet_ros and
 # catkin_package(), so the tools land in devel/lib/edenet_localization (rosrun finds them).
 
@@ -9,12 +9,17 @@ add_library(edenet_io
   src/io/cmu.cpp
   src/io/dt1.cpp
   src/io/dzt.cpp
+  src/io/grid.cpp
   src/io/grounded.cpp
   src/io/importer.cpp
+  src/io/ipr.cpp
+  src/io/limits.cpp
   src/io/mala.cpp
   src/io/nmea.cpp
   src/io/npy.cpp
   src/io/options.cpp
+  src/io/placement.cpp
+  src/io/positions_table.cpp
   src/io/recording.cpp
   src/io/text_table.cpp
   src/io/track.cpp)
@@ -37,7 +42,7 @@ install(TARGETS edenet_io edenet_io_bag
 
 if(CATKIN_ENABLE_TESTING)
   # The real recordings live outside the repository (../shared/data/real); tests skip
-  # when that folder is absent.
+  # when that folder is absent, and fail instead under CI=true.
   set(EDENET_IO_TEST_DEFS EDENET_REPO_ROOT="${CMAKE_CURRENT_SOURCE_DIR}")
 
   catkin_add_gtest(test_io_readers
@@ -47,11 +52,15 @@ if(CATKIN_ENABLE_TESTING)
     test/io/test_synthetic_roundtrip.cpp
     test/io/test_fuzz.cpp
     test/io/test_array_export.cpp
-    test/io/test_odometry_from_positions.cpp)
+    test/io/test_odometry_from_positions.cpp
+    test/io/test_ipr.cpp
+    test/io/test_placement.cpp
+    test/io/test_grid.cpp
+    test/io/test_header_limits.cpp)
   target_link_libraries(test_io_readers edenet_io ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_io_readers PRIVATE ${EDENET_IO_TEST_DEFS})
 
-  catkin_add_gtest(test_io_bag_tools test/io/test_bag_tools.cpp)
+  catkin_add_gtest(test_io_bag_tools test/io/test_bag_tools.cpp test/io/test_grid_import.cpp)
   target_link_libraries(test_io_bag_tools edenet_io_bag ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_io_bag_tools PRIVATE ${EDENET_IO_TEST_DEFS}
     IMPORT_GPR_BIN="$<TARGET_FILE:import_gpr>" EXPORT_GPR_BIN="$<TARGET_FILE:export_gpr>")

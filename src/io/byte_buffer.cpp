@@ -30,6 +30,20 @@ void ByteBuffer::require(size_t offset, size_t count, const std::string& field) 
                     " but the file has " + std::to_string(bytes_.size()));
 }
 
+void readSignedSamples(const uint8_t* p, size_t bytes, size_t count, float* out) {
+  for (size_t k = 0; k < count; ++k) {
+    if (bytes == 2) {
+      int16_t v;
+      std::memcpy(&v, p + 2 * k, 2);
+      out[k] = v;
+    } else {
+      int32_t v;
+      std::memcpy(&v, p + 4 * k, 4);
+      out[k] = static_cast<float>(v);
+    }
+  }
+}
+
 std::string loadText(const std::string& path) {
   const std::vector<uint8_t> bytes = readAll(path);
   return std::string(bytes.begin(), bytes.end());

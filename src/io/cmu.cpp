@@ -4,6 +4,8 @@
 #include <fstream>
 
 #include "edenet_localization/io/byte_buffer.hpp"
+#include "edenet_localization/io/limits.hpp"
+#include "edenet_localization/io/placement.hpp"
 #include "edenet_localization/io/text_table.hpp"
 #include "edenet_localization/io/track.hpp"
 
@@ -29,8 +31,7 @@ void requireIncreasing(const NumericTable& t, const std::string& file) {
 GprRecording readCmu(const std::string& path, const ImportOptions& opt) {
   const std::string dir = folderOf(path);
   const std::string meas = dir + "gpr_meas.csv";
-  if (!(opt.sample_interval_ns > 0.0) || !std::isfinite(opt.sample_interval_ns))
-    throw ImportError(meas, "sample interval", "CMU-GPR CSV does not hold one: give --sample-interval-ns");
+  const double dt = sampleIntervalNs(opt, std::nan(""), meas, "sample interval");  // CMU-GPR CSV holds none
   const NumericTable t = parseNumericTable(loadText(meas), meas, 0);
   if (t.rows.empty()) throw ImportError(meas, "rows", "no measurement rows");
   if (t.rows[0].size() < 3) throw ImportError(meas, "line " + std::to_string(t.line_numbers[0]), "needs t and at least 2 samples");
@@ -47,7 +48,7 @@ GprRecording readCmu(const std::string& path, const ImportOptions& opt) {
     s.stamp = t.rows[i][0] + shift;
     s.channels = 1;
     s.samples = static_cast<int>(nsamp);
-    s.sample_interval_ns = opt.sample_interval_ns;
+    s.sample_interval_ns = dt;
     s.data.resize(nsamp);
     for (size_t k = 0; k < nsamp; ++k) {
       const double v = t.rows[i][k + 1];
@@ -72,7 +73,6 @@ GprRecording readCmu(const std::string& path, const ImportOptions& opt) {
     rec.crs = "local (total station)";
     rec.metadata["positions_source"] = ts;
     for (const Sweep& s : rec.sweeps) rec.positions.push_back(interpolateTrack(track, s.stamp));
-    fillHeadings(rec.position_kind, &rec.positions);
   }
   const std::string odom = dir + "we_odom.csv";
   if (exists(odom)) {
@@ -85,7 +85,7 @@ GprRecording readCmu(const std::string& path, const ImportOptions& opt) {
   }
   rec.metadata["format"] = "cmu";
   rec.metadata["amplitude_unit"] = "mV (count / 32767 * 50)";
-  checkRecording(rec, meas);
+  finishRecording(&rec, opt, meas);
   return rec;
 }
 

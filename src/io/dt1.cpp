@@ -2,12 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 
 #include "edenet_localization/io/byte_buffer.hpp"
 #include "edenet_localization/io/civil_time.hpp"
+#include "edenet_localization/io/limits.hpp"
+#include "edenet_localization/io/placement.hpp"
 #include "edenet_localization/io/text_table.hpp"
-#include "edenet_localization/io/track.hpp"
 
 namespace edenet::io {
 
@@ -33,51 +33,23 @@ bool hdDate(const std::map<std::string, std::string>& kv, double* epoch) {
   return false;
 }
 
-std::vector<TracePosition> positionsFromFile(const std::string& file, const std::vector<double>& along) {
-  const NumericTable t = parseNumericTable(loadText(file), file, 3);
-  if (t.rows.size() < 2) throw ImportError(file, "rows", "needs at least 2 E N Z points");
-  std::vector<TracePosition> out(along.size());
-  if (t.rows.size() == along.size()) {  // one surveyed point per trace
-    for (size_t i = 0; i < out.size(); ++i) {
-      out[i].valid = true;
-      out[i].x = t.rows[i][0], out[i].y = t.rows[i][1], out[i].z = t.rows[i][2];
-    }
-    return out;
-  }
-  // Sparse points along the line: place trace i at its fraction of the line's length.
-  std::vector<std::array<double, 3>> pts;
-  for (const auto& r : t.rows) pts.push_back({r[0], r[1], r[2]});
-  const std::vector<double> s = pathLength(pts);
-  const double line = along.back() - along.front();
-  if (!(s.back() > 0.0) || !(line > 0.0)) throw ImportError(file, "rows", "the points or the traces do not cover any distance");
-  std::vector<TrackPoint> track;
-  for (size_t k = 0; k < pts.size(); ++k) {
-    if (!track.empty() && !(s[k] > track.back().key)) continue;  // repeated point: no new distance
-    TrackPoint p;
-    p.key = s[k] / s.back();
-    p.xyz = pts[k];
-    track.push_back(p);
-  }
-  for (size_t i = 0; i < out.size(); ++i) out[i] = interpolateTrack(track, (along[i] - along.front()) / line);
-  return out;
-}
 }  // namespace
 
 GprRecording readDt1(const std::string& path, const ImportOptions& opt) {
   const std::string hd = findSidecar(path, {".HD", ".hd"});
   if (hd.empty()) throw ImportError(path, ".HD header", "no .HD file beside the .DT1");
   const auto kv = parseKeyValues(loadText(hd), '=');
-  const double traces_f = requireNumber(kv, "NUMBER OF TRACES", hd);
-  const double nsamp_f = requireNumber(kv, "NUMBER OF PTS/TRC", hd);
-  const double window = requireNumber(kv, "TOTAL TIME WINDOW", hd);
-  if (!(traces_f >= 1 && traces_f < 1e8) || traces_f != std::floor(traces_f)) throw ImportError(hd, "NUMBER OF TRACES", "not a count >= 1");
-  if (!(nsamp_f >= 2 && nsamp_f < 65536) || nsamp_f != std::floor(nsamp_f)) throw ImportError(hd, "NUMBER OF PTS/TRC", "not a count >= 2");
-  if (!(window > 0.0)) throw ImportError(hd, "TOTAL TIME WINDOW", "not > 0 ns");
+  const size_t traces = checkCount(requireNumber(kv, "NUMBER OF TRACES", hd), limits::kTraceCount, hd, "NUMBER OF TRACES");
+  const size_t nsamp = checkCount(requireNumber(kv, "NUMBER OF PTS/TRC", hd), limits::kSamplesPerTrace, hd, "NUMBER OF PTS/TRC");
+  const double window = checkRange(requireNumber(kv, "TOTAL TIME WINDOW", hd), limits::kTimeWindowNs, hd, "TOTAL TIME WINDOW");
+  // Kept as metadata only, but a value no survey uses says the header is damaged.
+  if (kv.count("STEP SIZE USED"))
+    checkRange(requireNumber(kv, "STEP SIZE USED", hd), Range{0.0, limits::kTraceStepM.hi, false, "m"}, hd, "STEP SIZE USED");
+  const double dt = sampleIntervalNs(opt, window / nsamp, hd, "TOTAL TIME WINDOW / NUMBER OF PTS/TRC");
   // Required: guessing metres for a survey in feet would scale every position silently.
   const auto units_it = kv.find("POSITION UNITS");
   if (units_it == kv.end()) throw ImportError(hd, "POSITION UNITS", "missing");
   const double to_m = unitToMetres(units_it->second, hd);
-  const size_t traces = static_cast<size_t>(traces_f), nsamp = static_cast<size_t>(nsamp_f);
 
   const ByteBuffer b = ByteBuffer::load(path);
   const size_t record = kTraceHeader + 2 * nsamp;
@@ -88,7 +60,9 @@ GprRecording readDt1(const std::string& path, const ImportOptions& opt) {
   const bool dated = hdDate(kv, &date);
   GprRecording rec;
   rec.sweeps.resize(traces);
-  std::vector<double> along(traces), tod(traces);
+  std::vector<double> tod(traces);
+  std::vector<double>& along = rec.along_m;
+  along.resize(traces);
   for (size_t i = 0; i < traces; ++i) {
     const size_t base = i * record;
     const std::string tr = "trace " + std::to_string(i) + " header ";
@@ -98,18 +72,14 @@ GprRecording readDt1(const std::string& path, const ImportOptions& opt) {
     if (point_bytes != 2.f) b.fail(tr + "[5] bytes per point", "is not 2");
     along[i] = b.read<float>(base + 1 * 4, tr + "[1] position") * to_m;
     tod[i] = b.read<float>(base + 23 * 4, tr + "[23] time of day");
-    if (!std::isfinite(along[i])) b.fail(tr + "[1] position", "not finite");
+    checkRange(along[i], limits::kLinePositionM, b.name(), tr + "[1] position");
     Sweep& s = rec.sweeps[i];
     s.channels = 1;
     s.samples = static_cast<int>(nsamp);
-    s.sample_interval_ns = std::isfinite(opt.sample_interval_ns) ? opt.sample_interval_ns : window / nsamp;
+    s.sample_interval_ns = dt;
     s.data.resize(nsamp);
     b.require(base + kTraceHeader, 2 * nsamp, tr + "samples");  // once per trace, not per sample
-    for (size_t k = 0; k < nsamp; ++k) {
-      int16_t v;
-      std::memcpy(&v, b.data() + base + kTraceHeader + 2 * k, 2);
-      s.data[k] = v;
-    }
+    readSignedSamples(b.data() + base + kTraceHeader, 2, nsamp, s.data.data());
   }
   // Stamps from the time of day in each trace header, wrapping past midnight.
   const bool clock = !std::isfinite(opt.trace_rate_hz);
@@ -126,24 +96,6 @@ GprRecording readDt1(const std::string& path, const ImportOptions& opt) {
     rec.sweeps[i].stamp = start + (tod[i] + wrap - tod[0]);
   }
 
-  if (!opt.no_positions) {
-    if (!opt.positions_file.empty()) {
-      rec.positions = positionsFromFile(opt.positions_file, along);
-      rec.position_kind = PositionKind::kProjected;
-      rec.crs = "projected (E, N, Z of " + opt.positions_file + ")";
-      rec.metadata["positions_source"] = opt.positions_file;
-    } else {
-      rec.position_kind = PositionKind::kLocal;
-      rec.crs = "local";
-      for (size_t i = 0; i < traces; ++i) {
-        TracePosition p;
-        p.valid = true;
-        p.x = along[i];
-        rec.positions.push_back(p);
-      }
-    }
-    fillHeadings(rec.position_kind, &rec.positions);
-  }
   rec.metadata["format"] = "dt1";
   rec.metadata["header"] = hd;
   for (const char* key : {"NOMINAL FREQUENCY", "STEP SIZE USED", "POSITION UNITS", "NUMBER OF STACKS", "ANTENNA SEPARATION"}) {
@@ -151,7 +103,7 @@ GprRecording readDt1(const std::string& path, const ImportOptions& opt) {
     if (it != kv.end()) rec.metadata[key] = it->second;
   }
   rec.metadata["stamps"] = clock ? (dated ? "HD date + trace time of day" : "trace time of day") : "trace rate";
-  checkRecording(rec, path);
+  finishRecording(&rec, opt, path);
   return rec;
 }
 

@@ -5,8 +5,9 @@
 
 #include "edenet_localization/io/byte_buffer.hpp"
 #include "edenet_localization/io/civil_time.hpp"
+#include "edenet_localization/io/limits.hpp"
 #include "edenet_localization/io/nmea.hpp"
-#include "edenet_localization/io/text_table.hpp"
+#include "edenet_localization/io/placement.hpp"
 #include "edenet_localization/io/track.hpp"
 
 namespace edenet::io {
@@ -39,7 +40,7 @@ DztHeader readHeader(const ByteBuffer& b, size_t base, const std::string& ch) {
   }
   if (h.bits != 8 && h.bits != 16 && h.bits != 32) b.fail(ch + "rh_bits", std::to_string(h.bits) + " is not 8, 16 or 32");
   if (h.nsamp < 3) b.fail(ch + "rh_nsamp", std::to_string(h.nsamp) + " samples per trace (needs at least 3)");
-  if (!(h.range_ns > 0.f) || !std::isfinite(h.range_ns)) b.fail(ch + "rhf_range", "not a positive number of ns");
+  checkRange(h.range_ns, limits::kTimeWindowNs, b.name(), ch + "rhf_range");
   if (!std::isfinite(h.sps) || h.sps < 0.f) b.fail(ch + "rhf_sps", "not a finite rate >= 0");
   if (!std::isfinite(h.spm) || h.spm < 0.f) b.fail(ch + "rhf_spm", "not a finite scans/m >= 0");
   return h;
@@ -95,7 +96,8 @@ GprRecording readDzt(const std::string& path, const ImportOptions& opt) {
   const bool dated = decodeDate(h.created, &created);
   if (std::isfinite(opt.start_time)) start = opt.start_time;
   else if (dated) start = created;
-  const double dt = std::isfinite(opt.sample_interval_ns) ? opt.sample_interval_ns : h.range_ns / h.nsamp;
+  const double dt = sampleIntervalNs(opt, static_cast<double>(h.range_ns) / h.nsamp, path, "rhf_range / rh_nsamp");
+  if (distance_mode) checkRange(1.0 / h.spm, limits::kTraceStepM, path, "rhf_spm (1 / scans per metre)");
   double spacing = 0.0;
   if (h.nchan > 1) {
     if (!std::isfinite(opt.channel_spacing_m)) b.fail("rh_nchan", "multi-channel file: give --channel-spacing");
@@ -127,43 +129,16 @@ GprRecording readDzt(const std::string& path, const ImportOptions& opt) {
     }
   }
 
-  if (!opt.no_positions) {
-    const std::string dzg = findSidecar(path, {".DZG", ".dzg"});
-    if (!dzg.empty()) {
-      const std::vector<TrackPoint> track = readDzg(dzg);
-      rec.position_kind = PositionKind::kGeodetic;
-      rec.crs = "WGS84";
-      rec.metadata["positions_source"] = dzg;
-      for (size_t i = 0; i < scans; ++i) rec.positions.push_back(interpolateTrack(track, static_cast<double>(i)));
-    } else if (distance_mode) {
-      rec.position_kind = PositionKind::kLocal;
-      rec.crs = "local";
-      std::vector<TrackPoint> topo;
-      if (!opt.positions_file.empty()) {
-        const NumericTable t = parseNumericTable(loadText(opt.positions_file), opt.positions_file, 2);
-        for (size_t r = 0; r < t.rows.size(); ++r) {
-          if (!topo.empty() && !(t.rows[r][0] > topo.back().key))
-            throw ImportError(opt.positions_file, "line " + std::to_string(t.line_numbers[r]), "distances do not increase");
-          TrackPoint tp;
-          tp.key = t.rows[r][0];
-          tp.xyz = {0.0, 0.0, t.rows[r][1]};
-          topo.push_back(tp);
-        }
-        rec.metadata["positions_source"] = opt.positions_file;
-      }
-      for (size_t i = 0; i < scans; ++i) {
-        const double x = i / static_cast<double>(h.spm);
-        TracePosition p;
-        if (topo.empty()) p.valid = true;
-        else p = interpolateTrack(topo, x);
-        p.x = x;
-        p.y = 0.0;
-        p.yaw = 0.0;  // x is the line direction by construction
-        rec.positions.push_back(p);
-      }
-    }
+  const std::string dzg = opt.no_positions ? "" : findSidecar(path, {".DZG", ".dzg"});
+  if (!dzg.empty()) {
+    const std::vector<TrackPoint> track = readDzg(dzg);
+    rec.position_kind = PositionKind::kGeodetic;
+    rec.crs = "WGS84";
+    rec.metadata["positions_source"] = dzg;
+    for (size_t i = 0; i < scans; ++i) rec.positions.push_back(interpolateTrack(track, static_cast<double>(i)));
   }
-  fillHeadings(rec.position_kind, &rec.positions);
+  if (distance_mode)
+    for (size_t i = 0; i < scans; ++i) rec.along_m.push_back(i / static_cast<double>(h.spm));
 
   rec.metadata["format"] = "dzt";
   rec.metadata["antenna"] = h.antenna;
@@ -176,7 +151,7 @@ GprRecording readDzt(const std::string& path, const ImportOptions& opt) {
   rec.metadata["mark_traces"] = mark_traces;
   rec.metadata["header_samples"] = opt.keep_header_samples ? "kept" : "replaced by sample 2";
   if (dated) rec.metadata["created_utc_epoch"] = std::to_string(created);
-  checkRecording(rec, path);
+  finishRecording(&rec, opt, path);
   return rec;
 }
 

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <fstream>
 
+#include "edenet_localization/io/limits.hpp"
 #include "edenet_localization/io/npy.hpp"
+#include "edenet_localization/io/placement.hpp"
 
 namespace edenet::io {
 
@@ -18,8 +20,7 @@ std::string utmSidecar(const std::string& path) {
 }  // namespace
 
 GprRecording readGrounded(const std::string& path, const ImportOptions& opt) {
-  if (!(opt.sample_interval_ns > 0.0) || !std::isfinite(opt.sample_interval_ns))
-    throw ImportError(path, "sample interval", "GROUNDED arrays do not hold one: give --sample-interval-ns");
+  const double dt = sampleIntervalNs(opt, std::nan(""), path, "sample interval");  // GROUNDED arrays hold none
   const NpyArray a = NpyArray::load(path);
   if (a.shape().size() != 3) throw ImportError(path, "npy shape", "needs 3 dimensions [N, D, C]");
   const size_t n = a.shape()[0], d = a.shape()[1], c = a.shape()[2];
@@ -35,14 +36,16 @@ GprRecording readGrounded(const std::string& path, const ImportOptions& opt) {
     s.stamp = start + i / rate;
     s.channels = static_cast<int>(c);
     s.samples = static_cast<int>(d);
-    s.sample_interval_ns = opt.sample_interval_ns;
+    s.sample_interval_ns = dt;
     s.data.resize(c * d);
     for (size_t ch = 0; ch < c; ++ch)
       for (size_t k = 0; k < d; ++k) s.data[ch * d + k] = static_cast<float>(a.atFlat((i * d + k) * c + ch));
   }
 
   double spacing = std::isfinite(opt.channel_spacing_m) ? opt.channel_spacing_m : std::nan("");
-  const std::string utm = opt.no_positions ? "" : !opt.positions_file.empty() ? opt.positions_file : utmSidecar(path);
+  // A text --positions table is placement's (finishRecording); a .npy one is the UTM points.
+  const bool npy_given = upperExtension(opt.positions_file) == "NPY";
+  const std::string utm = opt.no_positions ? "" : npy_given ? opt.positions_file : utmSidecar(path);
   if (!utm.empty()) {
     const NpyArray u = NpyArray::load(utm);
     if (u.shape().size() != 3 || u.shape()[0] != n || u.shape()[1] != c || u.shape()[2] != 2)
@@ -80,7 +83,7 @@ GprRecording readGrounded(const std::string& path, const ImportOptions& opt) {
   for (Sweep& s : rec.sweeps) s.channel_spacing_m = spacing;
   rec.metadata["format"] = "grounded";
   rec.metadata["dtype"] = a.descr();
-  checkRecording(rec, path);
+  finishRecording(&rec, opt, path);
   return rec;
 }
 

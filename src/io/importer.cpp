@@ -8,6 +8,7 @@
 #include "edenet_localization/io/dzt.hpp"
 #include "edenet_localization/io/grounded.hpp"
 #include "edenet_localization/io/import_error.hpp"
+#include "edenet_localization/io/ipr.hpp"
 #include "edenet_localization/io/mala.hpp"
 
 namespace edenet::io {
@@ -18,7 +19,8 @@ Format parseFormat(const std::string& name) {
   if (name == "rd3" || name == "rd7" || name == "mala") return Format::kMala;
   if (name == "cmu") return Format::kCmu;
   if (name == "grounded") return Format::kGrounded;
-  throw std::invalid_argument("unknown format '" + name + "' (dzt, dt1, rd3, rd7, cmu, grounded)");
+  if (name == "ipr") return Format::kIpr;
+  throw std::invalid_argument("unknown format '" + name + "' (dzt, dt1, rd3, rd7, cmu, grounded, ipr)");
 }
 
 const char* formatName(Format format) {
@@ -28,6 +30,7 @@ const char* formatName(Format format) {
     case Format::kMala: return "rd3";
     case Format::kCmu: return "cmu";
     case Format::kGrounded: return "grounded";
+    case Format::kIpr: return "ipr";
   }
   return "unknown";
 }
@@ -41,19 +44,21 @@ Format detectFormat(const std::string& path) {
   if (ext == "RD3" || ext == "RD7") return Format::kMala;
   if (ext == "NPY") return Format::kGrounded;
   if (ext == "CSV") return Format::kCmu;
+  if (ext == "IPRH" || ext == "IPRB") return Format::kIpr;
   throw ImportError(path, "extension", "'" + ext + "' does not say the format: give --format");
 }
 
 GprRecording importRecording(Format format, const std::string& path, const ImportOptions& options) {
   // An option the format would ignore is refused rather than silently dropped.
-  if (!options.positions_file.empty() && (format == Format::kMala || format == Format::kCmu))
-    throw ImportError(path, "--positions", "not used by this format (its positions come from the .cor / ts_meas.csv)");
+  if (options.channel >= 0 && format != Format::kIpr)
+    throw ImportError(path, "--channel", "selects an ImpulseRadar channel file pair; not used by this format");
   switch (format) {
     case Format::kDzt: return readDzt(path, options);
     case Format::kDt1: return readDt1(path, options);
     case Format::kMala: return readMala(path, options);
     case Format::kCmu: return readCmu(path, options);
     case Format::kGrounded: return readGrounded(path, options);
+    case Format::kIpr: return readIpr(path, options);
   }
   throw ImportError(path, "format", "unknown");
 }

@@ -1,10 +1,11 @@
 #include "edenet_localization/io/mala.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <sstream>
 
 #include "edenet_localization/io/byte_buffer.hpp"
+#include "edenet_localization/io/limits.hpp"
+#include "edenet_localization/io/placement.hpp"
 #include "edenet_localization/io/text_table.hpp"
 #include "edenet_localization/io/track.hpp"
 
@@ -53,16 +54,13 @@ GprRecording readMala(const std::string& path, const ImportOptions& opt) {
   const std::string rad = findSidecar(path, {".rad", ".RAD"});
   if (rad.empty()) throw ImportError(path, ".RAD header", "no .rad file beside the data");
   const auto kv = parseKeyValues(loadText(rad), ':');
-  const double nsamp_f = requireNumber(kv, "SAMPLES", rad);
-  if (!(nsamp_f >= 2 && nsamp_f < 65536) || nsamp_f != std::floor(nsamp_f)) throw ImportError(rad, "SAMPLES", "not a count >= 2");
-  const size_t nsamp = static_cast<size_t>(nsamp_f);
+  const size_t nsamp = checkCount(requireNumber(kv, "SAMPLES", rad), limits::kSamplesPerTrace, rad, "SAMPLES");
   const double freq = optionalNumber(kv, "FREQUENCY", rad);
   const double window = optionalNumber(kv, "TIMEWINDOW", rad);
-  double dt = std::isfinite(opt.sample_interval_ns) ? opt.sample_interval_ns
-              : freq > 0.0                          ? 1000.0 / freq
-              : window > 0.0                        ? window / nsamp
-                                                    : std::nan("");
-  if (!(dt > 0.0)) throw ImportError(rad, "FREQUENCY", "no sampling frequency or time window: give --sample-interval-ns");
+  if (std::isfinite(window) && window != 0.0) checkRange(window, limits::kTimeWindowNs, rad, "TIMEWINDOW");
+  const double dt = freq > 0.0      ? sampleIntervalNs(opt, 1000.0 / freq, rad, "FREQUENCY (1000 / MHz)")
+                    : window > 0.0  ? sampleIntervalNs(opt, window / nsamp, rad, "TIMEWINDOW / SAMPLES")
+                                    : sampleIntervalNs(opt, std::nan(""), rad, "FREQUENCY");
 
   const ByteBuffer b = ByteBuffer::load(path);
   const size_t trace_bytes = bytes * nsamp;
@@ -74,6 +72,8 @@ GprRecording readMala(const std::string& path, const ImportOptions& opt) {
     b.fail("size", "holds " + std::to_string(traces) + " traces but " + rad + " says LAST TRACE " + std::to_string(last));
 
   const double ti = optionalNumber(kv, "TIME INTERVAL", rad), di = optionalNumber(kv, "DISTANCE INTERVAL", rad);
+  if (ti > 0.0) checkRange(ti, limits::kTraceIntervalS, rad, "TIME INTERVAL");
+  if (di > 0.0) checkRange(di, limits::kTraceStepM, rad, "DISTANCE INTERVAL");
   double rate = std::isfinite(opt.trace_rate_hz) ? opt.trace_rate_hz : ti > 0.0 ? 1.0 / ti : di > 0.0 ? opt.speed_mps / di : 0.0;
   if (!(rate > 0.0) || !std::isfinite(rate)) throw ImportError(rad, "TIME INTERVAL", "no trace interval: give --trace-rate");
   const double start = std::isfinite(opt.start_time) ? opt.start_time : kDefaultStartTime;
@@ -87,18 +87,7 @@ GprRecording readMala(const std::string& path, const ImportOptions& opt) {
     s.samples = static_cast<int>(nsamp);
     s.sample_interval_ns = dt;
     s.data.resize(nsamp);
-    const uint8_t* p = b.data() + i * trace_bytes;
-    for (size_t k = 0; k < nsamp; ++k) {
-      if (bytes == 2) {
-        int16_t v;
-        std::memcpy(&v, p + 2 * k, 2);
-        s.data[k] = v;
-      } else {
-        int32_t v;
-        std::memcpy(&v, p + 4 * k, 4);
-        s.data[k] = static_cast<float>(v);
-      }
-    }
+    readSignedSamples(b.data() + i * trace_bytes, bytes, nsamp, s.data.data());  // size checked above
   }
   const std::string cor = opt.no_positions ? "" : findSidecar(path, {".cor", ".COR"});
   if (!cor.empty()) {
@@ -107,15 +96,17 @@ GprRecording readMala(const std::string& path, const ImportOptions& opt) {
     rec.crs = "WGS84";
     rec.metadata["positions_source"] = cor;
     for (size_t i = 0; i < traces; ++i) rec.positions.push_back(interpolateTrack(track, static_cast<double>(i)));
-    fillHeadings(rec.position_kind, &rec.positions);
   }
+  // A wheel-triggered recording (DISTANCE FLAG 1) states where each trace is along the line.
+  if (optionalNumber(kv, "DISTANCE FLAG", rad) == 1.0 && di > 0.0)
+    for (size_t i = 0; i < traces; ++i) rec.along_m.push_back(i * di);
   rec.metadata["format"] = ext == "RD3" ? "rd3" : "rd7";
   rec.metadata["header"] = rad;
   for (const char* key : {"FREQUENCY", "TIMEWINDOW", "TIME INTERVAL", "DISTANCE INTERVAL", "ANTENNAS", "STACKS"}) {
     const auto it = kv.find(key);
     if (it != kv.end()) rec.metadata[key] = it->second;
   }
-  checkRecording(rec, path);
+  finishRecording(&rec, opt, path);
   return rec;
 }
 

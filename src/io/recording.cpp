@@ -40,6 +40,11 @@ void checkRecording(const GprRecording& rec, const std::string& source) {
   if (!rec.positions.empty() && rec.positions.size() != rec.sweeps.size())
     throw ImportError(source, "positions", std::to_string(rec.positions.size()) + " positions for " +
                                                std::to_string(rec.sweeps.size()) + " traces");
+  if (!rec.along_m.empty() && rec.along_m.size() != rec.sweeps.size())
+    throw ImportError(source, "along-line distances", std::to_string(rec.along_m.size()) + " for " +
+                                                          std::to_string(rec.sweeps.size()) + " traces");
+  for (size_t i = 0; i < rec.along_m.size(); ++i)
+    if (!std::isfinite(rec.along_m[i])) throw ImportError(source, "trace " + std::to_string(i) + " distance", "not finite");
   if (!rec.positions.empty() && rec.position_kind == PositionKind::kNone)
     throw ImportError(source, "positions", "present but of kind none");
   for (size_t i = 0; i < rec.positions.size(); ++i) {

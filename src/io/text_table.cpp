@@ -88,6 +88,7 @@ NumericTable parseNumericTable(const std::string& text, const std::string& file,
     if (!numeric) {
       if (table.rows.empty() && !table.had_header) {
         table.had_header = true;  // a column header such as "E N Z"
+        table.header = fields;
         continue;
       }
       throw ImportError(file, "line " + std::to_string(number), "holds a value that is not a finite number");

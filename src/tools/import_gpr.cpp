@@ -1,97 +1,209 @@
-// import_gpr: a vendor GPR file (DZT, DT1, RD3/RD7, CMU-GPR CSV, GROUNDED .npy) -> a bag
-// of GprScan (+ NavSatFix / PoseStamped / Odometry). Usage: import_gpr --help.
+// import_gpr: a vendor GPR file (DZT, DT1, RD3/RD7, ImpulseRadar, CMU-GPR CSV, GROUNDED
+// .npy) -> a bag of GprScan (+ NavSatFix / PoseStamped / Odometry); or a whole grid folder
+// of parallel lines -> one bag per line in one local frame. Usage: import_gpr --help.
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <stdexcept>
 #include <string>
 
 #include "bag_io.hpp"
+#include "edenet_localization/io/grid.hpp"
 #include "edenet_localization/io/import_error.hpp"
 #include "edenet_localization/io/importer.hpp"
 
 namespace {
+namespace io = edenet::io;
+
 const char kUsage[] =
-    "usage: import_gpr [--format dzt|dt1|rd3|rd7|cmu|grounded] --out FILE.bag [options] INPUT\n"
-    "  INPUT                  .DZT, .DT1 (needs .HD), .rd3/.rd7 (needs .rad), a CMU-GPR sequence\n"
-    "                         folder (or its gpr_meas.csv), or a GROUNDED run.npy\n"
-    "  --format NAME          default: from INPUT's extension\n"
-    "  --out FILE             the bag to write (written atomically)\n"
+    "usage: import_gpr [--format NAME] --out FILE.bag [options] INPUT\n"
+    "       import_gpr [--format NAME] --grid FOLDER --out DIR [--line-spacing M] [options]\n"
+    "  INPUT                  .DZT, .DT1 (needs .HD), .rd3/.rd7 (needs .rad), .iprh/.iprb (ImpulseRadar\n"
+    "                         pair), a CMU-GPR sequence folder (or its gpr_meas.csv), a GROUNDED run.npy\n"
+    "  --format NAME          dzt|dt1|rd3|rd7|ipr|cmu|grounded (default: from the extension)\n"
+    "  --out FILE|DIR         the bag (or, with --grid, the new folder of bags) to write, atomically\n"
     "  --frame-id ID          GprScan frame (default gpr_array)\n"
     "  --start-time SEC       epoch seconds of trace 0 (default: the file's date, else 1)\n"
     "  --trace-rate HZ        override the trace rate (stamps = start + i / HZ)\n"
     "  --sample-interval-ns NS  override / give the sample interval (required: cmu, grounded)\n"
     "  --channel-spacing M    override / give the channel spacing (multi-channel DZT)\n"
+    "  --channel K            ImpulseRadar: the channel file pair <name>_K (default: the one named)\n"
     "  --speed M/S            distance-triggered data without a clock (default 1)\n"
-    "  --positions FILE       DT1: E,N,Z points or one row per trace; DZT: distance,elevation\n"
-    "                         rows; GROUNDED: the [N,C,2] UTM .npy\n"
+    "positions (they replace the file's own; docs/importers.md, Positions):\n"
+    "  --positions FILE       a positions table: a header line naming the columns (E,N,Z / N,E,Z /\n"
+    "                         x,y,z / distance,elevation / trace,E,N ...), one row per trace or rows\n"
+    "                         keyed by trace or distance; GROUNDED: also the [N,C,2] UTM .npy.\n"
+    "                         With --grid: a name with {stem}, e.g. topo_{stem}.txt\n"
+    "  --line-origin E,N      a straight line from E,N (m, default 0,0) ...\n"
+    "  --line-azimuth DEG     ... heading DEG clockwise from grid north (default 90: along +x) ...\n"
+    "  --trace-spacing M      ... trace i at i x M along it (default: the file's trace distances)\n"
+    "  --reversed             the traces run against the positions / the line (from the far end)\n"
+    "  --crs NAME             CRS of the positions: local, 'UTM 32N', EPSG:2056, ... (E,N tables:\n"
+    "                         projected by default; x,y tables and lines: local)\n"
     "  --no-positions         write scans only\n"
     "  --odometry-from-positions  write odometry: the distance along the (metric) positions,\n"
     "                         for lines without an odometer (the localizer's distance mode)\n"
-    "  --keep-header-samples  DZT: keep samples 0-1 (trace number, mark word) as recorded\n";
+    "  --keep-header-samples  DZT: keep samples 0-1 (trace number, mark word) as recorded\n"
+    "grids (docs/importers.md, Grids): line k = the number in a file's name - the lowest one\n"
+    "  --grid FOLDER          every line file of FOLDER -> DIR/<stem>.bag, DIR/lines.csv\n"
+    "  --line-spacing M       line k starts k x M to the left of line 0 (the line geometry above)\n"
+    "  --reversed-lines SET   lines recorded the other way, e.g. 1-19/2,10,12 (A-B every S-th: A-B/S)\n";
 
-double number(const std::string& flag, const char* text) {
+struct Args {
+  io::ImportOptions opt;
+  io::GridOptions grid_opt;
+  std::string format, out, input, grid, frame_id = "gpr_array";
+  bool odometry_from_positions = false;
+};
+
+double number(const std::string& flag, const std::string& text) {
   char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0') throw std::invalid_argument(flag + ": '" + text + "' is not a number");
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0') throw std::invalid_argument(flag + ": '" + text + "' is not a number");
   return v;
+}
+
+Args parse(int argc, char** argv) {
+  Args a;
+  io::ImportOptions& opt = a.opt;
+  bool origin = false, azimuth = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string f = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(f + " needs a value");
+      return argv[++i];
+    };
+    if (f == "--format") a.format = value();
+    else if (f == "--out") a.out = value();
+    else if (f == "--frame-id") a.frame_id = value();
+    else if (f == "--start-time") opt.start_time = number(f, value());
+    else if (f == "--trace-rate") opt.trace_rate_hz = number(f, value());
+    else if (f == "--sample-interval-ns") opt.sample_interval_ns = number(f, value());
+    else if (f == "--channel-spacing") opt.channel_spacing_m = number(f, value());
+    else if (f == "--channel") opt.channel = static_cast<int>(number(f, value()));
+    else if (f == "--speed") opt.speed_mps = number(f, value());
+    else if (f == "--positions") opt.positions_file = value();
+    else if (f == "--crs") opt.crs = value();
+    else if (f == "--line-origin") {
+      const std::string v = value();
+      const size_t comma = v.find(',');
+      if (comma == std::string::npos) throw std::invalid_argument("--line-origin: '" + v + "' is not E,N");
+      opt.line_origin_e = number(f, v.substr(0, comma));
+      opt.line_origin_n = number(f, v.substr(comma + 1));
+      origin = true;
+    } else if (f == "--line-azimuth") opt.line_azimuth_deg = number(f, value()), azimuth = true;
+    else if (f == "--trace-spacing") opt.trace_spacing_m = number(f, value());
+    else if (f == "--reversed") opt.reversed = true;
+    else if (f == "--no-positions") opt.no_positions = true;
+    else if (f == "--odometry-from-positions") a.odometry_from_positions = true;
+    else if (f == "--keep-header-samples") opt.keep_header_samples = true;
+    else if (f == "--grid") a.grid = value();
+    else if (f == "--line-spacing") a.grid_opt.line_spacing_m = number(f, value());
+    else if (f == "--reversed-lines") a.grid_opt.reversed = io::parseLineSet(value());
+    else if (!f.empty() && f[0] == '-') throw std::invalid_argument("unknown option " + f);
+    else if (a.input.empty()) a.input = f;
+    else throw std::invalid_argument("more than one INPUT ('" + a.input + "', '" + f + "')");
+  }
+  opt.line_geometry = origin || azimuth;
+  if (a.out.empty() || a.input.empty() == a.grid.empty()) throw std::invalid_argument("--out and one of INPUT or --grid FOLDER are required");
+  if (std::isfinite(opt.trace_rate_hz) && !(opt.trace_rate_hz > 0.0)) throw std::invalid_argument("--trace-rate must be > 0");
+  if (!(opt.speed_mps > 0.0) || !std::isfinite(opt.speed_mps)) throw std::invalid_argument("--speed must be > 0");
+  if (std::isfinite(opt.start_time) && !(opt.start_time >= 1e-3)) throw std::invalid_argument("--start-time must be > 0");
+  if (opt.channel < -1 || opt.channel > 15) throw std::invalid_argument("--channel must be 0..15");
+  const bool grid_flags = a.grid_opt.line_spacing_m != 0.0 || !a.grid_opt.reversed.empty();
+  if (a.grid.empty() && grid_flags) throw std::invalid_argument("--line-spacing and --reversed-lines need --grid");
+  if (!(a.grid_opt.line_spacing_m >= 0.0 && a.grid_opt.line_spacing_m <= 1000.0)) throw std::invalid_argument("--line-spacing must be in [0, 1000] m");
+  if (!a.grid.empty() && !opt.positions_file.empty() && opt.positions_file.find("{stem}") == std::string::npos)
+    throw std::invalid_argument("--grid: --positions must name each line's own file with {stem}, e.g. topo_{stem}.txt");
+  return a;
+}
+
+void summary(const std::string& out, const io::GprRecording& rec) {
+  const edenet::Sweep& s0 = rec.sweeps.front();
+  std::printf("%s: %zu traces x %d channel(s) x %d samples, %.6g ns/sample, %.3f..%.3f s; %zu of %zu positions (%s, %s)"
+              "; %zu odometry samples\n",
+              out.c_str(), rec.sweeps.size(), s0.channels, s0.samples, s0.sample_interval_ns, s0.stamp,
+              rec.sweeps.back().stamp, rec.validPositions(), rec.positions.size(),
+              io::positionKindName(rec.position_kind), rec.crs.empty() ? "-" : rec.crs.c_str(), rec.odometry.size());
+}
+
+io::GprRecording importLine(const Args& a, io::Format format, const std::string& path, const io::ImportOptions& opt) {
+  io::GprRecording rec = io::importRecording(format, path, opt);
+  if (a.odometry_from_positions) io::odometryFromPositions(&rec, path);
+  return rec;
+}
+
+// Every line is read and checked first; then the bags go into a temporary folder beside
+// DIR that is renamed at the end, so a bad line leaves nothing at DIR.
+void importGrid(const Args& a) {
+  namespace fs = std::filesystem;
+  if (fs::exists(a.out)) throw std::runtime_error(a.out + ": exists already (--grid writes a new folder)");
+  const io::Format format = a.format.empty() ? io::detectGridFormat(a.grid) : io::parseFormat(a.format);
+  const std::vector<io::GridLine> lines = io::listGridLines(a.grid, format, a.opt.channel);
+  std::vector<io::GprRecording> recs;
+  for (const io::GridLine& line : lines)
+    recs.push_back(importLine(a, format, line.path, io::lineOptions(a.opt, a.grid_opt, line, a.grid)));
+  // A set written for the whole survey may name lines a partial folder lacks: said, not fatal.
+  size_t absent = 0;
+  for (int k : a.grid_opt.reversed)
+    absent += std::none_of(lines.begin(), lines.end(), [k](const io::GridLine& l) { return l.index == k; });
+  if (absent) std::fprintf(stderr, "import_gpr: --reversed-lines: %zu of the lines named are not in %s\n", absent, a.grid.c_str());
+  const std::string tmp = a.out + ".tmp-" + std::to_string(getpid());
+  fs::create_directory(tmp);
+  try {
+    std::ofstream csv(tmp + "/lines.csv");
+    csv << "line,file,bag,traces,reversed,first_x,first_y,last_x,last_y\n";
+    for (size_t l = 0; l < lines.size(); ++l) {
+      const io::GprRecording& rec = recs[l];
+      const std::string bag = lines[l].stem + ".bag";
+      edenet_tools::writeRecordingBag(tmp + "/" + bag, rec, a.frame_id);
+      const auto first = rec.positions.empty() ? io::TracePosition{} : rec.positions.front();
+      const auto last = rec.positions.empty() ? io::TracePosition{} : rec.positions.back();
+      csv << lines[l].index << "," << lines[l].path << "," << bag << "," << rec.sweeps.size() << ","
+          << (io::lineOptions(a.opt, a.grid_opt, lines[l], a.grid).reversed ? 1 : 0) << "," << first.x << "," << first.y
+          << "," << last.x << "," << last.y << "\n";
+      summary(a.out + "/" + bag, rec);
+    }
+    csv.close();
+    if (!csv) throw std::runtime_error(tmp + "/lines.csv: write failed");
+    fs::rename(tmp, a.out);
+  } catch (...) {
+    std::error_code ignored;
+    fs::remove_all(tmp, ignored);
+    throw;
+  }
+  std::printf("%s: %zu lines (k = %d..%d)\n", a.out.c_str(), lines.size(), lines.front().index, lines.back().index);
 }
 }  // namespace
 
 int main(int argc, char** argv) {
-  edenet::io::ImportOptions opt;
-  std::string format, out, input, frame_id = "gpr_array";
-  bool odometry_from_positions = false;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return std::cout << kUsage, 0;
+  Args a;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> const char* {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--help" || a == "-h") {
-        std::cout << kUsage;
-        return 0;
-      } else if (a == "--format") format = value();
-      else if (a == "--out") out = value();
-      else if (a == "--frame-id") frame_id = value();
-      else if (a == "--start-time") opt.start_time = number(a, value());
-      else if (a == "--trace-rate") opt.trace_rate_hz = number(a, value());
-      else if (a == "--sample-interval-ns") opt.sample_interval_ns = number(a, value());
-      else if (a == "--channel-spacing") opt.channel_spacing_m = number(a, value());
-      else if (a == "--speed") opt.speed_mps = number(a, value());
-      else if (a == "--positions") opt.positions_file = value();
-      else if (a == "--no-positions") opt.no_positions = true;
-      else if (a == "--odometry-from-positions") odometry_from_positions = true;
-      else if (a == "--keep-header-samples") opt.keep_header_samples = true;
-      else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
-      else if (input.empty()) input = a;
-      else throw std::invalid_argument("more than one INPUT ('" + input + "', '" + a + "')");
-    }
-    if (input.empty() || out.empty()) throw std::invalid_argument("INPUT and --out are required");
-    if (std::isfinite(opt.trace_rate_hz) && !(opt.trace_rate_hz > 0.0)) throw std::invalid_argument("--trace-rate must be > 0");
-    if (!(opt.speed_mps > 0.0)) throw std::invalid_argument("--speed must be > 0");
-    if (std::isfinite(opt.start_time) && !(opt.start_time >= 1e-3)) throw std::invalid_argument("--start-time must be > 0");
+    a = parse(argc, argv);
   } catch (const std::invalid_argument& e) {
     std::cerr << "import_gpr: " << e.what() << "\n" << kUsage;
     return 2;
   }
   try {
-    const edenet::io::Format f = format.empty() ? edenet::io::detectFormat(input) : edenet::io::parseFormat(format);
-    edenet::io::GprRecording rec = edenet::io::importRecording(f, input, opt);
-    if (odometry_from_positions) edenet::io::odometryFromPositions(&rec, input);
-    edenet_tools::writeRecordingBag(out, rec, frame_id);
-    const edenet::Sweep& s0 = rec.sweeps.front();
-    std::printf("%s: %zu traces x %d channel(s) x %d samples, %.6g ns/sample, %.3f..%.3f s; %zu of %zu positions (%s, %s)"
-                "; %zu odometry samples\n",
-                out.c_str(), rec.sweeps.size(), s0.channels, s0.samples, s0.sample_interval_ns, s0.stamp,
-                rec.sweeps.back().stamp, rec.validPositions(), rec.positions.size(),
-                edenet::io::positionKindName(rec.position_kind), rec.crs.empty() ? "-" : rec.crs.c_str(),
-                rec.odometry.size());
+    if (!a.grid.empty()) {
+      importGrid(a);
+      return 0;
+    }
+    const io::Format f = a.format.empty() ? io::detectFormat(a.input) : io::parseFormat(a.format);
+    const io::GprRecording rec = importLine(a, f, a.input, a.opt);
+    edenet_tools::writeRecordingBag(a.out, rec, a.frame_id);
+    summary(a.out, rec);
     return 0;
   } catch (const std::exception& e) {  // ImportError names file, field, fault
-    std::cerr << "import_gpr: " << e.what() << " (nothing written to " << out << ")\n";
+    std::cerr << "import_gpr: " << e.what() << " (nothing written to " << a.out << ")\n";
     return 1;
   }
 }

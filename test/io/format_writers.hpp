@@ -69,4 +69,46 @@ inline void writeDt1(const std::string& stem, const std::vector<std::vector<int1
   writeBytes(stem + ".DT1", b);
 }
 
+/// ImpulseRadar pair: `<stem>.iprh` ("KEY: value" lines, CRLF as the CrossOver writes
+/// them) and `<stem>.iprb`, traces of int16 (bits 16) or int32 (bits 32), little-endian.
+/// `extra` lines are appended to the header; a key set to "" in `drop` is left out.
+struct IprSpec {
+  int bits = 16;
+  double window_ns = 20.0;
+  std::string trigger = "wheel";
+  double time_interval = 0.05, distance_interval = 0.02;
+  std::string date = "2023-05-30", start = "09:57:56", stop = "09:58:06";
+  std::vector<std::vector<int32_t>> traces;
+  std::string extra;
+  std::vector<std::string> drop;
+};
+
+inline void writeIpr(const std::string& stem, const IprSpec& s) {
+  const std::vector<std::pair<std::string, std::string>> keys = {
+      {"HEADER VERSION", "20"},
+      {"DATA VERSION", std::to_string(s.bits)},
+      {"DATE", s.date},
+      {"START TIME", s.start},
+      {"STOP TIME", s.stop},
+      {"ANTENNA", "300 MHz"},
+      {"SAMPLES", std::to_string(s.traces.front().size())},
+      {"TIMEWINDOW", std::to_string(s.window_ns)},
+      {"LAST TRACE", std::to_string(s.traces.size())},
+      {"TRIG SOURCE", s.trigger},
+      {"TIME INTERVAL", std::to_string(s.time_interval)},
+      {"DISTANCE INTERVAL", std::to_string(s.distance_interval)},
+      {"CHANNELS", "2"}};
+  std::string text;
+  for (const auto& [key, value] : keys)
+    if (std::find(s.drop.begin(), s.drop.end(), key) == s.drop.end()) text += key + ": " + value + "\r\n";
+  writeText(stem + ".iprh", text + s.extra);
+  std::vector<uint8_t> b;
+  for (const auto& trace : s.traces)
+    for (int32_t v : trace) {
+      if (s.bits == 16) put<int16_t>(&b, b.size(), static_cast<int16_t>(v));
+      else put<int32_t>(&b, b.size(), v);
+    }
+  writeBytes(stem + ".iprb", b);
+}
+
 }  // namespace iotest

@@ -29,9 +29,19 @@ inline std::string realDir() {
   return stat((dir + "/README.md").c_str(), &st) == 0 ? dir : "";
 }
 
-#define IOTEST_REQUIRE_REAL(dir)                                                             \
-  const std::string dir = iotest::realDir();                                                 \
-  if (dir.empty()) GTEST_SKIP() << "real GPR files not found at " EDENET_REPO_ROOT           \
+/// Under CI=true the real files are part of the test environment: missing is a failure.
+inline bool realFilesRequired() {
+  const char* ci = std::getenv("CI");
+  return ci && std::string(ci) == "true";
+}
+
+// Skips the test when ../shared/data/real is absent (a user's clone), fails it under CI=true.
+#define IOTEST_REQUIRE_REAL(dir)                                                                  \
+  const std::string dir = iotest::realDir();                                                      \
+  if (dir.empty() && iotest::realFilesRequired())                                                 \
+    GTEST_FAIL() << "real GPR files not found at " EDENET_REPO_ROOT "/../shared/data/real, and CI=true" \
+                    " requires them";                                                             \
+  if (dir.empty()) GTEST_SKIP() << "real GPR files not found at " EDENET_REPO_ROOT                \
                                    "/../shared/data/real (a clone without shared/): skipped"
 
 /// A fresh folder under /tmp, removed (with its files) when the object goes.

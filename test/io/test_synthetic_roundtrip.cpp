@@ -226,15 +226,32 @@ TEST(SyntheticGrounded, NpyPairRoundTrips) {
   EXPECT_THROW(readGrounded(dir.file("run.npy"), opt), ImportError);
 }
 
-TEST(Importer, PositionsOptionIsRefusedWhereUnused) {
+TEST(Importer, PositionsOptionIsRefusedWhereItCannotApply) {
+  // A positions table now places any format's traces (placement.hpp); what stays refused
+  // by name is a table with --no-positions, and a .npy of channel points off GROUNDED.
+  TempDir dir;
+  std::vector<uint8_t> b(2 * 4 * 3, 0);
+  iotest::writeBytes(dir.file("x.rd3"), b);
+  iotest::writeText(dir.file("x.rad"), "SAMPLES:4\nFREQUENCY:1000.0\nTIME INTERVAL: 0.5\n");
+  iotest::writeText(dir.file("points.txt"), "trace,E,N\n0,1,2\n2,3,4\n");
   ImportOptions opt;
-  opt.positions_file = "points.txt";
+  opt.positions_file = dir.file("points.txt");
+  opt.no_positions = true;
   try {
-    importRecording(Format::kMala, "x.rd3", opt);
+    importRecording(Format::kMala, dir.file("x.rd3"), opt);
+    FAIL();
+  } catch (const ImportError& e) {
+    EXPECT_EQ(e.field(), "--no-positions");
+  }
+  opt.no_positions = false;
+  opt.positions_file = dir.file("points.npy");
+  try {
+    importRecording(Format::kMala, dir.file("x.rd3"), opt);
     FAIL();
   } catch (const ImportError& e) {
     EXPECT_EQ(e.field(), "--positions");
   }
   EXPECT_EQ(parseFormat("rd7"), Format::kMala);
+  EXPECT_EQ(parseFormat("ipr"), Format::kIpr);
   EXPECT_THROW(parseFormat("segy"), std::invalid_argument);
 }

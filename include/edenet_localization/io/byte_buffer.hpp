@@ -46,6 +46,10 @@ class ByteBuffer {
   std::vector<uint8_t> bytes_;
 };
 
+/// `count` little-endian signed integer samples of `bytes` (2: int16, 4: int32) each from
+/// `p` into `out` (int32 is exact in float up to 2^24). The caller has checked the range.
+void readSignedSamples(const uint8_t* p, size_t bytes, size_t count, float* out);
+
 /// Whole text file (same size limit); throws ImportError when it cannot be read.
 std::string loadText(const std::string& path);
 

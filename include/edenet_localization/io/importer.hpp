@@ -8,14 +8,15 @@
 
 namespace edenet::io {
 
-enum class Format { kDzt, kDt1, kMala, kCmu, kGrounded };
+enum class Format { kDzt, kDt1, kMala, kCmu, kGrounded, kIpr };
 
-/// "dzt", "dt1", "rd3" (also "rd7", "mala"), "cmu", "grounded"; throws
+/// "dzt", "dt1", "rd3" (also "rd7", "mala"), "cmu", "grounded", "ipr"; throws
 /// std::invalid_argument listing the names otherwise.
 Format parseFormat(const std::string& name);
 const char* formatName(Format format);
 
-/// From the extension: .dzt, .dt1, .rd3/.rd7, .npy (grounded), .csv or a folder (cmu).
+/// From the extension: .dzt, .dt1, .rd3/.rd7, .npy (grounded), .csv or a folder (cmu),
+/// .iprh/.iprb (ipr).
 /// Throws ImportError when the extension says nothing.
 Format detectFormat(const std::string& path);
 

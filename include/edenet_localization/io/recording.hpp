@@ -43,14 +43,18 @@ struct GprRecording {
   std::vector<TracePosition> positions;  ///< empty, or one per sweep
   std::string crs;                       ///< "WGS84", "UTM", "EPSG:2056", "local", ...
   std::map<std::string, std::string> metadata;  ///< format, antenna, header facts (text)
-  std::vector<OdometrySample> odometry;          ///< CMU-GPR we_odom.csv; empty elsewhere
+  std::vector<OdometrySample> odometry;          ///< CMU-GPR we_odom.csv, ImpulseRadar wheel; empty elsewhere
+  /// Distance of each trace along its line (m) as the file states it (DT1 trace header,
+  /// DZT scans/m, ImpulseRadar / MALA distance interval); empty when the file has none.
+  /// Positions tables keyed by distance and the line geometry place traces by it.
+  std::vector<double> along_m;
 
   size_t validPositions() const;
 };
 
 /// Throws ImportError(source, ...) unless the recording is self-consistent: every sweep
 /// passes validateSweep, stamps strictly increase, positions are empty or one per sweep
-/// and finite where valid. Importers call it last, so no reader returns a half-good result.
+/// and finite where valid, along_m empty or one finite value per sweep. Importers call it last, so no reader returns a half-good result.
 void checkRecording(const GprRecording& rec, const std::string& source);
 
 /// Odometry made from the positions: the travelled distance along the valid metric

@@ -23,6 +23,7 @@ struct NumericTable {
   std::vector<std::vector<double>> rows;
   std::vector<int> line_numbers;  ///< 1-based source line of each row (for messages)
   bool had_header = false;
+  std::vector<std::string> header;  ///< the header line's fields, when had_header
 };
 
 /// Every non-empty line must hold `columns` numbers (columns <= 0: as many as the first

@@ -24,7 +24,10 @@ def tool(name):
 
 
 def need_real():
+    """Skip without ../shared/data/real (a user's clone); under CI=true that is a failure."""
     if not os.path.isfile(os.path.join(REAL, "README.md")):
+        if os.environ.get("CI") == "true":
+            pytest.fail("real GPR files not found at " + REAL + ", and CI=true requires them")
         pytest.skip("real GPR files not found at " + REAL)
 
 
@@ -95,3 +98,41 @@ def test_failed_import_writes_nothing(tmp_path):
     assert r.returncode == 1
     assert "bad.DZT" in r.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.DZT"]
+
+
+def test_ipr_matches_numpy(tmp_path):
+    need_real()
+    path = os.path.join(REAL, "jhunziker_GPR_SEAL", "beach", "beach_0001_0.iprb")
+    data, stamps, meta, out = import_export(tmp_path, path)
+    raw = np.fromfile(path, dtype="<i4").reshape(-1, 351).astype(np.float32)
+    assert data.shape == (834, 1, 351)
+    np.testing.assert_array_equal(data[:, 0, :], raw)
+    assert meta["sample_interval_ns"] == pytest.approx(109.688 / 351)
+    pos = np.load(os.path.join(out, "positions.npy"))
+    np.testing.assert_allclose(pos[:, 1], np.arange(834) * 0.018325, atol=1e-9)  # the wheel
+
+
+def test_grid_folder_written_by_numpy(tmp_path):
+    """Three ImpulseRadar lines written here with numpy -> one bag per line, line k at y = 0.2 k."""
+    grid = tmp_path / "grid"
+    grid.mkdir()
+    rng = np.random.default_rng(3)
+    lines = {}
+    for k in (1, 2, 3):
+        traces = rng.integers(-30000, 30000, size=(6 + k, 16), dtype=np.int16)
+        lines[k] = traces
+        traces.tofile(grid / ("survey_%03d_0.iprb" % k))
+        (grid / ("survey_%03d_0.iprh" % k)).write_text(
+            "DATA VERSION: 16\nSAMPLES: 16\nTIMEWINDOW: 8.0\nLAST TRACE: %d\nTRIG SOURCE: wheel\n"
+            "DISTANCE INTERVAL: 0.05\nDATE: 2024-01-02\nSTART TIME: 10:00:00\nSTOP TIME: 10:00:10\n" % (6 + k))
+    out = tmp_path / "bags"
+    subprocess.run([tool("import_gpr"), "--grid", str(grid), "--line-spacing", "0.2", "--out", str(out)],
+                   check=True, capture_output=True)
+    for k, traces in lines.items():
+        arrays = str(tmp_path / ("arrays%d" % k))
+        subprocess.run([tool("export_gpr"), str(out / ("survey_%03d_0.bag" % k)), arrays], check=True, capture_output=True)
+        np.testing.assert_array_equal(np.load(os.path.join(arrays, "data.npy"))[:, 0, :], traces.astype(np.float32))
+        pos = np.load(os.path.join(arrays, "positions.npy"))
+        np.testing.assert_allclose(pos[:, 1], np.arange(len(traces)) * 0.05, atol=1e-12)
+        np.testing.assert_allclose(pos[:, 2], 0.2 * (k - 1), atol=1e-12)  # survey_001 is line 0
+    assert (out / "lines.csv").read_text().count("\n") == 4

@@ -135,6 +135,53 @@ bool parseUtmCrs(const std::string& crs, const std::string& source, int* zone, b
   return true;
 }
 
+namespace {
+// No user positions: the file's own stay; a line with distances but no positions gets
+// local x = distance (DT1, distance-triggered DZT, the ImpulseRadar wheel).
+void keepFilePositions(GprRecording* rec, const ImportOptions& o, const std::string& source) {
+  if (o.reversed) throw ImportError(source, "--reversed", "needs --positions or a line geometry to reverse");
+  if (!o.crs.empty()) {  // the CRS of the file's own projected positions (GROUNDED's UTM points)
+    if (rec->position_kind != PositionKind::kProjected)
+      throw ImportError(source, "--crs", "names the CRS of projected positions; this file has none: give --positions or --line-origin");
+    applyCrs(rec, o.crs, source);
+  }
+  if (!rec->positions.empty() || rec->along_m.empty()) return;
+  rec->position_kind = PositionKind::kLocal;
+  rec->crs = "local";
+  for (double d : rec->along_m) {
+    TracePosition p;
+    p.valid = true;
+    p.x = d;
+    rec->positions.push_back(p);
+  }
+}
+
+// x, y of every trace on the line geometry; `valid` set unless a table's (elevation) rows
+// already decided it.
+void onLine(const ImportOptions& o, const std::vector<double>& distance, bool keep_validity, const std::string& source,
+            std::vector<TracePosition>* pos) {
+  if (distance.empty())
+    throw ImportError(source, "--trace-spacing", "the recording has no along-line distances (time-triggered): give the trace spacing");
+  checkRange(o.line_origin_e, limits::kLinePositionM, source, "--line-origin E");
+  checkRange(o.line_origin_n, limits::kLinePositionM, source, "--line-origin N");
+  const Direction dir = azimuthDirection(checkRange(o.line_azimuth_deg, Range{-360.0, 360.0, false, "deg"}, source, "--line-azimuth"));
+  for (size_t i = 0; i < pos->size(); ++i) {
+    TracePosition& p = (*pos)[i];
+    if (!keep_validity) p.valid = true;
+    p.x = o.line_origin_e + distance[i] * dir.east;
+    p.y = o.line_origin_n + distance[i] * dir.north;
+  }
+}
+
+std::string lineText(const ImportOptions& o) {
+  char text[200];
+  const std::string spacing = spacingGiven(o) ? "i x " + std::to_string(o.trace_spacing_m) + " m" : "from the file";
+  std::snprintf(text, sizeof text, "line from (%g, %g) at azimuth %g deg, trace distance %s", o.line_origin_e,
+                o.line_origin_n, o.line_azimuth_deg, spacing.c_str());
+  return text;
+}
+}  // namespace
+
 void placeTraces(GprRecording* rec, const ImportOptions& o, const std::string& source) {
   const bool npy = upperExtension(o.positions_file) == "NPY";
   const auto format = rec->metadata.find("format");
@@ -150,25 +197,8 @@ void placeTraces(GprRecording* rec, const ImportOptions& o, const std::string& s
     rec->crs.clear();
     return;
   }
-  if (!user) {
-    if (o.reversed) throw ImportError(source, "--reversed", "needs --positions or a line geometry to reverse");
-    if (!o.crs.empty()) {  // the CRS of the file's own projected positions (GROUNDED's UTM points)
-      if (rec->position_kind != PositionKind::kProjected)
-        throw ImportError(source, "--crs", "names the CRS of projected positions; this file has none: give --positions or --line-origin");
-      applyCrs(rec, o.crs, source);
-    }
-    if (rec->positions.empty() && !rec->along_m.empty()) {  // the file's own line: local x = distance
-      rec->position_kind = PositionKind::kLocal;
-      rec->crs = "local";
-      for (double d : rec->along_m) {
-        TracePosition p;
-        p.valid = true;
-        p.x = d;
-        rec->positions.push_back(p);
-      }
-    }
-    return;
-  }
+  if (!user) return keepFilePositions(rec, o, source);
+
   const size_t n = rec->sweeps.size();
   const std::vector<double> distance = traceDistances(*rec, o, source);
   PositionsTable t;
@@ -176,30 +206,13 @@ void placeTraces(GprRecording* rec, const ImportOptions& o, const std::string& s
   if (table && t.horizontal && o.line_geometry)
     throw ImportError(source, "--line-origin/--line-azimuth", "the positions table " + o.positions_file + " gives E/N already");
   std::vector<TracePosition> pos = table ? fromTable(t, distance, n, o.reversed, o.positions_file) : std::vector<TracePosition>(n);
-  if (!table || !t.horizontal) {  // on the line: origin + distance x direction
-    if (distance.empty())
-      throw ImportError(source, "--trace-spacing", "the recording has no along-line distances (time-triggered): give the trace spacing");
-    checkRange(o.line_origin_e, limits::kLinePositionM, source, "--line-origin E");
-    checkRange(o.line_origin_n, limits::kLinePositionM, source, "--line-origin N");
-    const Direction dir =
-        azimuthDirection(checkRange(o.line_azimuth_deg, Range{-360.0, 360.0, false, "deg"}, source, "--line-azimuth"));
-    for (size_t i = 0; i < n; ++i) {
-      if (!table) pos[i].valid = true;  // a table's elevation rows decide validity (never extrapolated)
-      pos[i].x = o.line_origin_e + distance[i] * dir.east;
-      pos[i].y = o.line_origin_n + distance[i] * dir.north;
-    }
-  }
+  const bool line = !table || !t.horizontal;  // x, y from the line (a table may add the elevation)
+  if (line) onLine(o, distance, table, source, &pos);
   const bool east_north = table && t.horizontal && t.east_north;
   applyCrs(rec, o.crs.empty() ? (east_north ? "projected (E, N, Z of " + o.positions_file + ")" : "local") : o.crs, source);
   rec->positions = std::move(pos);
-  std::string where = table ? o.positions_file : "";
-  if (!table || !t.horizontal) {
-    char line[160];
-    std::snprintf(line, sizeof line, "line from (%g, %g) at azimuth %g deg, trace distance %s", o.line_origin_e,
-                  o.line_origin_n, o.line_azimuth_deg, spacingGiven(o) ? ("i x " + std::to_string(o.trace_spacing_m) + " m").c_str() : "from the file");
-    where += (where.empty() ? "" : " + ") + std::string(line);
-  }
-  rec->metadata["positions_source"] = where;
+  const std::string from_table = table ? o.positions_file : "";
+  rec->metadata["positions_source"] = line ? from_table + (table ? " + " : "") + lineText(o) : from_table;
   if (o.reversed) rec->metadata["positions_reversed"] = "yes (trace i at the place of trace n-1-i)";
 }
 

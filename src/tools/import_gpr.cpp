@@ -86,7 +86,11 @@ Args parse(int argc, char** argv) {
     else if (f == "--trace-rate") opt.trace_rate_hz = number(f, value());
     else if (f == "--sample-interval-ns") opt.sample_interval_ns = number(f, value());
     else if (f == "--channel-spacing") opt.channel_spacing_m = number(f, value());
-    else if (f == "--channel") opt.channel = static_cast<int>(number(f, value()));
+    else if (f == "--channel") {
+      const double k = number(f, value());
+      if (!(k >= 0.0 && k <= 15.0) || k != std::floor(k)) throw std::invalid_argument("--channel must be 0..15");
+      opt.channel = static_cast<int>(k);
+    }
     else if (f == "--speed") opt.speed_mps = number(f, value());
     else if (f == "--positions") opt.positions_file = value();
     else if (f == "--crs") opt.crs = value();
@@ -115,7 +119,6 @@ Args parse(int argc, char** argv) {
   if (std::isfinite(opt.trace_rate_hz) && !(opt.trace_rate_hz > 0.0)) throw std::invalid_argument("--trace-rate must be > 0");
   if (!(opt.speed_mps > 0.0) || !std::isfinite(opt.speed_mps)) throw std::invalid_argument("--speed must be > 0");
   if (std::isfinite(opt.start_time) && !(opt.start_time >= 1e-3)) throw std::invalid_argument("--start-time must be > 0");
-  if (opt.channel < -1 || opt.channel > 15) throw std::invalid_argument("--channel must be 0..15");
   const bool grid_flags = a.grid_opt.line_spacing_m != 0.0 || !a.grid_opt.reversed.empty();
   if (a.grid.empty() && grid_flags) throw std::invalid_argument("--line-spacing and --reversed-lines need --grid");
   if (!(a.grid_opt.line_spacing_m >= 0.0 && a.grid_opt.line_spacing_m <= 1000.0)) throw std::invalid_argument("--line-spacing must be in [0, 1000] m");
@@ -147,8 +150,12 @@ void importGrid(const Args& a) {
   const io::Format format = a.format.empty() ? io::detectGridFormat(a.grid) : io::parseFormat(a.format);
   const std::vector<io::GridLine> lines = io::listGridLines(a.grid, format, a.opt.channel);
   std::vector<io::GprRecording> recs;
-  for (const io::GridLine& line : lines)
-    recs.push_back(importLine(a, format, line.path, io::lineOptions(a.opt, a.grid_opt, line, a.grid)));
+  std::vector<bool> reversed;
+  for (const io::GridLine& line : lines) {
+    const io::ImportOptions o = io::lineOptions(a.opt, a.grid_opt, line, a.grid);
+    recs.push_back(importLine(a, format, line.path, o));
+    reversed.push_back(o.reversed);
+  }
   // A set written for the whole survey may name lines a partial folder lacks: said, not fatal.
   size_t absent = 0;
   for (int k : a.grid_opt.reversed)
@@ -158,6 +165,7 @@ void importGrid(const Args& a) {
   fs::create_directory(tmp);
   try {
     std::ofstream csv(tmp + "/lines.csv");
+    csv.precision(12);  // projected coordinates need their centimetres
     csv << "line,file,bag,traces,reversed,first_x,first_y,last_x,last_y\n";
     for (size_t l = 0; l < lines.size(); ++l) {
       const io::GprRecording& rec = recs[l];
@@ -166,7 +174,7 @@ void importGrid(const Args& a) {
       const auto first = rec.positions.empty() ? io::TracePosition{} : rec.positions.front();
       const auto last = rec.positions.empty() ? io::TracePosition{} : rec.positions.back();
       csv << lines[l].index << "," << lines[l].path << "," << bag << "," << rec.sweeps.size() << ","
-          << (io::lineOptions(a.opt, a.grid_opt, lines[l], a.grid).reversed ? 1 : 0) << "," << first.x << "," << first.y
+          << (reversed[l] ? 1 : 0) << "," << first.x << "," << first.y
           << "," << last.x << "," << last.y << "\n";
       summary(a.out + "/" + bag, rec);
     }

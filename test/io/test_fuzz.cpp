@@ -159,6 +159,19 @@ TEST(Fuzz, MalaRd3WithRadAndCor) {
   flips(Format::kMala, f[0], f[2], {}, 224, 224);
 }
 
+TEST(Fuzz, IprBeachLine) {
+  IOTEST_REQUIRE_REAL(real);
+  TempDir dir;
+  const std::string src = real + "/jhunziker_GPR_SEAL/beach/";
+  const auto f = stage(dir, {src + "beach_0001_0.iprh", src + "beach_0001_0.iprb"});
+  const auto never = [](size_t) { return false; };  // LAST TRACE gives the trace count
+  truncations(Format::kIpr, f[0], f[1], {}, {1404, 2808}, never);
+  // A cut header may lose optional keys (STOP TIME: other stamps) and still read.
+  truncations(Format::kIpr, f[0], f[0], {}, {}, [](size_t) { return true; });
+  flips(Format::kIpr, f[0], f[0], {}, 520, 1200);
+  flips(Format::kIpr, f[0], f[1], {}, 0, 4096);  // sample bytes: any value is a valid sample
+}
+
 TEST(Fuzz, SyntheticCmuAndGrounded) {
   TempDir dir;
   std::string meas;

@@ -21,7 +21,8 @@ bool startsWithNoCase(const std::string& s, const char* prefix) {
 bool spacingGiven(const ImportOptions& o) { return !std::isnan(o.trace_spacing_m); }
 
 // Distance of each trace along its line: i x --trace-spacing, else the file's; mirrored
-// for a reversed line (trace i takes the distance of trace n-1-i).
+// for a reversed line (trace i takes the distance of trace n-1-i), or run back from
+// --line-length: lines of a zig-zag survey start at one far end, whatever their length.
 std::vector<double> traceDistances(const GprRecording& rec, const ImportOptions& o, const std::string& source) {
   std::vector<double> d;
   if (spacingGiven(o)) {
@@ -31,8 +32,9 @@ std::vector<double> traceDistances(const GprRecording& rec, const ImportOptions&
     d = rec.along_m;
   }
   if (o.reversed && !d.empty()) {
-    const double ends = d.front() + d.back();
-    for (double& v : d) v = ends - v;
+    const double far_end = std::isnan(o.line_length_m) ? d.front() + d.back()
+                                                        : checkRange(o.line_length_m, Range{0.0, 1e6, false, "m"}, source, "--line-length");
+    for (double& v : d) v = far_end - v;
   }
   return d;
 }

@@ -44,6 +44,7 @@ const char kUsage[] =
     "  --line-azimuth DEG     ... heading DEG clockwise from grid north (default 90: along +x) ...\n"
     "  --trace-spacing M      ... trace i at i x M along it (default: the file's trace distances)\n"
     "  --reversed             the traces run against the positions / the line (from the far end)\n"
+    "  --line-length M        reversed: the far end is M along the line (default: the line's own extent)\n"
     "  --crs NAME             CRS of the positions: local, 'UTM 32N', EPSG:2056, ... (E,N tables:\n"
     "                         projected by default; x,y tables and lines: local)\n"
     "  --no-positions         write scans only\n"
@@ -104,6 +105,7 @@ Args parse(int argc, char** argv) {
     } else if (f == "--line-azimuth") opt.line_azimuth_deg = number(f, value()), azimuth = true;
     else if (f == "--trace-spacing") opt.trace_spacing_m = number(f, value());
     else if (f == "--reversed") opt.reversed = true;
+    else if (f == "--line-length") opt.line_length_m = number(f, value());
     else if (f == "--no-positions") opt.no_positions = true;
     else if (f == "--odometry-from-positions") a.odometry_from_positions = true;
     else if (f == "--keep-header-samples") opt.keep_header_samples = true;
@@ -119,6 +121,8 @@ Args parse(int argc, char** argv) {
   if (std::isfinite(opt.trace_rate_hz) && !(opt.trace_rate_hz > 0.0)) throw std::invalid_argument("--trace-rate must be > 0");
   if (!(opt.speed_mps > 0.0) || !std::isfinite(opt.speed_mps)) throw std::invalid_argument("--speed must be > 0");
   if (std::isfinite(opt.start_time) && !(opt.start_time >= 1e-3)) throw std::invalid_argument("--start-time must be > 0");
+  if (!std::isnan(opt.line_length_m) && !opt.reversed && a.grid_opt.reversed.empty())
+    throw std::invalid_argument("--line-length is where reversed lines start: it needs --reversed or --reversed-lines");
   const bool grid_flags = a.grid_opt.line_spacing_m != 0.0 || !a.grid_opt.reversed.empty();
   if (a.grid.empty() && grid_flags) throw std::invalid_argument("--line-spacing and --reversed-lines need --grid");
   if (!(a.grid_opt.line_spacing_m >= 0.0 && a.grid_opt.line_spacing_m <= 1000.0)) throw std::invalid_argument("--line-spacing must be in [0, 1000] m");

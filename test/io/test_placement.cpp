@@ -149,6 +149,13 @@ TEST(LineGeometry, KnownPositionsFromOriginAzimuthAndSpacing) {
   EXPECT_DOUBLE_EQ(rec.positions[0].x, 2.0);
   EXPECT_DOUBLE_EQ(rec.positions[4].x, 0.0);
   EXPECT_NEAR(rec.positions[2].yaw, M_PI, 1e-12);
+  // ... or from a far end the survey gives (zig-zag lines all start at one edge).
+  opt.line_length_m = 3.0;
+  rec = placed(dzt, opt);
+  EXPECT_DOUBLE_EQ(rec.positions[0].x, 3.0);
+  EXPECT_DOUBLE_EQ(rec.positions[4].x, 1.0);
+  opt.line_length_m = -1.0;
+  EXPECT_EQ(faultField(dzt, opt), "--line-length");
   EXPECT_EQ(azimuthDirection(180.0).north, -1.0);
   EXPECT_EQ(azimuthDirection(-90.0).east, -1.0);
 }

@@ -29,6 +29,7 @@ struct ImportOptions {
   double line_azimuth_deg = 90.0;            ///< direction of travel, clockwise from grid north: 90 = +x (east)
   double trace_spacing_m = std::nan("");     ///< NaN: the file's along-line distances; set: trace i at i x spacing
   bool reversed = false;                     ///< the traces run against the positions (from the far end)
+  double line_length_m = std::nan("");       ///< reversed: the far end's distance; NaN: the line's own extent
 };
 
 /// `path` with its extension replaced by each of `extensions` in turn: the first that

@@ -128,9 +128,14 @@ TEST(GridImport, RealFlagognaTopoWithReversedLines) {
   EXPECT_DOUBLE_EQ(l0.positions.back().x, 48.75);
   EXPECT_DOUBLE_EQ(l1.positions.front().x, 50.0);
   EXPECT_DOUBLE_EQ(l1.positions.back().x, 0.75);
-  // The alternative: x = trace index x 0.25 m, y = 0.25 k.
-  ASSERT_EQ(run("--grid " + dir.file("g") + " --line-spacing 0.25 --trace-spacing 0.25 --out " + dir.file("index")), 0);
+  // The alternative: x = trace index x 0.25 m, y = 0.25 k, reversed lines back from 50.5 m.
+  ASSERT_EQ(run("--grid " + dir.file("g") + " --line-spacing 0.25 --trace-spacing 0.25 --reversed-lines "
+                "1-19/2,10,12,20-102/2 --line-length 50.5 --odometry-from-positions --out " + dir.file("index")), 0);
+  const GprRecording i1 = edenet_tools::readRecordingBag(dir.file("index/XLINE001.bag"));
   const GprRecording i2 = edenet_tools::readRecordingBag(dir.file("index/XLINE002.bag"));
+  EXPECT_DOUBLE_EQ(i1.positions.front().x, 50.5);
+  EXPECT_DOUBLE_EQ(i1.positions.back().x, 50.5 - 0.25 * 197);
+  EXPECT_DOUBLE_EQ(i1.positions.back().y, 0.25);
   EXPECT_DOUBLE_EQ(i2.positions[10].x, 2.5);
   EXPECT_DOUBLE_EQ(i2.positions[10].y, 0.5);
 }

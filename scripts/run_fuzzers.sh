@@ -11,7 +11,7 @@ shift 2
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BIN="$BUILD-devel/lib/edenet_localization"
 TARGETS=("$@")
-[[ ${#TARGETS[@]} -eq 0 ]] && TARGETS=(weights map yaml sweep dt1 dzt mala cmu npy)
+[[ ${#TARGETS[@]} -eq 0 ]] && TARGETS=(weights map yaml sweep dt1 dzt mala cmu npy ipr)
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 failed=0

@@ -53,4 +53,8 @@ int fuzzNpy(const uint8_t* data, size_t size) {
   return readParts(Format::kGrounded, data, size, {"run.npy", "run_UTM_point.npy"}, options);
 }
 
+int fuzzIpr(const uint8_t* data, size_t size) {
+  return readParts(Format::kIpr, data, size, {"line_0.iprh", "line_0.iprb"});
+}
+
 }  // namespace edenet_fuzz

@@ -14,7 +14,8 @@ namespace edenet_fuzz {
 const std::vector<std::pair<std::string, Target>>& targets() {
   static const std::vector<std::pair<std::string, Target>> all = {
       {"weights", fuzzWeights}, {"map", fuzzMap}, {"yaml", fuzzYaml}, {"sweep", fuzzSweep}, {"dt1", fuzzDt1},
-      {"dzt", fuzzDzt},         {"mala", fuzzMala}, {"cmu", fuzzCmu}, {"npy", fuzzNpy}};
+      {"dzt", fuzzDzt},         {"mala", fuzzMala}, {"cmu", fuzzCmu}, {"npy", fuzzNpy},
+      {"ipr", fuzzIpr}};
   return all;
 }
 

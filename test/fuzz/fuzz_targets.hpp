@@ -25,6 +25,7 @@ int fuzzDzt(const uint8_t* data, size_t size);        // GSSI .DZT
 int fuzzMala(const uint8_t* data, size_t size);       // MALA .rad + .rd3
 int fuzzCmu(const uint8_t* data, size_t size);        // CMU-GPR CSV folder
 int fuzzNpy(const uint8_t* data, size_t size);        // GROUNDED .npy pair
+int fuzzIpr(const uint8_t* data, size_t size);        // ImpulseRadar .iprh + .iprb
 
 /// Every target by the name of its corpus folder (test/fuzz/corpus/<name>).
 const std::vector<std::pair<std::string, Target>>& targets();

@@ -133,6 +133,14 @@ int main(int argc, char** argv) {
   edenet::io::writeNpyRaw(tmp.file("run.npy"), "|u1", {3, 4, 2}, std::vector<uint8_t>(24, 7).data(), 24);
   edenet::io::writeNpy(tmp.file("run_UTM_point.npy"), {3, 2, 2}, std::vector<double>(12, 330000.0));
   put("npy", "pair", joinParts({fileBytes(tmp.file("run.npy")), fileBytes(tmp.file("run_UTM_point.npy"))}));
+  iotest::IprSpec ipr;
+  ipr.traces = {{1, -2, 3, -4}, {5, -6, 7, -8}, {9, -10, 11, -12}};
+  iotest::writeIpr(tmp.file("wheel_0"), ipr);
+  put("ipr", "wheel16", joinParts({fileBytes(tmp.file("wheel_0.iprh")), fileBytes(tmp.file("wheel_0.iprb"))}));
+  ipr.bits = 32;
+  ipr.trigger = "time";
+  iotest::writeIpr(tmp.file("time_0"), ipr);
+  put("ipr", "time32", joinParts({fileBytes(tmp.file("time_0.iprh")), fileBytes(tmp.file("time_0.iprb"))}));
   std::cout << "seed corpus written under " << root << "\n";
   return 0;
 }

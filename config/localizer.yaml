@@ -16,6 +16,8 @@ depth_bins: 64               # D': bins the crop is averaged into (model input h
 gain_linear_per_ns: 0.1      # g(t) = (1 + a t) * 10^(b t / 20): spreading ...
 gain_exp_db_per_ns: 0.3      # ... and attenuation compensation
 gain_max: 100.0              # cap on g(t), >= 1
+background_window: 0         # causal mean-trace removal: each column minus the mean of the
+                             #   last N columns (N x window_spacing_m metres in distance mode); 0 = off
 normalization: zscore        # per-window: none | zscore
 
 # --- Rolling window (src/core/scan_pipeline.cpp) ---------------------------------------

@@ -102,7 +102,7 @@ def preprocess_for_weights(ws):
     for k, v in ws.preprocessing().items():
         if k == "remove_dc":
             typed[k] = v == "1"
-        elif k == "depth_bins":
+        elif k in ("depth_bins", "background_window"):
             typed[k] = int(v)
         elif k in ("time_zero_mode", "normalization"):
             typed[k] = v

@@ -4,7 +4,9 @@
   8..11        u32 LE format version (1)
   12..15       u32 LE header length H
   16..16+H     UTF-8 JSON header: arch (EdenetConfig keys), input_shape [C, D', L],
-               preprocess (config/localizer.yaml preprocessing keys), tensors [{name, shape}]
+               preprocess (config/localizer.yaml preprocessing keys; background_window may
+               be absent in files written before it existed: they were trained without
+               background removal, so it reads as 0), tensors [{name, shape}]
   ...          the tensors' float32 LE data, concatenated in header order
   last 32      SHA-256 over every byte before it (the fingerprint)
 """
@@ -16,6 +18,7 @@ from typing import Dict, Tuple
 
 import numpy as np
 import torch
+import yaml
 
 from .config import EdenetConfig
 from .model import EDENet
@@ -27,16 +30,22 @@ VERSION = 1
 PREPROCESS_KEYS = ("remove_dc", "dewow_window_ns", "time_zero_mode", "time_zero_ns",
                    "first_break_threshold", "first_break_offset_ns", "crop_start_ns",
                    "crop_end_ns", "depth_bins", "gain_linear_per_ns", "gain_exp_db_per_ns",
-                   "gain_max", "normalization")
+                   "gain_max", "background_window", "normalization")
+# Added after format version 1 files were first written; absent = the step did not exist.
+LATER_KEYS = {"background_window": 0}
+SHIPPED_CONFIG = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
+                              "config", "localizer.yaml")
 
 
-def default_preprocess(depth_bins: int = 64) -> dict:
-    """The shipped config/localizer.yaml values (for tests and examples)."""
-    return {"remove_dc": True, "dewow_window_ns": 5.0, "time_zero_mode": "first_break_common",
-            "time_zero_ns": 0.0, "first_break_threshold": 0.5, "first_break_offset_ns": 1.0,
-            "crop_start_ns": 0.0, "crop_end_ns": 32.0, "depth_bins": depth_bins,
-            "gain_linear_per_ns": 0.1, "gain_exp_db_per_ns": 0.3, "gain_max": 100.0,
-            "normalization": "zscore"}
+def default_preprocess(depth_bins: int = None, config: str = SHIPPED_CONFIG) -> dict:
+    """The preprocessing keys of the shipped config/localizer.yaml (read from it: it is the
+    one source of these values), depth_bins optionally replaced (for tests and examples)."""
+    with open(config) as f:
+        shipped = yaml.safe_load(f)
+    pre = {k: shipped[k] for k in PREPROCESS_KEYS}
+    if depth_bins is not None:
+        pre["depth_bins"] = depth_bins
+    return pre
 
 
 def _check_preprocess(pre: dict, cfg: EdenetConfig) -> dict:
@@ -94,6 +103,8 @@ def read_weights(path: str) -> Tuple[dict, Dict[str, torch.Tensor]]:
     if 16 + hlen + 32 > len(data):
         fail(f"truncated: header length {hlen} runs past the end of the file")
     header = json.loads(data[16:16 + hlen].decode("utf-8"))
+    for k, v in LATER_KEYS.items():
+        header.get("preprocess", {}).setdefault(k, v)
     counts = [int(np.prod(t["shape"])) for t in header["tensors"]]
     expected = 16 + hlen + 4 * sum(counts) + 32
     if len(data) != expected:

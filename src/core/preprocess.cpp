@@ -73,6 +73,8 @@ std::string PreprocessConfig::validate() const {
     return bad("gain_exp_db_per_ns", gain_exp_db_per_ns, "must be >= 0");
   if (!finite(gain_max) || gain_max < 1)
     return bad("gain_max", gain_max, "must be >= 1");
+  if (background_window < 0 || background_window > 100000)
+    return bad("background_window", background_window, "must be in [0, 100000] columns (0 disables it)");
   return "";
 }
 
@@ -84,7 +86,8 @@ std::string PreprocessConfig::canonical() const {
     << ";first_break_offset_ns=" << first_break_offset_ns << ";crop_start_ns=" << crop_start_ns
     << ";crop_end_ns=" << crop_end_ns << ";depth_bins=" << depth_bins
     << ";gain_linear_per_ns=" << gain_linear_per_ns << ";gain_exp_db_per_ns=" << gain_exp_db_per_ns
-    << ";gain_max=" << gain_max << ";normalization=" << normalizationName(normalization);
+    << ";gain_max=" << gain_max << ";background_window=" << background_window
+    << ";normalization=" << normalizationName(normalization);
   return s.str();
 }
 
@@ -186,6 +189,40 @@ void Preprocessor::apply(const Sweep& sweep, float* out, std::vector<double>* ti
                   out + static_cast<size_t>(c) * config_.depth_bins);
   }
   if (time_zero_ns) *time_zero_ns = picks_;
+}
+
+BackgroundRemover::BackgroundRemover(int window) : window_(window) {
+  if (window < 0) throw std::invalid_argument("background_window must be >= 0");
+}
+
+void BackgroundRemover::reset() {
+  count_ = 0;
+  head_ = 0;
+  std::fill(sum_.begin(), sum_.end(), 0.0);
+}
+
+void BackgroundRemover::apply(float* column, size_t size) {
+  if (window_ == 0) return;
+  if (size != size_) {
+    size_ = size;
+    ring_.assign(static_cast<size_t>(window_) * size, 0.0f);
+    sum_.assign(size, 0.0);
+    count_ = 0;
+    head_ = 0;
+  }
+  float* slot = ring_.data() + static_cast<size_t>(head_) * size;
+  const bool full = count_ == window_;
+  if (!full) ++count_;
+  const double inv = 1.0 / count_;
+  for (size_t k = 0; k < size; ++k) {
+    // Running sums in double: the rounding of each add/remove is ~1e-16 of the sum, so
+    // even 1e9 columns drift by far less than a float column's resolution.
+    if (full) sum_[k] -= slot[k];
+    slot[k] = column[k];
+    sum_[k] += column[k];
+    column[k] = static_cast<float>(column[k] - sum_[k] * inv);
+  }
+  head_ = (head_ + 1) % window_;
 }
 
 }  // namespace edenet

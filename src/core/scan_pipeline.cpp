@@ -46,10 +46,13 @@ const PreprocessConfig& checked(const PreprocessConfig& p, const WindowConfig& w
 }  // namespace
 
 ScanPipeline::ScanPipeline(const PreprocessConfig& preprocess, const WindowConfig& window)
-    : preprocess_(checked(preprocess, window)), config_(window) {}
+    : preprocess_(checked(preprocess, window)),
+      config_(window),
+      background_(preprocess_.config().background_window) {}
 
 void ScanPipeline::reset() {
   window_.clear();
+  background_.reset();
   have_previous_ = false;
 }
 
@@ -140,7 +143,7 @@ int ScanPipeline::addColumns(const Sweep& sweep, double distance_m) {
   const uint64_t index = sweeps_since_reset_++;
   if (!distanceMode()) {
     if (index % static_cast<uint64_t>(config_.sweep_stride) != 0) return 0;
-    window_.push(current_.data(), sweep.stamp, distance_m);
+    pushColumn(current_.data(), sweep.stamp, distance_m);
     return 1;
   }
   // Columns sit on a fixed grid of travelled distance (multiples of spacing_m), so two
@@ -150,7 +153,7 @@ int ScanPipeline::addColumns(const Sweep& sweep, double distance_m) {
   if (!have_previous_) {
     next_grid_index_ = static_cast<int64_t>(std::ceil(distance_m / spacing - 1e-9));
     if (next_grid_index_ * spacing > distance_m + 1e-9 * spacing) return 0;
-    window_.push(current_.data(), sweep.stamp, next_grid_index_ * spacing);
+    pushColumn(current_.data(), sweep.stamp, next_grid_index_ * spacing);
     ++next_grid_index_;
     return 1;
   }
@@ -164,11 +167,21 @@ int ScanPipeline::addColumns(const Sweep& sweep, double distance_m) {
     for (size_t k = 0; k < blend_.size(); ++k) {
       blend_[k] = (1.0f - w) * previous_[k] + w * current_[k];
     }
-    window_.push(blend_.data(), previous_stamp_ + w * duration, grid);
+    pushColumn(blend_.data(), previous_stamp_ + w * duration, grid);
     ++next_grid_index_;
     ++added;
   }
   return added;
+}
+
+void ScanPipeline::pushColumn(const float* column, double stamp, double distance_m) {
+  if (background_.window() == 0) {
+    window_.push(column, stamp, distance_m);
+    return;
+  }
+  column_.assign(column, column + current_.size());
+  background_.apply(column_.data(), column_.size());
+  window_.push(column_.data(), stamp, distance_m);
 }
 
 }  // namespace edenet

@@ -87,7 +87,8 @@ PreprocessConfig parsePreprocess(const std::string& path, const JsonValue& p) {
   static const std::set<std::string> kKeys = {
       "remove_dc", "dewow_window_ns", "time_zero_mode", "time_zero_ns", "first_break_threshold",
       "first_break_offset_ns", "crop_start_ns", "crop_end_ns", "depth_bins",
-      "gain_linear_per_ns", "gain_exp_db_per_ns", "gain_max", "normalization"};
+      "gain_linear_per_ns", "gain_exp_db_per_ns", "gain_max", "background_window",
+      "normalization"};
   rejectUnknown(path, p, "preprocess", kKeys);
   auto num = [&](const char* k) { return numOf(path, member(path, p, "preprocess", k), k); };
   PreprocessConfig c;
@@ -102,6 +103,9 @@ PreprocessConfig parsePreprocess(const std::string& path, const JsonValue& p) {
   c.gain_linear_per_ns = num("gain_linear_per_ns");
   c.gain_exp_db_per_ns = num("gain_exp_db_per_ns");
   c.gain_max = num("gain_max");
+  // Files written before background removal existed lack the key: they were trained
+  // without it, which is what PreprocessConfig's default (off) says.
+  if (const JsonValue* bg = p.find("background_window")) c.background_window = intOf(path, *bg, "background_window");
   const std::string tz = strOf(path, member(path, p, "preprocess", "time_zero_mode"), "time_zero_mode");
   if (!parseTimeZeroMode(tz, &c.time_zero_mode)) fail(path, "header: time_zero_mode '" + tz + "' unknown");
   const std::string nm = strOf(path, member(path, p, "preprocess", "normalization"), "normalization");

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "edenet_localization/core/preprocess.hpp"
+#include "edenet_localization/core/scan_pipeline.hpp"
 #include "sweep_fixtures.hpp"
 
 using edenet::PreprocessConfig;
@@ -200,4 +201,105 @@ TEST(PreprocessConfig, CanonicalTextTellsConfigsApart) {
   EXPECT_TRUE(edenet::parseTimeZeroMode("first_break_common", &mode));
   EXPECT_EQ(mode, TimeZeroMode::kFirstBreakCommon);
   EXPECT_FALSE(edenet::parseTimeZeroMode("sometimes", &mode));
+}
+
+// --- Background (mean-trace) removal -------------------------------------------------
+
+TEST(BackgroundRemover, ConstantColumnsAreRemovedToZero) {
+  edenet::BackgroundRemover bg(3);
+  for (int n = 0; n < 6; ++n) {
+    std::vector<float> col = {5.0f, -2.0f, 7.5f};
+    bg.apply(col.data(), col.size());
+    for (float v : col) EXPECT_FLOAT_EQ(v, 0.0f) << "column " << n;
+  }
+}
+
+TEST(BackgroundRemover, AScattererOnTopSurvivesWithKnownAmplitude) {
+  // Window 4: after three background columns a, a column a + s (s = 8 in bin 1) keeps
+  // s - s / 4 = 6 in that bin and 0 elsewhere; the next background column is then
+  // a - (3a + a + s) / 4 = -s / 4 = -2 in bin 1 (the scatterer is in its window).
+  edenet::BackgroundRemover bg(4);
+  const std::vector<float> a = {1.0f, 3.0f, -4.0f};
+  std::vector<float> col;
+  for (int n = 0; n < 3; ++n) {
+    col = a;
+    bg.apply(col.data(), col.size());
+  }
+  col = a;
+  col[1] += 8.0f;
+  bg.apply(col.data(), col.size());
+  EXPECT_FLOAT_EQ(col[0], 0.0f);
+  EXPECT_FLOAT_EQ(col[1], 6.0f);
+  EXPECT_FLOAT_EQ(col[2], 0.0f);
+  col = a;
+  bg.apply(col.data(), col.size());
+  EXPECT_FLOAT_EQ(col[1], -2.0f);
+  // Four more background columns push the scatterer out of the window: back to 0.
+  for (int n = 0; n < 4; ++n) {
+    col = a;
+    bg.apply(col.data(), col.size());
+  }
+  for (float v : col) EXPECT_FLOAT_EQ(v, 0.0f);
+}
+
+TEST(BackgroundRemover, IsCausalAndWarmsUpOverTheColumnsItHas) {
+  // Columns 0, 2, 4, 6 (one value), window 3: means of the columns so far (at most 3):
+  // 0, 1, 2, 4 -> outputs 0, 1, 2, 2. A later column never changes an earlier output.
+  edenet::BackgroundRemover bg(3);
+  const float expected[] = {0.0f, 1.0f, 2.0f, 2.0f};
+  for (int n = 0; n < 4; ++n) {
+    float v = 2.0f * n;
+    bg.apply(&v, 1);
+    EXPECT_FLOAT_EQ(v, expected[n]) << n;
+  }
+  bg.reset();  // forgets: the next column is its own mean
+  float v = 100.0f;
+  bg.apply(&v, 1);
+  EXPECT_FLOAT_EQ(v, 0.0f);
+}
+
+TEST(BackgroundRemover, ZeroWindowPassesThroughAndAnotherSizeStartsAfresh) {
+  edenet::BackgroundRemover off(0);
+  std::vector<float> col = {1.0f, 2.0f};
+  off.apply(col.data(), col.size());
+  EXPECT_EQ(col, (std::vector<float>{1.0f, 2.0f}));
+  edenet::BackgroundRemover bg(5);
+  float one = 3.0f;
+  bg.apply(&one, 1);
+  std::vector<float> two = {4.0f, 6.0f};  // another column size: no stale state
+  bg.apply(two.data(), two.size());
+  EXPECT_FLOAT_EQ(two[0], 0.0f);
+  EXPECT_FLOAT_EQ(two[1], 0.0f);
+  EXPECT_THROW(edenet::BackgroundRemover(-1), std::invalid_argument);
+}
+
+TEST(BackgroundRemover, RunsInTheScanPipelineOnEveryColumn) {
+  // A repeated sweep (ringing that every trace holds) leaves nothing in the window; a
+  // scatterer in one sweep leaves exactly s (1 - 1/N) in its bin of that column.
+  PreprocessConfig p = plain(8, 0.8, 0.05);  // one bin per sample of 0.1 ns
+  p.background_window = 4;
+  edenet::WindowConfig w;
+  w.length = 6;
+  edenet::ScanPipeline pipe(p, w);
+  auto ringing = [](int, int d) { return 10.0f * std::cos(0.7f * d); };
+  for (int n = 0; n < 5; ++n) pipe.push(makeSweep(1, 9, 0.1, 0.01 * n, ringing));
+  pipe.push(makeSweep(1, 9, 0.1, 0.05, [&](int c, int d) { return ringing(c, d) + (d == 4 ? 8.0f : 0.0f); }));
+  ASSERT_TRUE(pipe.ready());
+  const edenet::RollingWindow& win = pipe.window();
+  for (int i = 1; i < 5; ++i)
+    for (int j = 0; j < 8; ++j) EXPECT_NEAR(win.column(i)[j], 0.0f, 1e-4) << i << "," << j;
+  for (int j = 0; j < 8; ++j) EXPECT_NEAR(win.column(5)[j], j == 3 ? 6.0f : 0.0f, 1e-4) << j;
+  pipe.reset();  // the pipeline's reset empties the background too
+  pipe.push(makeSweep(1, 9, 0.1, 1.0, ringing));
+  for (int j = 0; j < 8; ++j) EXPECT_NEAR(pipe.window().column(0)[j], 0.0f, 1e-5);
+}
+
+TEST(PreprocessConfig, BackgroundWindowIsValidatedAndInTheCanonicalText) {
+  PreprocessConfig a, b;
+  EXPECT_EQ(a.background_window, 0);  // off unless configured
+  b.background_window = 20;
+  EXPECT_NE(a.canonical(), b.canonical());
+  EXPECT_NE(b.canonical().find(";background_window=20;"), std::string::npos);
+  b.background_window = -1;
+  EXPECT_NE(b.validate().find("background_window = -1"), std::string::npos);
 }

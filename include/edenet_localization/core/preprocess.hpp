@@ -28,9 +28,29 @@
 //                       multiplied by g(t) = (1 + a t) * 10^(b t / 20), capped at
 //                       gain_max, with t the bin-centre time after time zero, a =
 //                       gain_linear_per_ns and b = gain_exp_db_per_ns.
-//  6. Normalisation   - per window, not per sweep (see RollingWindow): z-score over the
+//  6. Background      - the "mean trace": what every trace of a line holds whatever the
+//     removal           ground below is (antenna ringing, the direct air/ground wave,
+//                       reflections off the vehicle, horizontal layers), usually far
+//                       stronger than the sparse scatterers that tell one place from
+//                       another; left in, it dominates every correlation, so all windows
+//                       look alike. The standard step (GPRPy remMeanTrace, RGPR
+//                       backgroundRemoval, readgssi bgr) subtracts the mean of a sliding
+//                       window of traces. Online only past traces exist, so here it is
+//                       causal: each column minus the mean of the last
+//                       `background_window` columns of the pipeline (this one included;
+//                       fewer after a reset), per channel and depth bin. It acts on the
+//                       columns (distance-resampled in distance mode), so the window spans
+//                       background_window x window_spacing_m metres whatever the speed,
+//                       and a stopped vehicle adds no columns and so cannot erase its own
+//                       ground. 0 = off. A flat layer survives only if it varies within
+//                       the window; a point scatterer's hyperbola, narrower than the
+//                       window, survives.
+//  7. Normalisation   - per window, not per sweep (see RollingWindow): z-score over the
 //                       whole C x D' x L window removes the overall amplitude change that
 //                       soil moisture and antenna height cause.
+//
+// Steps 1-5 are per sweep (Preprocessor); step 6 needs the columns before it
+// (BackgroundRemover, run by ScanPipeline on each column it adds); step 7 is the window's.
 #pragma once
 
 #include <string>
@@ -64,6 +84,7 @@ struct PreprocessConfig {
   double gain_linear_per_ns = 0.0;      ///< a >= 0
   double gain_exp_db_per_ns = 0.0;      ///< b >= 0
   double gain_max = 1000.0;             ///< >= 1
+  int background_window = 0;            ///< columns in the causal mean trace; 0 = off
   Normalization normalization = Normalization::kZScore;
 
   /// Empty when valid, otherwise "name = value: what is allowed".
@@ -102,6 +123,30 @@ class Preprocessor {
   std::vector<double> prefix_;     // scratch: prefix sums for dewow
   std::vector<double> picks_;      // scratch: time zero per channel
   std::vector<double> sorted_;     // scratch: picks for the median
+};
+
+/// Causal background (mean-trace) removal over the last `window` columns (step 6 above).
+/// Holds the columns of the sliding window: one instance per pipeline.
+class BackgroundRemover {
+ public:
+  /// window >= 0; 0 passes columns through unchanged.
+  explicit BackgroundRemover(int window);
+
+  /// Subtracts, in place, the mean of the last min(n, window) columns (this one included,
+  /// n = columns since the last reset) from each of the `size` values of `column`. A
+  /// column of another size than the previous one starts afresh.
+  void apply(float* column, size_t size);
+  /// Forgets every column (the pipeline's window was emptied).
+  void reset();
+  int window() const { return window_; }
+
+ private:
+  int window_;
+  size_t size_ = 0;
+  int count_ = 0;              // columns held (<= window_)
+  int head_ = 0;               // ring slot the next column goes to
+  std::vector<float> ring_;    // window_ x size_
+  std::vector<double> sum_;    // per value: sum of the held columns
 };
 
 }  // namespace edenet

@@ -75,10 +75,13 @@ class ScanPipeline {
  private:
   ResetReason checkContinuity(const Sweep& sweep, double distance_m, std::string* why) const;
   int addColumns(const Sweep& sweep, double distance_m);
+  /// Background removal on a copy of `column`, then into the window.
+  void pushColumn(const float* column, double stamp, double distance_m);
 
   Preprocessor preprocess_;
   WindowConfig config_;
   RollingWindow window_;
+  BackgroundRemover background_;
 
   // Shape and position of the previous accepted sweep.
   bool have_previous_ = false;
@@ -89,6 +92,7 @@ class ScanPipeline {
   int64_t next_grid_index_ = 0;  // distance mode: next column at index * spacing_m
 
   std::vector<float> current_, previous_, blend_;  // preprocessed columns
+  std::vector<float> column_;                      // the pushed column, background removed
 };
 
 }  // namespace edenet

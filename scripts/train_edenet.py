@@ -4,6 +4,14 @@ weights file the C++ engine runs.
 
   scripts/train_edenet.py --train RUN.h5 [RUN.h5 ...] --val-map MAP.h5 --val-query Q.h5 [...] \
       --out config/weights/edenet_grounded_v1.edenet [--minutes 35] [--seed 0]
+  scripts/train_edenet.py --train site/line*.bag --val-map site/line1*.bag --val-query site/line1*.bag \
+      --overlay config/localizer_real.yaml --set window_spacing_m=0.05 --val-radii 0.5 1 \
+      --select r@1_0.5m --init config/weights/edenet_cmu_v1.edenet --out real.edenet
+
+Inputs are export_windows files or bags (exported here with --config/--overlay/--set, the
+scan core's one implementation); bags in one folder share a metric frame (one "world").
+A validation query run that is also a validation map run is searched against the map
+without its own windows (survey lines: each line against its neighbours).
 
 Runs of the same world (the folder of their source bag) share a metric frame; every anchor
 window is paired with windows of *other* runs: the positive is the one nearest to the
@@ -13,8 +21,12 @@ negatives are the nearest in embedding space to the anchor among a pool of --poo
 farther than --neg-radius (hard negatives; the pool is re-drawn and re-embedded every
 --refresh-steps), plus one random one.
 Loss: max-margin triplet, mean over negatives of max(0, margin + d(a, p) - d(a, n)).
-Every epoch: recall@1 (3 m and 1 m) of the validation queries against the validation map,
-a checkpoint (atomic), and the best weights so far (by recall@1 at 3 m).
+Every epoch: recall@1/5/10 at each --val-radii of the validation queries against the
+validation map, each beside its chance level (the fraction of map windows within R of the
+query, averaged: what recall@1 of a random retrieval is), a checkpoint (atomic), and the
+best weights so far (by --select). A collapse warning is printed when the epoch's loss
+sits at the margin (every descriptor alike) and recall@1 is at chance.
+--init starts from existing weights (fine-tuning: their architecture, their tensors).
 """
 import argparse
 import json
@@ -31,15 +43,31 @@ from edenet.config import EdenetConfig  # noqa: E402
 from edenet.model import EDENet  # noqa: E402
 from edenet.training_data import (WindowSet, cross_run_neighbours,  # noqa: E402
                                   preprocess_for_weights)
-from edenet.weights_io import write_weights  # noqa: E402
+from edenet.weights_io import load_model, write_weights  # noqa: E402
+from evaluation import data as eval_data  # noqa: E402
 
 
-def parse():
+KS = (1, 5, 10)
+
+
+def parse(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--train", nargs="+", required=True, help="export_windows files for training")
-    p.add_argument("--val-map", nargs="+", required=True, help="validation map runs")
-    p.add_argument("--val-query", nargs="+", required=True, help="validation query runs")
+    p.add_argument("--train", nargs="+", required=True, help="export_windows files or bags for training")
+    p.add_argument("--val-map", nargs="+", required=True, help="validation map runs (.h5 or bags)")
+    p.add_argument("--val-query", nargs="+", required=True, help="validation query runs (.h5 or bags)")
     p.add_argument("--out", required=True, help="weights file to write")
+    p.add_argument("--init", default=None, metavar="W.edenet",
+                   help="start from these weights (their architecture; --filter/--no-daa are ignored)")
+    p.add_argument("--val-radii", type=float, nargs="+", default=[3.0, 1.0], help="m [3 1]")
+    p.add_argument("--select", default=None,
+                   help="validation metric that picks the weights written, e.g. r@1_0.5m [r@1 at the first radius]")
+    p.add_argument("--cache", default=os.path.expanduser("~/.cache/edenet/train_windows"),
+                   help="where bags given as inputs are exported")
+    p.add_argument("--build", default=os.path.join(eval_data.ROOT, "build"))
+    p.add_argument("--config", default=os.path.join(eval_data.ROOT, "config", "localizer.yaml"))
+    p.add_argument("--overlay", action="append", default=[], metavar="YAML", help="partial config over --config")
+    p.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE",
+                   help="export_windows override for bags")
     p.add_argument("--checkpoint", default=None, help="checkpoint path (default: OUT.ckpt)")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoint")
     p.add_argument("--minutes", type=float, default=35.0, help="wall-clock budget")
@@ -59,7 +87,11 @@ def parse():
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--curve", default=None, help="training curve PNG (default: OUT.png)")
-    return p.parse_args()
+    a = p.parse_args(argv)
+    a.select = a.select or f"r@1_{a.val_radii[0]:g}m"
+    if a.select not in {f"r@{k}_{r:g}m" for r in a.val_radii for k in KS}:
+        p.error(f"--select {a.select}: one of r@1|5|10_<R>m with R in --val-radii")
+    return a
 
 
 @torch.no_grad()
@@ -72,14 +104,74 @@ def embed(model, ws, indices, batch=64):
     return np.concatenate(out) if out else np.zeros((0, model.cfg.descriptor_dim), np.float32)
 
 
-def recall(model, val, map_idx, query_idx, radii=(3.0, 1.0), ks=(1, 5, 10)):
-    """recall@k of each query against the map: the retrieved entry within R of the truth."""
+def chance_level(query_xy, map_xy, radius, allowed=None):
+    """The fraction of the (allowed) map windows within `radius` of each query, averaged:
+    recall@1 of a retrieval that picks a map window at random."""
+    d = np.hypot(*(map_xy[None, :, :] - query_xy[:, None, :]).transpose(2, 0, 1))
+    allowed = np.ones_like(d, bool) if allowed is None else allowed
+    return float((((d <= radius) & allowed).sum(1) / np.maximum(allowed.sum(1), 1)).mean())
+
+
+def recall(model, val, map_idx, query_idx, radii=(3.0, 1.0), ks=KS):
+    """recall@k of each query against the map (the retrieved entry within R of the truth;
+    a query's own run excluded from its map) and chance_r@1_<R>m beside each radius."""
     m = embed(model, val, map_idx)
     q = embed(model, val, query_idx)
     d = ((q[:, None, :] - m[None, :, :]) ** 2).sum(-1)
-    order = np.argsort(d, axis=1)[:, :max(ks)]
+    allowed = val.run[map_idx][None, :] != val.run[query_idx][:, None]
+    d[~allowed] = np.inf
+    order = np.argsort(d, axis=1, kind="stable")[:, :max(ks)]
     err = np.hypot(*(val.xy[map_idx][order] - val.xy[query_idx][:, None, :]).transpose(2, 0, 1))
-    return {f"r@{k}_{r:g}m": float((err[:, :k] <= r).any(axis=1).mean()) for r in radii for k in ks}
+    out = {f"r@{k}_{r:g}m": float((err[:, :k] <= r).any(axis=1).mean()) for r in radii for k in ks}
+    for r in radii:
+        out[f"chance_r@1_{r:g}m"] = chance_level(val.xy[query_idx], val.xy[map_idx], r, allowed)
+    return out
+
+
+def triplet_loss(f, margin):
+    """f [B, 2 + N, d]: anchor, positive, N negatives per row; the mean over negatives of
+    max(0, margin + d(a, p) - d(a, n)). Every descriptor alike gives exactly `margin`."""
+    dp = (f[:, 0] - f[:, 1]).norm(dim=1, keepdim=True)
+    dn = (f[:, :1] - f[:, 2:]).norm(dim=2)
+    return torch.relu(margin + dp - dn).mean()
+
+
+def with_chance(scores, radii):
+    """'r@1_3m 0.412 (chance 0.031) r@5_3m ...': every recall beside its radius' chance level."""
+    return " ".join(f"r@{k}_{r:g}m {scores[f'r@{k}_{r:g}m']:.3f} (chance {scores[f'chance_r@1_{r:g}m']:.3f})"
+                    for r in radii for k in KS)
+
+
+def collapse_warning(loss, margin, scores, radii, tolerance=0.02):
+    """A warning text when the descriptors have collapsed (every window mapped alike: the
+    triplet loss stays at the margin, d(a, p) = d(a, n)) and recall@1 is no better than
+    chance at every radius; None otherwise."""
+    at_margin = abs(loss - margin) <= tolerance * margin
+    at_chance = all(scores[f"r@1_{r:g}m"] <= scores[f"chance_r@1_{r:g}m"] + 0.02 for r in radii)
+    if not (at_margin and at_chance):
+        return None
+    return (f"WARNING: collapse? loss {loss:.4f} is at the margin {margin:g} and validation recall@1 is at "
+            f"chance ({with_chance(scores, radii)}): every window gets the same descriptor; try a lower "
+            "--lr, other --init weights, or check that positives really overlap")
+
+
+def windows_files(a, paths):
+    """export_windows files for the given inputs (bags are exported into --cache)."""
+    return [eval_data.windows_of(p, a.cache, a.build, a.config, a.sets, a.overlay) for p in paths]
+
+
+def make_model(a, cfg_data):
+    """(model, note): a fresh model for the data's [C, D', L], or the --init weights
+    (which must take that input)."""
+    c, d, length = cfg_data
+    if not a.init:
+        cfg = EdenetConfig(channels=c, depth_bins=d, length=length, filter=a.filter, daa=not a.no_daa)
+        return EDENet(cfg), "new"
+    model, header = load_model(a.init)
+    shape = [model.cfg.channels, model.cfg.depth_bins, model.cfg.length]
+    if shape != [c, d, length]:
+        raise SystemExit(f"--init {a.init}: input [C, D', L] = {shape} but the training windows are {[c, d, length]}")
+    return model, f"from {a.init} (trained with preprocessing {header['preprocess']})"
 
 
 class Progress:
@@ -114,7 +206,8 @@ def plot_curve(path, history):
     ax[0].set_xlabel("step")
     ax[0].set_ylabel("triplet loss (epoch mean)")
     ax[0].grid(alpha=0.3)
-    for key, style in (("r@1_3m", "-o"), ("r@1_1m", "-s"), ("r@5_3m", "--")):
+    keys = [k for k in history[0]["val"] if k.startswith("r@1_") or k.startswith("chance_")] if history else []
+    for key, style in zip(keys, ("-o", "-s", "-^", ":", ":", ":")):
         ax[1].plot(steps, [h["val"][key] for h in history], style, ms=3, label=key.replace("_", " R="))
     ax[1].set_xlabel("step")
     ax[1].set_ylabel("validation recall")
@@ -127,25 +220,30 @@ def plot_curve(path, history):
     os.replace(tmp, path)
 
 
-def main():
-    a = parse()
+def main(argv=None):
+    a = parse(argv)
     rng = np.random.default_rng(a.seed)
     torch.manual_seed(a.seed)
     torch.set_num_threads(a.threads)
     budget_s = 60 * a.minutes
     t0 = time.time()
 
-    train = WindowSet(a.train, a.stride)
-    val = WindowSet(a.val_map + a.val_query, a.stride)
-    map_idx = np.flatnonzero(np.isin(val.run, range(len(a.val_map))))
-    query_idx = np.flatnonzero(~np.isin(val.run, range(len(a.val_map))))
+    train = WindowSet(windows_files(a, a.train), a.stride)
+    vmap, vquery = windows_files(a, a.val_map), windows_files(a, a.val_query)
+    vfiles = list(dict.fromkeys(vmap + vquery))  # a run in both is loaded once
+    val = WindowSet(vfiles, a.stride)
+    map_idx = np.flatnonzero(np.isin(val.run, [vfiles.index(p) for p in vmap]))
+    query_idx = np.flatnonzero(np.isin(val.run, [vfiles.index(p) for p in vquery]))
     query_idx = query_idx[:: max(1, len(query_idx) // 2000)]  # a fixed, bounded query set
     positives = cross_run_neighbours(train, a.pos_radius)
     anchors = np.array([i for i, p in enumerate(positives) if len(p)])
+    if len(anchors) < a.batch:
+        raise SystemExit(f"only {len(anchors)} training windows have a window of another run of their world within "
+                         f"--pos-radius {a.pos_radius} m (need at least --batch {a.batch})")
     wf0 = train.files[0]
     c, d = wf0.columns.shape[1:]
-    cfg = EdenetConfig(channels=c, depth_bins=d, length=wf0.length, filter=a.filter, daa=not a.no_daa)
-    model = EDENet(cfg)
+    model, origin = make_model(a, (c, d, wf0.length))
+    cfg = model.cfg
     opt = torch.optim.Adam(model.parameters(), lr=a.lr)
     ckpt = a.checkpoint or a.out + ".ckpt"
     state = {"step": 0, "epoch": 0, "history": [], "best": -1.0}
@@ -156,7 +254,10 @@ def main():
         state = saved["state"]
     print(f"train: {len(train)} windows in {len(train.files)} runs of {len(train.worlds)} worlds, "
           f"{len(anchors)} with a cross-run positive within {a.pos_radius} m; "
-          f"val: {len(map_idx)} map / {len(query_idx)} query windows; model {cfg.to_dict()}", flush=True)
+          f"val: {len(map_idx)} map / {len(query_idx)} query windows; model {origin} {cfg.to_dict()}", flush=True)
+    if a.init and not a.resume:
+        scores = recall(model, val, map_idx, query_idx, a.val_radii)
+        print(f"step 0 (the --init weights): {with_chance(scores, a.val_radii)}", flush=True)
 
     progress = Progress(budget_s)
     pool = table = None
@@ -179,10 +280,7 @@ def main():
                 hard = far_idx[np.argpartition(((far_f - fa) ** 2).sum(1), a.negatives)[:a.negatives]]
                 batch += [i, p] + list(hard) + [rng.choice(far_idx)]
             x = torch.from_numpy(np.stack([augment(train.window(j), rng) for j in batch]))
-            f = model(x).view(a.batch, 2 + n_neg, -1)
-            dp = (f[:, 0] - f[:, 1]).norm(dim=1, keepdim=True)
-            dn = (f[:, :1] - f[:, 2:]).norm(dim=2)
-            loss = torch.relu(a.margin + dp - dn).mean()
+            loss = triplet_loss(model(x).view(a.batch, 2 + n_neg, -1), a.margin)
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -192,24 +290,31 @@ def main():
             if time.time() - t0 > budget_s:
                 break
         state["epoch"] += 1
-        scores = recall(model, val, map_idx, query_idx)
-        state["history"].append({"epoch": state["epoch"], "step": state["step"], "loss": float(np.mean(losses)),
+        scores = recall(model, val, map_idx, query_idx, a.val_radii)
+        loss = float(np.mean(losses)) if losses else float("nan")
+        state["history"].append({"epoch": state["epoch"], "step": state["step"], "loss": loss,
                                  "val": scores, "minutes": (time.time() - t0) / 60})
-        progress.show(f"epoch {state['epoch']} loss {np.mean(losses):.4f} val {json.dumps(scores)}", force=True)
-        if scores["r@1_3m"] > state["best"]:
-            state["best"] = scores["r@1_3m"]
+        progress.show(f"epoch {state['epoch']} loss {loss:.4f} val {with_chance(scores, a.val_radii)}", force=True)
+        warning = collapse_warning(loss, a.margin, scores, a.val_radii) if losses else None
+        if warning:
+            sys.stderr.write("\n" + warning + "\n")
+            state.setdefault("warnings", []).append(f"epoch {state['epoch']}: {warning}")
+        if scores[a.select] > state["best"]:
+            state["best"] = scores[a.select]
             meta = {"trained_steps": state["step"], "epoch": state["epoch"], "val": scores,
                     "window_spacing_m": train.spacing_m(), "train_files": [os.path.basename(p) for p in a.train],
-                    "command": " ".join(sys.argv), "seed": a.seed}
+                    "command": " ".join(sys.argv), "seed": a.seed, "selected_by": a.select,
+                    "init": a.init and os.path.basename(a.init)}
             fp = write_weights(a.out, model, preprocess_for_weights(train), meta)
             state["best_fingerprint"] = fp
         save_checkpoint(ckpt, model, opt, state)
         plot_curve(a.curve or os.path.splitext(a.out)[0] + ".png", state["history"])
     sys.stderr.write("\n")
     with open(os.path.splitext(a.out)[0] + ".json", "w") as f:
-        json.dump({"history": state["history"], "best_r@1_3m": state["best"],
+        json.dump({"history": state["history"], "best": state["best"], "selected_by": a.select,
+                   "warnings": state.get("warnings", []),
                    "fingerprint": state.get("best_fingerprint"), "command": " ".join(sys.argv)}, f, indent=1)
-    print(f"best validation recall@1 (3 m): {state['best']:.3f} -> {a.out} "
+    print(f"best validation {a.select}: {state['best']:.3f} -> {a.out} "
           f"(fingerprint {state.get('best_fingerprint')}), {state['step']} steps in "
           f"{(time.time() - t0) / 60:.1f} min")
     return 0

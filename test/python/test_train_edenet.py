@@ -7,6 +7,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 import torch
 
 from test_windows_export import ROOT, export, write_survey
@@ -54,3 +55,109 @@ def test_training_writes_weights_the_engine_runs(tmp_path):
     with torch.no_grad():
         ref = model(torch.from_numpy(x)).numpy()
     np.testing.assert_allclose(cpp, ref, atol=1e-4)
+
+
+# --- validation radius, chance level, collapse warning, --init -------------------------
+
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import train_edenet  # noqa: E402
+
+
+def test_chance_level_on_a_known_layout():
+    # Map windows at x = 0..9 m; queries at 0 and 5; R = 1.5 m: 2 of 10 and 3 of 10 map
+    # windows are within R, so chance = (0.2 + 0.3) / 2 = 0.25. With the first query's own
+    # run (map windows 0-4) left out: 0 of 5 and 3 of 10 -> 0.15.
+    map_xy = np.stack([np.arange(10.0), np.zeros(10)], axis=1)
+    query_xy = np.array([[0.0, 0.0], [5.0, 0.0]])
+    assert abs(train_edenet.chance_level(query_xy, map_xy, 1.5) - 0.25) < 1e-12
+    allowed = np.ones((2, 10), bool)
+    allowed[0, :5] = False
+    assert abs(train_edenet.chance_level(query_xy, map_xy, 1.5, allowed) - 0.15) < 1e-12
+
+
+class _Layout:
+    """A WindowSet stand-in: two runs (lines 0.2 m apart) of 30 windows, 0.5 m apart."""
+
+    def __init__(self):
+        x = np.tile(np.arange(30) * 0.5, 2)
+        self.xy = np.stack([x, np.repeat([0.0, 0.2], 30)], axis=1)
+        self.run = np.repeat([0, 1], 30)
+
+    def batch(self, idx):
+        # "windows" that encode their along-line position: a working descriptor
+        return np.stack([np.full((1, 4, 4), self.xy[i, 0], np.float32) for i in idx])
+
+
+class _Constant(torch.nn.Module):
+    """A collapsed model: the same descriptor for every window."""
+    cfg = type("cfg", (), {"descriptor_dim": 8})
+
+    def forward(self, x):
+        return torch.nn.functional.normalize(torch.ones(len(x), 8), dim=1)
+
+
+class _Position(torch.nn.Module):
+    """A working model: a descriptor that varies with the window's position."""
+    cfg = type("cfg", (), {"descriptor_dim": 2})
+
+    def forward(self, x):
+        v = x.reshape(len(x), -1)[:, :1] / 15.0
+        return torch.cat([torch.cos(v), torch.sin(v)], dim=1)
+
+
+def test_collapse_warning_fires_on_a_constant_descriptor_model():
+    layout, margin = _Layout(), 0.3
+    idx = np.arange(60)
+    scores = train_edenet.recall(_Constant(), layout, idx, idx, radii=(0.5,))
+    # all distances tie: the first map window of the other line is retrieved for every query
+    assert scores["chance_r@1_0.5m"] == pytest.approx(1 / 30)  # only the same x is within 0.5 m
+    assert scores["r@1_0.5m"] <= scores["chance_r@1_0.5m"] + 0.02
+    loss = float(train_edenet.triplet_loss(_Constant()(torch.zeros(4 * 6, 1)).view(4, 6, -1), margin))
+    assert loss == pytest.approx(margin)
+    warning = train_edenet.collapse_warning(loss, margin, scores, (0.5,))
+    assert warning and "collapse" in warning and "chance" in warning
+    good = train_edenet.recall(_Position(), layout, idx, idx, radii=(0.5,))
+    assert good["r@1_0.5m"] == 1.0  # the other line's window at the same x
+    assert train_edenet.collapse_warning(0.05, margin, good, (0.5,)) is None
+    assert train_edenet.collapse_warning(loss, margin, good, (0.5,)) is None  # recall far above chance
+
+
+def test_init_reproduces_the_loaded_weights_descriptors_at_step_0(tmp_path):
+    from edenet.config import EdenetConfig
+    from edenet.fixtures import randomize_weights
+    from edenet.model import EDENet
+    from edenet.weights_io import default_preprocess, write_weights
+    world = tmp_path / "world_3"
+    world.mkdir()
+    files = []
+    for name, speed in (("a", 2.0), ("b", 2.5)):
+        bag = str(world / f"{name}.bag")
+        write_survey(bag, speed=speed, seconds=8.0)
+        out = tmp_path / name
+        out.mkdir()
+        wf, _ = export(out, bag, "window_spacing_m=0.05")
+        files.append(wf.path)
+    from edenet.windows import WindowFile
+    wf = WindowFile(files[1])
+    c, d = wf.columns.shape[1:]
+    init = randomize_weights(EDENet(EdenetConfig(channels=c, depth_bins=d, length=wf.length,
+                                                 kernel_sizes=[9, 5], directions=8)), seed=5)
+    init_path = str(tmp_path / "init.edenet")
+    write_weights(init_path, init, default_preprocess(d), {"window_spacing_m": 0.05})
+    weights = str(tmp_path / "tuned.edenet")
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "train_edenet.py"),
+                        "--train", *files, "--val-map", files[0], "--val-query", files[1], "--out", weights,
+                        "--init", init_path, "--epochs", "1", "--steps-per-epoch", "0", "--batch", "2",
+                        "--stride", "0.25", "--threads", "1", "--val-radii", "1", "0.5", "--select", "r@5_1m"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "step 0 (the --init weights)" in r.stdout and "(chance " in r.stdout
+    tuned, header = load_model(weights)
+    assert header["arch"]["kernel_sizes"] == [9, 5] and header["meta"]["selected_by"] == "r@5_1m"
+    x = torch.from_numpy(np.stack([wf.window(int(e)) for e in wf.valid_ends()[:4]]))
+    init.eval()
+    tuned.eval()
+    with torch.no_grad():
+        np.testing.assert_array_equal(tuned(x).numpy(), init(x).numpy())
+    log = json.load(open(str(tmp_path / "tuned.json")))
+    assert "chance_r@1_1m" in log["history"][0]["val"] and "r@5_0.5m" in log["history"][0]["val"]

@@ -85,3 +85,10 @@ eval-nodelet: build
 	$(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --worlds 101 --out docs/results/grounded_v1_nodelet \
 	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --set window_spacing_m=0.05 --utm-zone 19N \
 	  --methods edenet --online nodelet
+
+# make eval-real: the real-grid benchmark (config/suites/real_grids_v1.yaml: adjacent-line
+# revisits on the survey grids in ../shared/data/real; ~15 min) -> docs/results/real_grids_v1/
+# (results.json, table.md, one evaluate.py folder per site and method).
+.PHONY: eval-real
+eval-real: build
+	$(PY) scripts/evaluation/real_grids.py config/suites/real_grids_v1.yaml --out docs/results/real_grids_v1

@@ -7,6 +7,9 @@ ablations, DEC, raw NCC) on the scan core's windows, plus the online localizer's
       --set window_spacing_m=0.05 --utm-zone 19N [--methods ncc,dec,edenet] [--weights LABEL=W.edenet]
   scripts/evaluate.py --map MAP.bag [MAP2.bag] --query Q.bag [...] --out DIR      # own bags
   scripts/evaluate.py --map-file MAP.h5 --query Q.bag --out DIR   # a build_map file: its source bags
+  scripts/evaluate.py --map L1.bag L2.bag L3.bag --query L1.bag L2.bag L3.bag --leave-own-run-out \
+      --condition site --radii 0.5 1 --out DIR       # survey lines: each line against the others
+  scripts/evaluate.py --groups GROUPS.yaml --out DIR  # several maps, each with its own queries
 
 Bags are exported with export_windows (the same scan core and windows as build_map and
 the localizer) into --cache; an export_windows .h5 may be given instead of a bag. A
@@ -39,6 +42,14 @@ def parse(argv=None):
     src.add_argument("--map", nargs="+", default=[], help="map bag(s) or export_windows .h5")
     src.add_argument("--map-file", help="a build_map file: its source bags are the map")
     src.add_argument("--query", nargs="+", default=[], help="query bag(s) (with ground truth) or .h5")
+    src.add_argument("--groups", help="yaml: a list of {name, map: [paths], queries: [{path, condition}]}, "
+                                      "one map (and its own queries) each; relative paths from the yaml's folder")
+    src.add_argument("--condition", default=None,
+                     help="table column of every --query run (default: from each run's name); runs of one "
+                          "column are pooled")
+    src.add_argument("--leave-own-run-out", action="store_true",
+                     help="a query run that is also a map run is searched against the map without its own "
+                          "windows (survey grids: each line against the other lines)")
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--methods", default="ncc,dec,edenet", help="comma list: ncc, dec and EDENet labels")
     p.add_argument("--weights", action="append", default=[], metavar="LABEL=W.edenet",
@@ -51,8 +62,8 @@ def parse(argv=None):
     p.add_argument("--build", default=os.path.join(data.ROOT, "build"))
     p.add_argument("--config", default=os.path.join(data.ROOT, "config", "localizer.yaml"))
     p.add_argument("--overlay", action="append", default=[], metavar="YAML",
-                   help="partial config over --config for build_map / localize_bag (config/localizer_cmu.yaml "
-                        "with the cmu weights)")
+                   help="partial config over --config for export_windows / build_map / localize_bag "
+                        "(config/localizer_cmu.yaml with the cmu weights, config/localizer_real.yaml for real grids)")
     p.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE",
                    help="config override for export_windows / build_map / localize_bag")
     p.add_argument("--online", choices=["auto", "on", "off", "nodelet"], default="auto",
@@ -70,8 +81,8 @@ def parse(argv=None):
                    help="keep each method's retrievals in --cache and reuse them when nothing changed")
     p.add_argument("--title", default=None, help="name of the data in the table header")
     a = p.parse_args(argv)
-    if not a.suite and not ((a.map or a.map_file) and a.query):
-        p.error("give --suite, or --map/--map-file and --query")
+    if not a.suite and not a.groups and not ((a.map or a.map_file) and a.query):
+        p.error("give --suite, --groups, or --map/--map-file and --query")
     return a
 
 
@@ -105,8 +116,11 @@ def groups_of(a):
             keep = {f"world_{w}" for w in a.worlds.split(",")}
             groups = [g for g in groups if g[0] in keep]
         return groups, manifest
+    if a.groups:
+        return data.groups_file(a.groups), None
     maps = data.map_sources(a.map_file) if a.map_file else a.map
-    queries = [(q, data.condition_of({"run": os.path.basename(q).rsplit(".", 1)[0]})) for q in a.query]
+    queries = [(q, a.condition or data.condition_of({"run": os.path.basename(q).rsplit(".", 1)[0]}))
+               for q in a.query]
     return [("own", maps, queries)], None
 
 
@@ -128,6 +142,16 @@ def query_windows(ws, run, a):
     """Window indices of one query run, every --query-stride metres."""
     idx = np.flatnonzero(ws.run == run)
     return idx[::max(1, int(round(a.query_stride / a.stride)))]
+
+
+def run_files(maps, queries):
+    """(unique export paths, map run indices, query run index per query): a query that is
+    also a map run is one run of the WindowSet, loaded once."""
+    files = list(dict.fromkeys(maps))
+    for q in queries:
+        if q not in files:
+            files.append(q)
+    return files, list(range(len(dict.fromkeys(maps)))), [files.index(q) for q in queries]
 
 
 def window_digest(wf):
@@ -167,25 +191,34 @@ def retrieval_cache(a, key, value=None):
 def evaluate_group(a, world, maps, queries, specs, progress, keep):
     """Rows (one per method x query run) of one map and its queries; keeps per-query data
     for the plots in `keep`."""
-    paths = [data.windows_of(p, a.cache, a.build, a.config, a.sets) for p in maps]
+    paths = [data.windows_of(p, a.cache, a.build, a.config, a.sets, a.overlay) for p in maps]
     qpaths = []
     for i, (q, _) in enumerate(queries):
         progress(f"{world}: exporting windows", i, len(queries), force=True)
-        qpaths.append(data.windows_of(q, a.cache, a.build, a.config, a.sets))
-    ws = WindowSet(paths + qpaths, a.stride)
-    map_idx = np.flatnonzero(ws.run < len(paths))
-    for r, p in enumerate(paths + qpaths):
+        qpaths.append(data.windows_of(q, a.cache, a.build, a.config, a.sets, a.overlay))
+    files, map_runs, q_runs = run_files(paths, qpaths)
+    ws = WindowSet(files, a.stride)
+    map_idx = np.flatnonzero(np.isin(ws.run, map_runs))
+    for r, p in enumerate(files):
         if not (ws.run == r).any():
             raise ValueError(f"{p}: no full window with a position (window_resets "
                              f"{ws.files[r].attrs.get('window_resets')}; see export_windows' settings)")
     map_xy = ws.xy[map_idx]
+    # Per query run: the map rows it may retrieve (all, or all but its own run's).
+    allowed = {r: (ws.run[map_idx] != q_runs[r]) if a.leave_own_run_out else np.ones(len(map_idx), bool)
+               for r in range(len(queries))}
+    for r in allowed:
+        if not allowed[r].any():
+            raise ValueError(f"{qpaths[r]}: the map holds no other run to search (--leave-own-run-out)")
     rows = []
     chance = {}
     digests = [window_digest(wf) for wf in ws.files] if a.reuse else [""] * len(ws.files)
+    map_digests = [digests[r] for r in map_runs]
     for r, (q, cond) in enumerate(queries):
-        q_idx = query_windows(ws, len(paths) + r, a)
-        foot = metrics.route_reference(ws.xy[q_idx], map_xy)
-        chance[r] = {f"{pre}chance_r@{k}_{rad:g}m": metrics.chance_recall(ref, map_xy, rad, k)
+        q_idx = query_windows(ws, q_runs[r], a)
+        mxy = map_xy[allowed[r]]
+        foot = metrics.route_reference(ws.xy[q_idx], mxy)
+        chance[r] = {f"{pre}chance_r@{k}_{rad:g}m": metrics.chance_recall(ref, mxy, rad, k)
                      for pre, ref in (("", ws.xy[q_idx]), ("route_", foot)) for rad in a.radii for k in report.KS}
         chance[r]["reachable_3m"] = float((np.hypot(*(foot - ws.xy[q_idx]).T) <= 3.0).mean())
         chance[r]["lateral_offset_p50_m"] = float(np.median(np.hypot(*(foot - ws.xy[q_idx]).T)))
@@ -197,9 +230,10 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
         t0 = time.time()
         fm = None
         for r, (q, cond) in enumerate(queries):
-            q_idx = query_windows(ws, len(paths) + r, a)
-            name = run_name(ws.files[len(paths) + r])
-            key = cache_key(a, label, weights, digests[:len(paths)] + [digests[len(paths) + r]])
+            q_idx = query_windows(ws, q_runs[r], a)
+            name = run_name(ws.files[q_runs[r]])
+            key = cache_key(a, label, weights, map_digests + [digests[q_runs[r]]] +
+                            (["leave-own-run-out"] if a.leave_own_run_out else []))
             hit = retrieval_cache(a, key)
             if hit is not None:
                 top, score = hit
@@ -208,11 +242,12 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
                 if fm is None:
                     progress(f"{world} {label}: map features ({len(map_idx)} windows)", force=True)
                     fm = method.features(ws, map_idx)
-                top, score = retrieve(method, ws, fm, q_idx, a.top,
+                top, score = retrieve(method, ws, fm, q_idx, a.top, allowed=allowed[r],
                                       progress=lambda d, n=len(q_idx), t=f"{world} {label} {name}": progress(t, d, n))
                 retrieval_cache(a, key, (top, score))
             err = metrics.retrieval_errors(ws.xy[q_idx], map_xy, top)
-            row = {"world": world, "query": name, "condition": cond, "method": label, "queries": int(len(q_idx))}
+            row = {"world": world, "query": name, "condition": cond, "method": label, "queries": int(len(q_idx)),
+                   "map_windows": int(allowed[r].sum())}
             row.update(metrics.recall_at(err, a.radii, report.KS))
             route_err = metrics.retrieval_errors(chance[r]["_foot"], map_xy, top)
             row.update({"route_" + key: v for key, v in metrics.recall_at(route_err, a.radii, report.KS).items()})
@@ -324,7 +359,7 @@ def pooled_online(rows):
     return out
 
 
-def make_plots(a, keep, online_series):
+def make_plots(a, keep, online_series, pool_all=False):
     cat = np.concatenate
     main_radius = a.radii[0]
     for rad in a.radii:
@@ -332,6 +367,9 @@ def make_plots(a, keep, online_series):
         for label, per in keep.items():
             for cond, k in per.items():
                 curves.setdefault(cond, {})[label] = k["curves"][rad] / k["n"]
+            if pool_all and len(per) > 1:  # the pooled panel: every query of the method
+                curves.setdefault(report.POOLED, {})[label] = (sum(k["curves"][rad] for k in per.values()) /
+                                                               sum(k["n"] for k in per.values()))
         plots.recall_curves(os.path.join(a.out, f"recall_curves_{rad:g}m.png"), curves, rad)
     for label, per in keep.items():
         panels = {c: (k["xy"][0], k["err"][0]) for c, k in per.items()}  # first world's runs
@@ -361,11 +399,11 @@ def main(argv=None):
     keep, rows = {}, []
     for world, maps, queries in groups:
         rows += evaluate_group(a, world, maps, queries, specs, progress, keep)
-    pooled = report.pooled(rows)
+    pooled = report.pooled(rows, pool_all=manifest is None)
     use_online = a.online in ("on", "nodelet") or (a.online == "auto" and online.available(a.build))
     online_rows, online_series, online_errors = run_online(a, groups, specs, progress) if use_online else ([], {}, [])
     online_pooled = pooled_online(online_rows) if online_rows else {}
-    make_plots(a, keep, online_series)
+    make_plots(a, keep, online_series, pool_all=manifest is None)
     title = a.title or (f"{manifest['suite']} (version {manifest['version']}, {a.subset} worlds "
                         f"{', '.join(g[0] for g in groups)})" if manifest else "own bags")
     labels = {lbl: report.LABELS.get(lbl, lbl) for lbl, _, _ in specs}
@@ -375,6 +413,7 @@ def main(argv=None):
         "command": " ".join([os.path.relpath(sys.argv[0], data.ROOT) if sys.argv[0] else "evaluate.py"]
                             + (argv if argv is not None else sys.argv[1:])),
         "map_stride_m": a.stride, "query_stride_m": a.query_stride, "radii_m": a.radii, "sets": a.sets,
+        "leave_own_run_out": a.leave_own_run_out,
         "overlays": a.overlay,
         "methods": {lbl: {"kind": kind, "label": labels[lbl], "weights": w and os.path.relpath(w, data.ROOT)}
                     for lbl, kind, w in specs},

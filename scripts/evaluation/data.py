@@ -2,6 +2,7 @@
 builder and the localizer run, so every method sees the same windows); an export_windows
 file (.h5) is taken as it is. Suites (scripts/generate_suite.py) are read from their
 manifest."""
+import hashlib
 import os
 import subprocess
 
@@ -28,18 +29,23 @@ def run_tool(build, name, args):
     return r.stdout
 
 
-def export_bag(bag, cache, build, config, sets):
+def export_bag(bag, cache, build, config, sets, overlays=()):
     """The window file of `bag` in `cache` (<cache>/<world folder>/<run>.h5), exported again
-    when the bag or the settings are newer."""
+    when the bag or the settings (config, overlays, --set values) are newer."""
     bag = os.path.abspath(bag)
     out = os.path.join(cache, os.path.basename(os.path.dirname(bag)), os.path.basename(bag)[:-4] + ".h5")
     stamp = out + ".settings"
-    settings = f"config={os.path.abspath(config)} mtime={os.path.getmtime(config)} set={' '.join(sets)}\n"
+    settings = f"config={os.path.abspath(config)} mtime={os.path.getmtime(config)} set={' '.join(sets)}"
+    for o in overlays:
+        settings += f" overlay={os.path.abspath(o)} sha256={hashlib.sha256(open(o, 'rb').read()).hexdigest()}"
+    settings += "\n"
     fresh = (os.path.exists(out) and os.path.getmtime(out) > os.path.getmtime(bag)
              and os.path.exists(stamp) and open(stamp).read() == settings)
     if not fresh:
         os.makedirs(os.path.dirname(out), exist_ok=True)
         args = ["--bag", bag, "--out", out, "--config", config, "--quiet"]
+        for o in overlays:
+            args += ["--overlay", o]
         for kv in sets:
             args += ["--set", kv]
         run_tool(build, "export_windows", args)
@@ -48,8 +54,8 @@ def export_bag(bag, cache, build, config, sets):
     return out
 
 
-def windows_of(path, cache, build, config, sets):
-    return path if path.endswith(".h5") else export_bag(path, cache, build, config, sets)
+def windows_of(path, cache, build, config, sets, overlays=()):
+    return path if path.endswith(".h5") else export_bag(path, cache, build, config, sets, overlays)
 
 
 def map_sources(map_file):
@@ -67,6 +73,26 @@ def condition_of(run):
         return "multi-lane"
     cond = run.get("condition") or next((c for c in ("sunny", "rainy", "snowy") if c in name), None)
     return f"sunny/{cond}" if cond else name
+
+
+def groups_file(path):
+    """[(name, [map paths], [(query path, condition), ...]), ...] from a groups yaml: a
+    list of {name, map: [paths], queries: [{path, condition}]} (paths relative to the
+    yaml's folder unless absolute)."""
+    with open(path) as f:
+        spec = yaml.safe_load(f)
+    base = os.path.dirname(os.path.abspath(path))
+    def full(p):
+        return p if os.path.isabs(p) else os.path.join(base, p)
+    groups = []
+    for g in spec:
+        unknown = set(g) - {"name", "map", "queries"}
+        if unknown or not g.get("map") or not g.get("queries"):
+            raise ValueError(f"{path}: group {g.get('name')!r} needs name, map, queries (unknown keys "
+                             f"{sorted(unknown)})")
+        groups.append((str(g["name"]), [full(p) for p in g["map"]],
+                       [(full(q["path"]), str(q.get("condition", g["name"]))) for q in g["queries"]]))
+    return groups
 
 
 def suite_groups(suite_dir, subset="test"):

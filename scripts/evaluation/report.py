@@ -12,7 +12,8 @@ KS = (1, 5, 10)
 # suite's training worlds, 12 epochs x 300 steps, seed 0; the weights file is in results.json.
 LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)", "edenet": "EDENet (3600 steps)",
           "edenet_conv": "EDENet, conv instead of Gabor (3600 steps)",
-          "edenet_nodaa": "EDENet, no DAA (3600 steps)"}
+          "edenet_nodaa": "EDENet, no DAA (3600 steps)",
+          "edenet_cmu": "EDENet, cmu weights (simulated 500 MHz)", "edenet_real": "EDENet, trained on real lines"}
 
 
 def pool(rows, keys):
@@ -24,8 +25,12 @@ def pool(rows, keys):
     return out
 
 
-def pooled(per_run):
-    """{method: {condition: pooled recall}} from the per-query-run rows."""
+POOLED = "all queries"
+
+
+def pooled(per_run, pool_all=False):
+    """{method: {condition: pooled recall}} from the per-query-run rows; with pool_all and
+    more than one condition also POOLED, every query run of the method together."""
     keys = [k for k in per_run[0] if "r@" in k or k in ("reachable_3m", "lateral_offset_p50_m")] if per_run else []
     out = {}
     for m in dict.fromkeys(r["method"] for r in per_run):
@@ -34,6 +39,8 @@ def pooled(per_run):
             rows = [r for r in per_run if r["method"] == m and r["condition"] == c]
             if rows:
                 out[m][c] = pool(rows, keys)
+        if pool_all and len(out[m]) > 1:
+            out[m][POOLED] = pool([r for r in per_run if r["method"] == m], keys)
     return out
 
 

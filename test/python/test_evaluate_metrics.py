@@ -138,3 +138,43 @@ def test_online_table_layout():
     assert t[0] == "| online | sunny/sunny | multi-lane |"
     assert t[3] == "| error p50 / p95 / p99 (m) | 1.00 / 2.00 / 3.00 | 1.00 / 2.00 / 3.00 |"
     assert t[4] == "| time to first fix (s, from the first output) | – | – |"
+
+
+def test_leave_own_run_out_searches_only_the_other_runs_and_pools_them():
+    """Three identical 'lines' 1 m apart: with its own run in the map every query finds
+    itself (0 m); left out, the nearest allowed window is a neighbour line 1 m away, so
+    recall@1 is 0 at R = 0.5 m and 1 at R = 1 m; the pooled column holds all queries."""
+    import evaluate
+    from evaluation import report
+    from evaluation.methods import retrieve
+
+    class Lines:
+        xy = np.stack([np.tile(np.arange(10.0), 3), np.repeat([0.0, 1.0, 2.0], 10)], axis=1)
+        run = np.repeat([0, 1, 2], 10)
+
+        def batch(self, idx):  # the same texture (one-hot of x) on every line, plus a small
+            e = np.eye(10, dtype=np.float32)  # line-specific term: a run matches itself best
+            return np.stack([e[int(self.xy[i, 0])] + 0.3 * e[(int(self.xy[i, 0]) + 1 + self.run[i]) % 10]
+                             for i in idx])
+
+    class Method:
+        def features(self, ws, idx):
+            return ws.batch(idx)
+
+    ws, m = Lines(), Method()
+    feats = m.features(ws, np.arange(30))
+    q = np.arange(10, 20)  # line 1
+    top, _ = retrieve(m, ws, feats, q, k=3)
+    assert (top[:, 0] == q).all()  # itself
+    top, _ = retrieve(m, ws, feats, q, k=3, allowed=ws.run != 1)
+    assert set(ws.run[top[:, :2]].ravel()) == {0, 2}  # the two neighbour lines, never its own
+    err = metrics.retrieval_errors(ws.xy[q], ws.xy, top)
+    r = metrics.recall_at(err, (0.5, 1.0), (1,))
+    assert r == {"r@1_0.5m": 0.0, "r@1_1m": 1.0}
+    files, map_runs, q_runs = evaluate.run_files(["a.h5", "b.h5"], ["b.h5", "c.h5"])
+    assert files == ["a.h5", "b.h5", "c.h5"] and map_runs == [0, 1] and q_runs == [1, 2]
+    rows = [{"method": "ncc", "condition": c, "queries": n, "r@1_1m": v}
+            for c, n, v in (("site a", 10, 1.0), ("site a cross-day", 30, 0.0))]
+    pooled = report.pooled(rows, pool_all=True)["ncc"]
+    assert pooled[report.POOLED]["r@1_1m"] == 0.25 and pooled[report.POOLED]["queries"] == 40
+    assert report.POOLED not in report.pooled(rows)["ncc"]

@@ -43,16 +43,19 @@ class Similarity:
         return out[0, :, :, 0].numpy()
 
 
-def retrieve(method, ws, map_features, query_idx, k=25, chunk=512, progress=None):
+def retrieve(method, ws, map_features, query_idx, k=25, chunk=512, progress=None, allowed=None):
     """[Q, k] indices into the map's feature rows (best first) and their scores, chunked
     over the queries so a method with wide features (NCC: every value of the window)
-    fits in memory."""
-    k = min(k, len(map_features))
+    fits in memory. `allowed` (bool per map row, default all) limits the search to those
+    rows (e.g. every run but the query's own)."""
+    allowed = np.ones(len(map_features), bool) if allowed is None else np.asarray(allowed, bool)
+    k = min(k, int(allowed.sum()))
     similarity = Similarity(map_features)
     top = np.zeros((len(query_idx), k), dtype=np.int64)
     score = np.zeros((len(query_idx), k), dtype=np.float32)
     for s in range(0, len(query_idx), chunk):
         sim = similarity(method.features(ws, query_idx[s:s + chunk]))
+        sim[:, ~allowed] = -np.inf
         part = np.argpartition(-sim, k - 1, axis=1)[:, :k]
         ps = np.take_along_axis(sim, part, axis=1)
         order = np.argsort(-ps, axis=1, kind="stable")

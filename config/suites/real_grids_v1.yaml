@@ -1,0 +1,78 @@
+# Real survey grids as a place-recognition benchmark (make eval-real; runner
+# scripts/evaluation/real_grids.py; protocol and results in docs/evaluation.md, "Real grids").
+#
+# Adjacent-line revisit: parallel lines 0.2-0.25 m apart see almost the same ground, so a
+# window of line k must be found in line k +- 1 at the same along-line position. Per site
+# and method: map = every test line but the query line (evaluate.py --leave-own-run-out),
+# queries = every window of each test line, query_stride_m apart; a retrieval is correct
+# when its window's position is within R (2-D) of the query's. Train and test lines are
+# disjoint; settings (window, preprocessing overlay) were chosen on the train lines only
+# (real_grids.py --subset train).
+suite: real_grids
+version: 1
+data: ../shared/data/real          # from the repository root (shared/, not in the repository)
+radii: [0.5, 1.0]
+query_stride_m: 0.5
+# Export settings for the non-learned rows (ncc, dec) and weights trained on real lines:
+# config/localizer.yaml + this overlay + each site's `sets`.
+real_overlay: config/localizer_real.yaml
+
+sites:
+  gpr-o:
+    title: GPR-O example1 (pulseEKKO 100 MHz, 0.2 m lines, 0.05 m step)
+    file: NSGeophysics_GPR-O/example1/XLINE{line:02d}.DT1
+    step_m: 0.05             # positions the runner writes: x = trace index x step_m,
+    line_spacing_m: 0.2      #   y = line x line_spacing_m (all lines run along +x from 0)
+    train: [0, 14]
+    test: [15, 24]
+    # One command per line ({input}: the line's file, {positions}: the E N Z rows above,
+    # {out}: the bag). A grid-aware import replaces this one line.
+    import: import_gpr --out {out} {input} --positions {positions} --odometry-from-positions --trace-rate 10
+    map_stride_m: 0.1        # map windows (the reference: every 2nd trace)
+    sets: [window_spacing_m=0.05, window_length=40]   # 2 m windows
+  gpr-seal:
+    title: GPR_SEAL beach (ImpulseRadar 300 MHz, 0.2 m lines, 0.018325 m step)
+    file: jhunziker_GPR_SEAL/beach/beach_{line:04d}_0.iprh
+    step_m: 0.018325
+    line_spacing_m: 0.2      # line k at y = 0.2 (k - 1)
+    train: [1, 24]
+    test: [25, 40]
+    import: null
+    needs: the ImpulseRadar .iprh/.iprb reader of import_gpr (not merged yet)
+    map_stride_m: 0.037
+    sets: [window_spacing_m=0.02, window_length=100]
+  flagogna:
+    title: RGPR flagogna (pulseEKKO 100 MHz, 0.25 m lines, 0.25 m step, 3 days)
+    file: emanuelhuber_RGPR_develop/flagogna_raw/XLINE{line:03d}.DT1
+    step_m: 0.25
+    line_spacing_m: 0.25
+    # Positions: the topo files (N, E per trace: line k at N = 0.25 k). The survey went
+    # back and forth: every .HD but XLINE001's says 0 -> ~49 m, yet odd lines correlate
+    # with their even neighbours at 0.82-0.91 only when reversed (0.06-0.17 as recorded;
+    # measured on train lines 0-7, 21-22, 40-42), and then align to 1.25 m as the topo
+    # E ranges say (-0.5 .. 48.75 even, 0.75 .. 50 odd). So the odd lines' traces are fed
+    # in reverse order (a copy of the DT1 in the cache), every line running +E, and the
+    # topo rows (ascending E) then belong to them as given. A window of a line walked the
+    # other way is the mirror image of its neighbour's: no method here searches mirrored
+    # windows (a localizer meeting its map in the opposite direction would need that).
+    topo: emanuelhuber_RGPR_develop/flagogna_raw/topo_XLINE{line:03d}.txt
+    reversed_lines: odd
+    train: [0, 59]
+    test: [60, 103]
+    import: import_gpr --out {out} {input} --positions {positions} --odometry-from-positions --trace-rate 10
+    map_stride_m: 0.5
+    sets: [window_spacing_m=0.25, window_length=20]   # 5 m windows
+    # Cross-day column: each test line with a neighbour (k +- 1) recorded on another day
+    # (the date is line 3 of the .HD), against a map of only the test lines of other days.
+    cross_day: true
+
+# Rows. config real: config/localizer.yaml + real_overlay + the site's sets; shipped: the
+# weights' own preprocessing and window (config/localizer.yaml, their window_spacing_m).
+methods:
+  - {label: ncc, config: real}
+  - {label: dec, config: real}
+  - {label: edenet_cmu, weights: config/weights/edenet_cmu_v1.edenet, config: shipped}
+  # EDENet trained on the train lines of the sites (docs/edenet.md, "Real grids"); the row
+  # is skipped while the file does not exist.
+  - {label: edenet_real, weights: config/weights/edenet_real_v1.edenet, config: real,
+     sets: [window_spacing_m=0.05, window_length=100]}

@@ -1,0 +1,286 @@
+#!/usr/bin/python3
+"""The real-grid benchmark (config/suites/real_grids_v1.yaml; make eval-real): imports each
+site's lines with the suite's one import command per site, runs evaluate.py on the
+adjacent-line revisit protocol for every method row, the plain reference NCC
+(shared/tools/reference_ncc.py) beside it, and writes results.json + table.md.
+
+  scripts/evaluation/real_grids.py config/suites/real_grids_v1.yaml --out docs/results/real_grids_v1
+  scripts/evaluation/real_grids.py SUITE --subset train --out /tmp/train_scan \\
+      --methods ncc --set crop_end_ns=100      # choosing settings: train lines only
+
+--subset train runs the same protocol on the train lines (the only lines settings may be
+chosen on); --set/--overlay add to every non-shipped row's export settings.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import time
+
+import yaml
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+from evaluation import data, report  # noqa: E402
+
+ROOT = data.ROOT
+REFERENCE = os.path.join(ROOT, "..", "shared", "tools", "reference_ncc.py")
+
+
+def parse(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("suite", help="config/suites/real_grids_v1.yaml")
+    p.add_argument("--out", required=True)
+    p.add_argument("--subset", choices=["test", "train"], default="test")
+    p.add_argument("--sites", default="", help="comma list (default all)")
+    p.add_argument("--methods", default="", help="comma list of row labels (default all)")
+    p.add_argument("--cache", default=os.path.expanduser("~/.cache/edenet/real_grids"))
+    p.add_argument("--build", default=os.path.join(ROOT, "build"))
+    p.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE",
+                   help="added to the export settings of every row with config real")
+    p.add_argument("--overlay", action="append", default=[], help="added after the suite's real overlay")
+    p.add_argument("--no-reference", action="store_true", help="skip the plain reference NCC")
+    p.add_argument("--threads", type=int, default=1)
+    return p.parse_args(argv)
+
+
+def lines_of(site, subset):
+    lo, hi = site[subset]
+    return list(range(lo, hi + 1))
+
+
+def hd_date(path):
+    """Line 3 of a pulseEKKO .HD: the survey date (CR CR LF line ends are common)."""
+    with open(re.sub(r"\.DT1$", ".HD", path, flags=re.I), "rb") as f:
+        text = f.read().decode("latin-1").replace("\r", "\n")
+    rows = [r.strip() for r in text.split("\n") if r.strip()]
+    return rows[2] if len(rows) > 2 else ""
+
+
+def import_lines(name, site, lines, data_dir, cache, build):
+    """{line: bag} with the site's import command; the positions file per line holds
+    x = trace index x step_m, y = line x spacing (one E N Z row per trace). A bag newer
+    than its input and command is kept."""
+    folder = os.path.join(cache, "bags", name)
+    os.makedirs(folder, exist_ok=True)
+    bags = {}
+    for k in lines:
+        src = os.path.join(data_dir, site["file"].format(line=k))
+        out = os.path.join(folder, f"line{k:03d}.bag")
+        cmd = site["import"]
+        stamp = out + ".cmd"
+        key = cmd + repr(sorted((kk, v) for kk, v in site.items() if kk in ("topo", "reversed_lines", "step_m",
+                                                                        "line_spacing_m")))
+        if os.path.exists(out) and os.path.exists(stamp) and open(stamp).read() == key and \
+                os.path.getmtime(out) > os.path.getmtime(src):
+            bags[k] = out
+            continue
+        if site.get("reversed_lines") == ("odd" if k % 2 else "even"):
+            src = reversed_copy(src, os.path.join(folder, "reversed"))
+        positions = os.path.join(folder, f"line{k:03d}_positions.txt")
+        with open(positions, "w") as f:
+            for x, y in line_positions(site, k, src, data_dir):
+                f.write(f"{x:.6f} {y:.6f} 0\n")
+        argv = cmd.format(out=out, input=src, positions=positions).split()
+        data.run_tool(build, argv[0], argv[1:])
+        with open(stamp, "w") as f:
+            f.write(key)
+        bags[k] = out
+    return bags
+
+
+def line_positions(site, k, src, data_dir):
+    """(x, y) per trace of line k. Default: x = trace index x step_m from 0, y = line x
+    line_spacing_m. With `topo` (a file of `N,E,Z` rows per trace): x = E, y = N."""
+    n = trace_count(src)
+    topo = site.get("topo")
+    if not topo:
+        y = site["line_spacing_m"] * (k - site.get("first_line", 0))
+        return [(i * site["step_m"], y) for i in range(n)]
+    import numpy as np
+    rows = np.loadtxt(os.path.join(data_dir, topo.format(line=k)), delimiter=",", skiprows=1, ndmin=2)
+    if len(rows) != n:
+        raise ValueError(f"{topo.format(line=k)}: {len(rows)} rows for {n} traces")
+    return [(float(e), float(nn)) for nn, e in rows[:, :2]]
+
+
+def reversed_copy(path, folder):
+    """A copy of a DT1 (+ its .HD) with the trace records in reverse order: a line walked
+    the other way, fed as if walked like its neighbours (the import's --trace-rate gives
+    the stamps, so the trace headers' clock is not used)."""
+    import shutil
+    os.makedirs(folder, exist_ok=True)
+    out = os.path.join(folder, os.path.basename(path))
+    if not (os.path.exists(out) and os.path.getmtime(out) > os.path.getmtime(path)):
+        n = trace_count(path)
+        raw = open(path, "rb").read()
+        rec = len(raw) // n
+        with open(out + ".tmp", "wb") as f:
+            f.write(b"".join(raw[i * rec:(i + 1) * rec] for i in reversed(range(n))))
+        os.replace(out + ".tmp", out)
+        hd = re.sub(r"\.DT1$", ".HD", path, flags=re.I)
+        shutil.copyfile(hd, os.path.join(folder, os.path.basename(hd)))
+    return out
+
+
+def trace_count(path):
+    """Traces of a DT1: file size / (128 + 2 samples), samples from the first trace header."""
+    import numpy as np
+    with open(path, "rb") as f:
+        head = np.frombuffer(f.read(128), np.float32)
+    return os.path.getsize(path) // (128 + 2 * int(head[2]))
+
+
+def groups(name, site, bags, subset, data_dir):
+    """evaluate.py groups: every line against the others; the cross-day column."""
+    out = [{"name": name, "map": [bags[k] for k in sorted(bags)],
+            "queries": [{"path": bags[k], "condition": name} for k in sorted(bags)]}]
+    if site.get("cross_day"):
+        day = {k: hd_date(os.path.join(data_dir, site["file"].format(line=k))) for k in bags}
+        for k in sorted(bags):
+            if not any(j in day and day[j] != day[k] for j in (k - 1, k + 1)):
+                continue
+            others = [bags[j] for j in sorted(bags) if day[j] != day[k]]
+            out.append({"name": f"{name} line {k} ({day[k]}) cross-day", "map": others,
+                        "queries": [{"path": bags[k], "condition": f"{name} cross-day"}]})
+    return out
+
+
+def reference(name, site, lines, radius):
+    """The plain reference NCC on the same lines (its own windows: the site's default)."""
+    if not os.path.exists(REFERENCE):
+        return None
+    r = subprocess.run([sys.executable, REFERENCE, name, "--lines", str(lines[0]), str(lines[-1]),
+                        "--radius", str(radius)], capture_output=True, text=True)
+    m = re.search(r"recall@1/5/10 = ([\d.]+)/([\d.]+)/([\d.]+)", r.stdout)
+    return {"r@1": float(m.group(1)), "r@5": float(m.group(2)), "r@10": float(m.group(3)),
+            "output": r.stdout.strip()} if m else {"error": (r.stderr or r.stdout)[-500:]}
+
+
+def main(argv=None):
+    a = parse(argv)
+    import evaluate  # scripts/evaluate.py
+    with open(a.suite) as f:
+        suite = yaml.safe_load(f)
+    data_dir = os.path.join(ROOT, suite["data"])
+    if not os.path.isdir(data_dir):
+        raise SystemExit(f"{data_dir}: the real recordings are not here (see the suite's `data`)")
+    os.makedirs(a.out, exist_ok=True)
+    radii = [float(r) for r in suite["radii"]]
+    sites = [s for s in suite["sites"] if not a.sites or s in a.sites.split(",")]
+    rows = [m for m in suite["methods"] if not a.methods or m["label"] in a.methods.split(",")]
+    results = {"suite": f"{suite['suite']} v{suite['version']}", "subset": a.subset, "radii_m": radii,
+               "command": " ".join(["scripts/evaluation/real_grids.py"] + (argv or sys.argv[1:])),
+               "sites": {}, "skipped": []}
+    t0 = time.time()
+    for name in sites:
+        site = suite["sites"][name]
+        lines = lines_of(site, a.subset)
+        entry = {"title": site["title"], "lines": [lines[0], lines[-1]], "methods": {}}
+        results["sites"][name] = entry
+        if not site.get("import"):
+            entry["skipped"] = f"needs {site.get('needs', 'an import command')}"
+            print(f"{name}: skipped ({entry['skipped']})", file=sys.stderr)
+            continue
+        bags = import_lines(name, site, lines, data_dir, os.path.join(a.cache, a.subset), a.build)
+        gfile = os.path.join(a.cache, a.subset, f"{name}_groups.yaml")
+        with open(gfile, "w") as f:
+            yaml.safe_dump(groups(name, site, bags, a.subset, data_dir), f)
+        for row in rows:
+            label = row["label"]
+            weights = row.get("weights")
+            if weights and not os.path.exists(os.path.join(ROOT, weights)):
+                results["skipped"].append(f"{label}: {weights} does not exist")
+                continue
+            argv_e = ["--groups", gfile, "--methods", label, "--leave-own-run-out", "--online", "off",
+                      "--radii", *[f"{r:g}" for r in radii], "--query-stride", str(suite["query_stride_m"]),
+                      "--threads", str(a.threads), "--top", "10"]
+            if weights:
+                argv_e += ["--weights", f"{label}={os.path.join(ROOT, weights)}"]
+            if row["config"] == "real":
+                sets = list(site.get("sets", [])) + list(row.get("sets", [])) + a.sets
+                overlays = [os.path.join(ROOT, suite["real_overlay"])] + a.overlay
+                stride = site["map_stride_m"]
+            else:  # the weights' own preprocessing (shipped config) and column spacing
+                sets, overlays = [], []
+                stride = max(site["map_stride_m"], 0.05)
+            spacing = [s for s in sets if s.startswith("window_spacing_m=")]
+            if spacing:
+                stride = max(stride, float(spacing[-1].split("=")[1]))
+            argv_e += ["--stride", f"{stride:g}"]
+            for s in sets:
+                argv_e += ["--set", s]
+            for o in overlays:
+                argv_e += ["--overlay", o]
+            variant = f"{name}__{label}"
+            out = os.path.join(a.out, variant)
+            argv_e += ["--out", out, "--cache", os.path.join(a.cache, a.subset, "windows", label),
+                       "--title", f"{site['title']}, {a.subset} lines {lines[0]}-{lines[-1]}"]
+            print(f"[{time.time() - t0:5.0f} s] {variant}", file=sys.stderr, flush=True)
+            evaluate.main(argv_e)
+            res = json.load(open(os.path.join(out, "results.json")))
+            pooled = res["pooled"][label]
+            entry["methods"][label] = {
+                "sets": sets, "overlays": [os.path.relpath(o, ROOT) for o in overlays], "map_stride_m": stride,
+                "window": window_of(out),
+                "columns": {c: {k: v for k, v in cell.items()} for c, cell in pooled.items()}}
+        if not a.no_reference:
+            entry["reference_ncc"] = {f"{r:g}m": reference(name, site, lines, r) for r in radii}
+    results["minutes"] = (time.time() - t0) / 60
+    report.write_json(os.path.join(a.out, "results.json"), results)
+    with open(os.path.join(a.out, "table.md"), "w") as f:
+        f.write(table(results))
+    print(open(os.path.join(a.out, "table.md")).read())
+    return 0
+
+
+def window_of(out):
+    """'L columns x spacing m = length m' of an evaluate.py output (from its first export)."""
+    res = json.load(open(os.path.join(out, "results.json")))
+    sets = dict(s.split("=", 1) for s in res.get("sets", []))
+    return {"window_length": sets.get("window_length"), "window_spacing_m": sets.get("window_spacing_m")}
+
+
+def table(results):
+    lines = [f"Real grids ({results['suite']}, {results['subset']} lines): adjacent-line revisit, map = the "
+             "site's other lines, exhaustive single-window retrieval; cells recall@1/5/10.", ""]
+    for r in results["radii_m"]:
+        cols = []
+        for name, e in results["sites"].items():
+            if "skipped" in e:
+                cols.append((name, None))
+                continue
+            for c in dict.fromkeys(c for m in e["methods"].values() for c in m["columns"]):
+                cols.append((c, (name, c)))
+        lines += [f"R = {r:g} m:", "", "| method | " + " | ".join(
+            f"{c} ({results['sites'][c]['lines'][0]}-{results['sites'][c]['lines'][1]})" if s is None or c == s[0]
+            else c for c, s in cols) + " |", "|" + "---|" * (len(cols) + 1)]
+        labels = list(dict.fromkeys(lb for e in results["sites"].values() for lb in e.get("methods", {})))
+        for lb in labels:
+            cells = []
+            for c, s in cols:
+                m = s and results["sites"][s[0]]["methods"].get(lb)
+                cell = m and m["columns"].get(s[1])
+                cells.append("/".join(f"{cell[f'r@{k}_{r:g}m']:.2f}" for k in report.KS) if cell else
+                             ("needs the ipr reader" if s is None else "–"))
+            lines.append(f"| {report.LABELS.get(lb, lb)} | " + " | ".join(cells) + " |")
+        cells = []
+        for c, s in cols:
+            ref = s and s[1] == s[0] and results["sites"][s[0]].get("reference_ncc", {}).get(f"{r:g}m")
+            cells.append("/".join(f"{ref[f'r@{k}']:.2f}" for k in report.KS) if ref and "r@1" in ref else "–")
+        lines.append("| reference NCC (shared/tools) | " + " | ".join(cells) + " |")
+        cells = []
+        for c, s in cols:
+            m = s and next(iter(results["sites"][s[0]]["methods"].values()), None)
+            cell = m and m["columns"].get(s[1])
+            cells.append("/".join(f"{cell[f'chance_r@{k}_{r:g}m']:.3f}" for k in report.KS) if cell else "–")
+        lines.append("| chance (first row's map) | " + " | ".join(cells) + " |")
+        lines.append("")
+    lines.append("Windows and settings per row: results.json (sites.<site>.methods.<row>).")
+    return "\n".join(lines) + "\n"
+
+
+if __name__ == "__main__":
+    sys.exit(main())

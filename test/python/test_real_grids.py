@@ -1,0 +1,55 @@
+"""The real-grid benchmark's pieces on the shared recordings (../shared/data/real): the
+flagogna geometry (odd lines walked back) and the GPR-O adjacent-line protocol through the
+package's NCC. Skipped with a message when the recordings are absent; a failure under CI=true."""
+import os
+import sys
+
+import numpy as np
+import pytest
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from evaluation import real_grids  # noqa: E402
+
+SUITE = os.path.join(ROOT, "config", "suites", "real_grids_v1.yaml")
+REAL = os.path.join(ROOT, "..", "shared", "data", "real")
+
+
+def need_real():
+    if not os.path.isdir(REAL):
+        if os.environ.get("CI") == "true":
+            pytest.fail(f"{REAL} is missing, and CI=true needs the real recordings")
+        pytest.skip(f"{REAL} is absent (the shared real recordings; not part of the repository)")
+
+
+def test_flagogna_odd_lines_reversed_correlate_with_their_neighbours():
+    need_real()
+    site = yaml.safe_load(open(SUITE))["sites"]["flagogna"]
+
+    def traces(k):
+        path = os.path.join(REAL, site["file"].format(line=k))
+        if site["reversed_lines"] == ("odd" if k % 2 else "even"):
+            path = real_grids.reversed_copy(path, os.path.join(os.environ.get("TMPDIR", "/tmp"), "rg_test_rev"))
+        raw = open(path, "rb").read()
+        n = real_grids.trace_count(path)
+        rec = len(raw) // n
+        x = np.stack([np.frombuffer(raw[i * rec + 128:(i + 1) * rec], np.int16) for i in range(n)]).astype(float)
+        x = x[:, 10:] - x[:, 10:].mean(0)
+        return (x - x.mean(1, keepdims=True)) / (x.std(1, keepdims=True) + 1e-9)
+
+    def at_positions(k):  # traces on the line's positions (the suite's geometry), 0.25 m grid
+        pos = real_grids.line_positions(site, k, os.path.join(REAL, site["file"].format(line=k)), REAL)
+        return {round(x / 0.25): t for (x, _), t in zip(pos, traces(k))}
+
+    a, b = at_positions(2), at_positions(3)  # day 1 (train lines)
+    common = sorted(set(a) & set(b))
+    corr = np.mean([np.mean(a[i] * b[i]) for i in common])
+    assert len(common) > 150 and corr > 0.7, corr  # 0.25 m apart: nearly the same ground
+
+
+def test_hd_date_reads_line_3():
+    need_real()
+    site = yaml.safe_load(open(SUITE))["sites"]["flagogna"]
+    assert real_grids.hd_date(os.path.join(REAL, site["file"].format(line=10))) == "10/08/2011"
+    assert real_grids.hd_date(os.path.join(REAL, site["file"].format(line=67))) == "10/09/2011"

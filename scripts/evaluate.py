@@ -129,7 +129,7 @@ def method_specs(a):
     weights.setdefault("edenet", DEFAULT_WEIGHTS)
     specs = []
     for name in [m for m in a.methods.split(",") if m]:
-        if name in ("ncc", "dec"):
+        if name in ("ncc", "ncc_abs", "dec"):
             specs.append((name, name, None))
         elif name in weights:
             specs.append((name, "edenet", weights[name]))

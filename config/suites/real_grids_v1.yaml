@@ -29,7 +29,8 @@ sites:
     # {out}: the bag). A grid-aware import replaces this one line.
     import: import_gpr --out {out} {input} --positions {positions} --odometry-from-positions --trace-rate 10
     map_stride_m: 0.1        # map windows (the reference: every 2nd trace)
-    sets: [window_spacing_m=0.05, window_length=40]   # 2 m windows
+    # 3 m windows: NCC R@1 (0.5 m) on the train lines 0.84 / 0.94 / 0.98 with 1 / 2 / 3 m
+    sets: [window_spacing_m=0.05, window_length=60]
   gpr-seal:
     title: GPR_SEAL beach (ImpulseRadar 300 MHz, 0.2 m lines, 0.018325 m step)
     file: jhunziker_GPR_SEAL/beach/beach_{line:04d}_0.iprh
@@ -61,7 +62,8 @@ sites:
     test: [60, 103]
     import: import_gpr --out {out} {input} --positions {positions} --odometry-from-positions --trace-rate 10
     map_stride_m: 0.5
-    sets: [window_spacing_m=0.25, window_length=20]   # 5 m windows
+    # 8 m windows: NCC R@1 (0.5 m) on the train lines 0.81 / 0.84 / 0.86 with 3 / 5 / 8 m
+    sets: [window_spacing_m=0.25, window_length=32]
     # Cross-day column: each test line with a neighbour (k +- 1) recorded on another day
     # (the date is line 3 of the .HD), against a map of only the test lines of other days.
     cross_day: true
@@ -70,9 +72,14 @@ sites:
 # weights' own preprocessing and window (config/localizer.yaml, their window_spacing_m).
 methods:
   - {label: ncc, config: real}
+  # the same NCC with the reference's windows (2 m GPR-O, 5 m flagogna), to set beside it
+  - {label: ncc_refwin, method: ncc, config: real,
+     site_sets: {gpr-o: [window_length=40], flagogna: [window_length=20], gpr-seal: []}}
+  # |r|: cross-day neighbours on flagogna are polarity-inverted (docs/evaluation.md)
+  - {label: ncc_abs, config: real}
   - {label: dec, config: real}
   - {label: edenet_cmu, weights: config/weights/edenet_cmu_v1.edenet, config: shipped}
-  # EDENet trained on the train lines of the sites (docs/edenet.md, "Real grids"); the row
-  # is skipped while the file does not exist.
-  - {label: edenet_real, weights: config/weights/edenet_real_v1.edenet, config: real,
+  # EDENet trained on the train lines of the sites (docs/edenet.md, "Real grids"; the
+  # training writes train_runs/, not part of the repository); skipped while absent.
+  - {label: edenet_real, weights: train_runs/edenet_real_v1.edenet, config: real,
      sets: [window_spacing_m=0.05, window_length=100]}

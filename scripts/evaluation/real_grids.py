@@ -148,10 +148,24 @@ def groups(name, site, bags, subset, data_dir):
     return out
 
 
-def reference(name, site, lines, radius):
-    """The plain reference NCC on the same lines (its own windows: the site's default)."""
+def reference(name, site, lines, radius, cache):
+    """The plain reference NCC on the same lines (its own windows: the site's default);
+    kept in `cache` while reference_ncc.py is unchanged."""
     if not os.path.exists(REFERENCE):
         return None
+    import hashlib
+    key = hashlib.sha256(open(REFERENCE, "rb").read() + f"{name} {lines[0]} {lines[-1]} {radius}".encode())
+    path = os.path.join(cache, "reference", key.hexdigest()[:16] + ".json")
+    if os.path.exists(path):
+        return json.load(open(path))
+    out = _reference(name, lines, radius)
+    if "r@1" in out:
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        report.write_json(path, out)
+    return out
+
+
+def _reference(name, lines, radius):
     r = subprocess.run([sys.executable, REFERENCE, name, "--lines", str(lines[0]), str(lines[-1]),
                         "--radius", str(radius)], capture_output=True, text=True)
     m = re.search(r"recall@1/5/10 = ([\d.]+)/([\d.]+)/([\d.]+)", r.stdout)
@@ -194,13 +208,15 @@ def main(argv=None):
             if weights and not os.path.exists(os.path.join(ROOT, weights)):
                 results["skipped"].append(f"{label}: {weights} does not exist")
                 continue
-            argv_e = ["--groups", gfile, "--methods", label, "--leave-own-run-out", "--online", "off",
+            kind = row.get("method", label)  # evaluate.py's method (ncc, dec, or the weights' label)
+            argv_e = ["--groups", gfile, "--methods", kind, "--leave-own-run-out", "--online", "off",
                       "--radii", *[f"{r:g}" for r in radii], "--query-stride", str(suite["query_stride_m"]),
-                      "--threads", str(a.threads), "--top", "10"]
+                      "--threads", str(a.threads), "--top", "10", "--reuse"]
             if weights:
                 argv_e += ["--weights", f"{label}={os.path.join(ROOT, weights)}"]
             if row["config"] == "real":
-                sets = list(site.get("sets", [])) + list(row.get("sets", [])) + a.sets
+                sets = (list(site.get("sets", [])) + list(row.get("sets", [])) +
+                        list(row.get("site_sets", {}).get(name, [])) + a.sets)
                 overlays = [os.path.join(ROOT, suite["real_overlay"])] + a.overlay
                 stride = site["map_stride_m"]
             else:  # the weights' own preprocessing (shipped config) and column spacing
@@ -221,13 +237,13 @@ def main(argv=None):
             print(f"[{time.time() - t0:5.0f} s] {variant}", file=sys.stderr, flush=True)
             evaluate.main(argv_e)
             res = json.load(open(os.path.join(out, "results.json")))
-            pooled = res["pooled"][label]
+            pooled = res["pooled"][kind]
             entry["methods"][label] = {
                 "sets": sets, "overlays": [os.path.relpath(o, ROOT) for o in overlays], "map_stride_m": stride,
                 "window": window_of(out),
                 "columns": {c: {k: v for k, v in cell.items()} for c, cell in pooled.items()}}
         if not a.no_reference:
-            entry["reference_ncc"] = {f"{r:g}m": reference(name, site, lines, r) for r in radii}
+            entry["reference_ncc"] = {f"{r:g}m": reference(name, site, lines, r, a.cache) for r in radii}
     results["minutes"] = (time.time() - t0) / 60
     report.write_json(os.path.join(a.out, "results.json"), results)
     with open(os.path.join(a.out, "table.md"), "w") as f:

@@ -178,3 +178,20 @@ def test_leave_own_run_out_searches_only_the_other_runs_and_pools_them():
     pooled = report.pooled(rows, pool_all=True)["ncc"]
     assert pooled[report.POOLED]["r@1_1m"] == 0.25 and pooled[report.POOLED]["queries"] == 40
     assert report.POOLED not in report.pooled(rows)["ncc"]
+
+
+def test_polarity_blind_ncc_finds_an_inverted_copy_that_ncc_ranks_last():
+    from evaluation.methods import make
+    rng = np.random.default_rng(1)
+    m = rng.standard_normal((5, 32)).astype(np.float32)
+    m /= np.linalg.norm(m, axis=1, keepdims=True)
+
+    class WS:
+        def batch(self, idx):
+            return np.concatenate([m, -m[:1]])[idx].reshape(len(idx), 1, 4, 8)
+
+    q = np.array([5])  # window 0 with its sign flipped
+    top, score = retrieve(make("ncc"), WS(), m, q, k=5)
+    assert top[0, -1] == 0 and score[0, -1] == pytest.approx(-1.0, abs=1e-5)
+    top, score = retrieve(make("ncc_abs"), WS(), m, q, k=5)
+    assert top[0, 0] == 0 and score[0, 0] == pytest.approx(1.0, abs=1e-5)

@@ -11,13 +11,16 @@ def make(name, weights=None, threads=2):
     if name == "ncc":
         from .ncc import NCC
         return NCC()
+    if name == "ncc_abs":
+        from .ncc_abs import NCCAbs
+        return NCCAbs()
     if name == "dec":
         from .dec import DEC
         return DEC()
     if name.startswith("edenet"):
         from .edenet import EDENetMethod
         return EDENetMethod(weights, threads=threads)
-    raise ValueError(f"unknown method {name!r} (ncc | dec | edenet*)")
+    raise ValueError(f"unknown method {name!r} (ncc | ncc_abs | dec | edenet*)")
 
 
 def unit_rows(x):
@@ -55,6 +58,8 @@ def retrieve(method, ws, map_features, query_idx, k=25, chunk=512, progress=None
     score = np.zeros((len(query_idx), k), dtype=np.float32)
     for s in range(0, len(query_idx), chunk):
         sim = similarity(method.features(ws, query_idx[s:s + chunk]))
+        if getattr(method, "absolute", False):  # polarity-blind (ncc_abs)
+            sim = np.abs(sim)
         sim[:, ~allowed] = -np.inf
         part = np.argpartition(-sim, k - 1, axis=1)[:, :k]
         ps = np.take_along_axis(sim, part, axis=1)

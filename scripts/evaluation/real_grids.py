@@ -212,8 +212,15 @@ def main(argv=None):
             argv_e = ["--groups", gfile, "--methods", kind, "--leave-own-run-out", "--online", "off",
                       "--radii", *[f"{r:g}" for r in radii], "--query-stride", str(suite["query_stride_m"]),
                       "--threads", str(a.threads), "--top", "10", "--reuse"]
-            if weights:
-                argv_e += ["--weights", f"{label}={os.path.join(ROOT, weights)}"]
+            fingerprint = None
+            if weights:  # a snapshot: a training still running may replace the file meanwhile
+                blob = open(os.path.join(ROOT, weights), "rb").read()
+                fingerprint = blob[-32:].hex()
+                snap = os.path.join(a.cache, "weights", f"{label}_{fingerprint[:16]}.edenet")
+                os.makedirs(os.path.dirname(snap), exist_ok=True)
+                with open(snap, "wb") as f:
+                    f.write(blob)
+                argv_e += ["--weights", f"{label}={snap}"]
             if row["config"] == "real":
                 sets = (list(site.get("sets", [])) + list(row.get("sets", [])) +
                         list(row.get("site_sets", {}).get(name, [])) + a.sets)
@@ -241,6 +248,7 @@ def main(argv=None):
             entry["methods"][label] = {
                 "sets": sets, "overlays": [os.path.relpath(o, ROOT) for o in overlays], "map_stride_m": stride,
                 "window": window_of(out),
+                "weights": weights, "weights_fingerprint": fingerprint,
                 "columns": {c: {k: v for k, v in cell.items()} for c, cell in pooled.items()}}
         if not a.no_reference:
             entry["reference_ncc"] = {f"{r:g}m": reference(name, site, lines, r, a.cache) for r in radii}

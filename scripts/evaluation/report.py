@@ -14,7 +14,7 @@ LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)", "edenet":
           "edenet_conv": "EDENet, conv instead of Gabor (3600 steps)",
           "edenet_nodaa": "EDENet, no DAA (3600 steps)",
           "edenet_cmu": "EDENet, cmu weights (simulated 500 MHz)", "edenet_real": "EDENet, trained on real lines",
-          "ncc_refwin": "NCC, the reference's windows", "ncc_abs": "NCC, polarity-blind (|r|)"}
+          "ncc_refwin": "NCC, the reference's windows", "ncc_abs": "NCC, polarity-blind (abs r)"}
 
 
 def pool(rows, keys):

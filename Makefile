@@ -119,9 +119,9 @@ soak: build-tests
 	$(BUILD_DIR)/devel/env.sh $(PY) scripts/soak.py --build $(BUILD_DIR) --minutes $(SOAK_MINUTES) \
 	  --json docs/results/soak.json
 
-# make eval-real: the real-grid benchmark (config/suites/real_grids_v1.yaml: adjacent-line
+# make eval-real: the real-grid benchmark (config/suites/real/real_grids_v1.yaml: adjacent-line
 # revisits on the survey grids in ../shared/data/real; ~15 min) -> docs/results/real_grids_v1/
 # (results.json, table.md, one evaluate.py folder per site and method).
 .PHONY: eval-real
 eval-real: build
-	$(PY) scripts/evaluation/real_grids.py config/suites/real_grids_v1.yaml --out docs/results/real_grids_v1
+	$(PY) scripts/evaluation/real_grids.py config/suites/real/real_grids_v1.yaml --out docs/results/real_grids_v1

@@ -1,4 +1,4 @@
-# Overlay for real survey grids (pulseEKKO 100 MHz lines of config/suites/real_grids_v1.yaml):
+# Overlay for real survey grids (pulseEKKO 100 MHz lines of config/suites/real/real_grids_v1.yaml):
 # only the keys whose values differ from config/localizer.yaml, chosen with the package's
 # NCC on the grids' train lines only (GPR-O 0-14, flagogna 0-59; docs/evaluation.md, "Real
 # grids"). R@1 at 0.5 m, GPR-O / flagogna train lines:

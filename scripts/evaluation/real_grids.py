@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""The real-grid benchmark (config/suites/real_grids_v1.yaml; make eval-real): imports each
+"""The real-grid benchmark (config/suites/real/real_grids_v1.yaml; make eval-real): imports each
 site's lines with the suite's one import command per site, runs evaluate.py on the
 adjacent-line revisit protocol for every method row, the plain reference NCC
 (shared/tools/reference_ncc.py) beside it, and writes results.json + table.md.
 
-  scripts/evaluation/real_grids.py config/suites/real_grids_v1.yaml --out docs/results/real_grids_v1
+  scripts/evaluation/real_grids.py config/suites/real/real_grids_v1.yaml --out docs/results/real_grids_v1
   scripts/evaluation/real_grids.py SUITE --subset train --out /tmp/train_scan \\
       --methods ncc --set crop_end_ns=100      # choosing settings: train lines only
 
@@ -31,7 +31,7 @@ REFERENCE = os.path.join(ROOT, "..", "shared", "tools", "reference_ncc.py")
 
 def parse(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("suite", help="config/suites/real_grids_v1.yaml")
+    p.add_argument("suite", help="config/suites/real/real_grids_v1.yaml")
     p.add_argument("--out", required=True)
     p.add_argument("--subset", choices=["test", "train"], default="test")
     p.add_argument("--sites", default="", help="comma list (default all)")

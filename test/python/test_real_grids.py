@@ -12,7 +12,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from evaluation import real_grids  # noqa: E402
 
-SUITE = os.path.join(ROOT, "config", "suites", "real_grids_v1.yaml")
+SUITE = os.path.join(ROOT, "config", "suites", "real", "real_grids_v1.yaml")
 REAL = os.path.join(ROOT, "..", "shared", "data", "real")
 
 

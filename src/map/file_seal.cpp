@@ -41,23 +41,15 @@ void layout(std::uint8_t* block, const char* magic, std::uint64_t length, const 
 Sha256Digest sealDigest(const std::uint8_t* data, std::size_t size) {
   const std::size_t chunks = std::max<std::size_t>(1, (size + kChunk - 1) / kChunk);
   std::vector<Sha256Digest> digests(chunks);
-  auto hash = [&](std::size_t first) {
+  auto hash = [&](std::size_t first) {  // every other chunk from `first`
     for (std::size_t c = first; c < chunks; c += 2) {
       const std::size_t begin = c * kChunk, n = std::min(kChunk, size - std::min(size, begin));
       digests[c] = sha256(n ? data + begin : nullptr, n);
     }
   };
   if (chunks > 1) {
-    std::thread second(hash, 1);
-    try {
-      for (std::size_t c = 0; c < chunks; c += 2) {
-        const std::size_t begin = c * kChunk, n = std::min(kChunk, size - begin);
-        digests[c] = sha256(data + begin, n);
-      }
-    } catch (...) {
-      second.join();
-      throw;
-    }
+    std::thread second(hash, 1);  // sha256 does not throw: the join is always reached
+    hash(0);
     second.join();
   } else {
     hash(0);

@@ -17,17 +17,23 @@ sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from edenet.weights_io import load_model  # noqa: E402
 
 
-def test_training_writes_weights_the_engine_runs(tmp_path):
-    world = tmp_path / "world_7"
+def survey_windows(tmp_path, world_name, names):
+    """Two surveys of one world (2 and 2.5 m/s, 8 s) exported as window files; their paths."""
+    world = tmp_path / world_name
     world.mkdir()
     files = []
-    for name, speed in (("map", 2.0), ("query", 2.5)):
+    for name, speed in zip(names, (2.0, 2.5)):
         bag = str(world / f"{name}.bag")
         write_survey(bag, speed=speed, seconds=8.0)
         out = tmp_path / name
         out.mkdir()
         wf, _ = export(out, bag, "window_spacing_m=0.05")
         files.append(wf.path)
+    return files
+
+
+def test_training_writes_weights_the_engine_runs(tmp_path):
+    files = survey_windows(tmp_path, "world_7", ("map", "query"))
     weights = str(tmp_path / "model.edenet")
     r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "train_edenet.py"),
                         "--train", *files, "--val-map", files[0], "--val-query", files[1],
@@ -127,16 +133,7 @@ def test_init_reproduces_the_loaded_weights_descriptors_at_step_0(tmp_path):
     from edenet.fixtures import randomize_weights
     from edenet.model import EDENet
     from edenet.weights_io import default_preprocess, write_weights
-    world = tmp_path / "world_3"
-    world.mkdir()
-    files = []
-    for name, speed in (("a", 2.0), ("b", 2.5)):
-        bag = str(world / f"{name}.bag")
-        write_survey(bag, speed=speed, seconds=8.0)
-        out = tmp_path / name
-        out.mkdir()
-        wf, _ = export(out, bag, "window_spacing_m=0.05")
-        files.append(wf.path)
+    files = survey_windows(tmp_path, "world_3", ("a", "b"))
     from edenet.windows import WindowFile
     wf = WindowFile(files[1])
     c, d = wf.columns.shape[1:]

@@ -37,29 +37,36 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES edenet_core edenet_geo edenet_map edenet_model edenet_localize edenet_ros
+  LIBRARIES edenet_util edenet_core edenet_geo edenet_map edenet_model edenet_localize edenet_ros edenet_offline
   CATKIN_DEPENDS roscpp nodelet rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
                  diagnostic_msgs diagnostic_updater tf2 tf2_ros message_runtime
   DEPENDS EIGEN3)
 
-# ---- ROS-free core: STL, Eigen, OpenCV only -------------------------------------------
+# ---- ROS-free utilities: SHA-256, atomic outputs, progress bar ------------------------
+add_library(edenet_util
+  src/util/sha256.cpp
+  src/util/progress.cpp
+  src/util/atomic_file.cpp)
+target_include_directories(edenet_util PUBLIC include)
+
+# ---- ROS-free core: the scan pipeline and its configuration (STL, Eigen) --------------
 add_library(edenet_core
   src/core/sweep.cpp
   src/core/preprocess.cpp
   src/core/rolling_window.cpp
   src/core/scan_pipeline.cpp
   src/core/travelled_distance.cpp
+  src/core/pose_history.cpp
   src/core/odometry_check.cpp
-  src/core/sha256.cpp
   src/core/params.cpp
-  src/core/flat_yaml.cpp
-  src/core/progress.cpp
-  src/core/atomic_file.cpp)
+  src/core/flat_yaml.cpp)
 target_include_directories(edenet_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
+target_link_libraries(edenet_core edenet_util)
 
 # ---- ROS-free geography: UTM <-> lat/lon (GeographicLib), route geometry -------------
 add_library(edenet_geo
   src/geo/utm.cpp
+  src/geo/gps_fix.cpp
   src/geo/polyline.cpp)
 target_include_directories(edenet_geo PUBLIC include ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(edenet_geo ${GeographicLib_LIBRARIES})
@@ -81,29 +88,38 @@ add_library(edenet_localize
   src/localize/localizer_config.cpp
   src/localize/map_track.cpp
   src/localize/place_filter.cpp
-  src/localize/localizer.cpp)
-target_link_libraries(edenet_localize edenet_map edenet_model)
+  src/localize/localizer.cpp
+  src/localize/localizer_input.cpp)
+target_link_libraries(edenet_localize edenet_map edenet_model edenet_geo)
 
 # ---- ROS wrapper library -------------------------------------------------------------
 add_library(edenet_ros
   src/ros/conversions.cpp
   src/ros/param_reader.cpp
   src/ros/localizer_ros.cpp
-  src/ros/localization_outputs.cpp
-  src/ros/survey_bag.cpp
-  src/ros/bag_validator.cpp
-  src/ros/atomic_bag.cpp)
+  src/ros/localization_outputs.cpp)
 target_include_directories(edenet_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(edenet_ros edenet_localize edenet_geo ${catkin_LIBRARIES})
 add_dependencies(edenet_ros ${PROJECT_NAME}_generate_messages_cpp)
 
-# ---- Offline tools --------------------------------------------------------------------
-add_library(edenet_offline_tool src/tools/offline_tool.cpp)  # what the bag tools share
-target_link_libraries(edenet_offline_tool edenet_ros)
+# ---- Offline layer: what the tools share (bags in and out, configuration, replay, map
+# building); each file in src/tools is a main() over it -------------------------------
+add_library(edenet_offline
+  src/offline/tool_common.cpp
+  src/offline/survey_bag.cpp
+  src/offline/bag_validator.cpp
+  src/offline/atomic_bag.cpp
+  src/offline/bag_replay.cpp
+  src/offline/recording_bag.cpp
+  src/offline/map_extension.cpp
+  src/offline/build_map_args.cpp
+  src/offline/sim_args.cpp
+  src/offline/sim_bag_writer.cpp)
+target_link_libraries(edenet_offline edenet_ros edenet_io edenet_sim edenet_map edenet_model)
 add_executable(export_windows src/tools/export_windows.cpp)
-target_link_libraries(export_windows edenet_offline_tool edenet_map)
+target_link_libraries(export_windows edenet_offline)
 add_executable(localize_bag src/tools/localize_bag.cpp)  # the online localizer, replayed offline
-target_link_libraries(localize_bag edenet_offline_tool edenet_localize)
+target_link_libraries(localize_bag edenet_offline)
 
 # ---- Thin shells: node and nodelet ---------------------------------------------------
 add_executable(localizer_node src/nodes/localizer_node.cpp)
@@ -112,7 +128,7 @@ target_link_libraries(localizer_node edenet_ros)
 add_library(edenet_localization_nodelet src/nodelets/localizer_nodelet.cpp)
 target_link_libraries(edenet_localization_nodelet edenet_ros)
 
-install(TARGETS edenet_core edenet_geo edenet_map edenet_localize edenet_ros edenet_localization_nodelet
+install(TARGETS edenet_util edenet_core edenet_geo edenet_map edenet_localize edenet_ros edenet_offline edenet_localization_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS localizer_node export_windows localize_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -123,11 +139,9 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 # ---- Modules, one cmake file each (libraries, tools, their tests and benchmarks) ------
 find_package(benchmark QUIET)
 add_custom_target(benchmarks)  # `make bench` builds this and runs every bench_* it made
-set(EDENET_MODULES "simulator;importers;edenet" CACHE STRING "Optional modules to build (cmake/<name>.cmake)")
-foreach(module ${EDENET_MODULES})
-  include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${module}.cmake OPTIONAL)
+foreach(part simulator importers edenet map_builder)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/${part}.cmake)
 endforeach()
-include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/map_builder.cmake)  # build_map: needs the EDENet module
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/fuzz.cmake)  # fuzz targets and the corpus replay of make test
 
 # ---- Benchmarks (make bench) ---------------------------------------------------------

@@ -21,7 +21,7 @@
 #include "edenet_localization/core/flat_yaml.hpp"
 #include "edenet_localization/localize/localizer.hpp"
 #include "edenet_localization/map/map_file.hpp"
-#include "edenet_localization/ros/survey_bag.hpp"
+#include "edenet_localization/offline/survey_bag.hpp"
 #include "padded_map.hpp"
 
 namespace {
@@ -48,7 +48,7 @@ double pct(std::vector<double> v, double p) {
 }
 
 Result replay(const edenet::LocalizerConfig& config, const edenet::WeightsFile& weights, edenet::DescriptorMap map,
-              const edenet_ros::SurveyBag& bag) {
+              const edenet::offline::SurveyBag& bag) {
   edenet::Localizer localizer(config, weights, std::move(map));
   Result r;
   edenet::LocalizerOutput out;
@@ -63,7 +63,7 @@ Result replay(const edenet::LocalizerConfig& config, const edenet::WeightsFile& 
     r.ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     if (produced) {
       ++r.outputs;
-      edenet_ros::TimedPose truth;
+      edenet::PlanarPose truth;
       if (out.estimate.status == edenet::FilterStatus::kTracking) ++r.tracking;
       if (bag.poseAt(out.stamp, &truth) &&
           std::hypot(out.estimate.easting - truth.x, out.estimate.northing - truth.y) <= 2.0) {
@@ -104,14 +104,14 @@ int main(int argc, char** argv) {
     config.weights = std::string(EDENET_SOURCE_DIR) + "/config/weights/edenet_grounded_v1.edenet";
     config.map = map_path;
     const edenet::LocalizerModel model = edenet::loadLocalizerModel(config);
-    const edenet_ros::SurveyBag bag(bag_path, edenet_ros::SurveyTopics{}, {model.map.meta.utm_zone, model.map.meta.northern});
+    const edenet::offline::SurveyBag bag(bag_path, edenet::offline::SurveyTopics{}, {model.map.meta.utm_zone, model.map.meta.northern});
     std::printf("bench_localizer: %s (%zu sweeps) against %s, one core\n", bag_path.c_str(), bag.scanCount(),
                 map_path.c_str());
     const Result small = replay(config, model.weights, model.map, bag);
     print("real map", model.map.size(), small);
     edenet::DescriptorMap big = model.map;
     const auto t0 = Clock::now();
-    edenet_bench::padMap(&big, entries, 7);
+    edenet::bench::padMap(&big, entries, 7);
     const size_t big_size = big.size();
     std::printf("  (padded to %zu entries in %.1f s; the index is built inside the Localizer)\n", big_size,
                 std::chrono::duration<double>(Clock::now() - t0).count());

@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "edenet_localization/core/sha256.hpp"
+#include "edenet_localization/util/sha256.hpp"
 #include "edenet_localization/map/file_seal.hpp"
 #include "edenet_localization/map/map_file.hpp"
 

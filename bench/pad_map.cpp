@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   try {
     const auto t0 = std::chrono::steady_clock::now();
     edenet::DescriptorMap map = edenet::readMapFile(in);
-    edenet_bench::padMap(&map, entries, 7);
+    edenet::bench::padMap(&map, entries, 7);
     if (map.meta.index.type != "linear") {
       map.index_blob = edenet::DescriptorIndex(map.descriptorData(), map.size(), map.dim, map.meta.index).serialize();
     }

@@ -9,7 +9,7 @@
 
 #include "edenet_localization/map/descriptor_map.hpp"
 
-namespace edenet_bench {
+namespace edenet::bench {
 
 /// Appends distractor runs of 2000 entries each until the map holds `total` entries;
 /// drops the stored index (it no longer covers the map).
@@ -38,4 +38,4 @@ inline void padMap(edenet::DescriptorMap* map, size_t total, unsigned seed) {
   map->index.reset();
 }
 
-}  // namespace edenet_bench
+}  // namespace edenet::bench

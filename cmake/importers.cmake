@@ -26,17 +26,14 @@ add_library(edenet_io
 target_link_libraries(edenet_io edenet_core)  # STL + the Sweep type only: no ROS here
 
 # ---- Tools: file -> bag and bag -> arrays (the ROS side) --------------------------------
-add_library(edenet_io_bag src/tools/bag_io.cpp)
-target_link_libraries(edenet_io_bag edenet_io edenet_ros)
-
 add_executable(import_gpr src/tools/import_gpr.cpp)
-target_link_libraries(import_gpr edenet_io_bag)
+target_link_libraries(import_gpr edenet_offline)
 
 add_executable(export_gpr src/tools/export_gpr.cpp)
-target_link_libraries(export_gpr edenet_io_bag)
+target_link_libraries(export_gpr edenet_offline)
 
 install(TARGETS import_gpr export_gpr RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS edenet_io edenet_io_bag
+install(TARGETS edenet_io
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
@@ -61,7 +58,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_io_readers PRIVATE ${EDENET_IO_TEST_DEFS})
 
   catkin_add_gtest(test_io_bag_tools test/io/test_bag_tools.cpp test/io/test_grid_import.cpp)
-  target_link_libraries(test_io_bag_tools edenet_io_bag ${GTEST_MAIN_LIBRARIES})
+  target_link_libraries(test_io_bag_tools edenet_offline ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_io_bag_tools PRIVATE ${EDENET_IO_TEST_DEFS}
     IMPORT_GPR_BIN="$<TARGET_FILE:import_gpr>" EXPORT_GPR_BIN="$<TARGET_FILE:export_gpr>")
   add_dependencies(test_io_bag_tools import_gpr export_gpr)

@@ -18,12 +18,8 @@ target_include_directories(edenet_sim PUBLIC include)
 target_link_libraries(edenet_sim edenet_geo edenet_core)
 
 # ---- Tools (ROS side: bag writing) ---------------------------------------------------
-add_executable(gpr_simulate
-  src/tools/gpr_simulate.cpp
-  src/tools/sim_args.cpp
-  src/tools/sim_bag_writer.cpp)
-target_include_directories(gpr_simulate PRIVATE src/tools)
-target_link_libraries(gpr_simulate edenet_sim edenet_ros ${catkin_LIBRARIES})
+add_executable(gpr_simulate src/tools/gpr_simulate.cpp)
+target_link_libraries(gpr_simulate edenet_offline)
 add_dependencies(gpr_simulate ${PROJECT_NAME}_generate_messages_cpp)
 install(TARGETS gpr_simulate RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS edenet_sim

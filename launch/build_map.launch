@@ -6,7 +6,7 @@
 <launch>
   <arg name="bags" default=""/>       <!-- space-separated bag paths -->
   <arg name="out" default=""/>        <!-- map file to write (atomically) -->
-  <arg name="weights" default="$(find edenet_localization)/config/weights/edenet_grounded_v1.edenet"/>
+  <arg name="weights" default=""/>   <!-- empty: the config's weights key (the shipped weights) -->
   <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
   <arg name="stride" default="0.5"/>  <!-- m of travel between map entries -->
   <arg name="utm_zone" default=""/>   <!-- e.g. 19N; needed when poses come from the pose topic -->

@@ -8,7 +8,7 @@
   <arg name="start_manager" default="true"/>
   <arg name="name" default="localizer"/>
   <arg name="map"/>  <!-- map file from build_map (required) -->
-  <arg name="weights" default="$(find edenet_localization)/config/weights/edenet_grounded_v1.edenet"/>
+  <arg name="weights" default=""/>  <!-- empty: the config's weights key (the shipped weights) -->
   <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
   <!-- a partial yaml whose keys override config: the cmu weights need
        overlay:=$(find edenet_localization)/config/localizer_cmu.yaml -->
@@ -16,7 +16,7 @@
   <arg name="scan_topic" default="gpr/scan"/>
   <arg name="odom_topic" default="odom"/>  <!-- distance resampling, motion, map -> odom tf -->
   <arg name="fix_topic" default="gps/fix"/>  <!-- used with gps_prior: true -->
-  <arg name="bond" default="true"/>
+  <arg name="bond" default="true"/>  <!-- false: load with no bond (tests; avoids a teardown race) -->
 
   <group if="$(arg standalone)">
     <include file="$(find edenet_localization)/launch/include/localizer_node.launch.xml">

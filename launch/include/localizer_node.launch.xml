@@ -1,18 +1,18 @@
-<!-- The localizer as a standalone process. -->
+<!-- The localizer as a standalone process (arguments and their defaults: localizer.launch). -->
 <launch>
-  <arg name="name" default="localizer"/>
+  <arg name="name"/>
   <arg name="map"/>
-  <arg name="weights" default="$(find edenet_localization)/config/weights/edenet_grounded_v1.edenet"/>
-  <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
-  <arg name="overlay" default=""/>  <!-- keys that override config (config/localizer_cmu.yaml) -->
-  <arg name="scan_topic" default="gpr/scan"/>
-  <arg name="odom_topic" default="odom"/>
-  <arg name="fix_topic" default="gps/fix"/>  <!-- used with gps_prior: true -->
-  <node pkg="edenet_localization" type="localizer_node" name="$(arg name)" output="screen" required="true">
+  <arg name="weights"/>
+  <arg name="config"/>
+  <arg name="overlay"/>
+  <arg name="scan_topic"/>
+  <arg name="odom_topic"/>
+  <arg name="fix_topic"/>
+  <node pkg="edenet_localization" type="localizer_node" name="$(arg name)" output="screen" required="true" clear_params="true">
     <rosparam command="load" file="$(arg config)"/>
     <rosparam if="$(eval overlay != '')" command="load" file="$(arg overlay)"/>
     <param name="map" value="$(arg map)"/>
-    <param name="weights" value="$(arg weights)"/>
+    <param if="$(eval weights != '')" name="weights" value="$(arg weights)"/>
     <remap from="gpr/scan" to="$(arg scan_topic)"/>
     <remap from="odom" to="$(arg odom_topic)"/>
     <remap from="gps/fix" to="$(arg fix_topic)"/>

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "edenet_localization/core/text.hpp"
+#include "edenet_localization/util/text.hpp"
 
 namespace edenet {
 

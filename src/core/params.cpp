@@ -12,6 +12,7 @@ namespace {
 
 bool ParamReader::get(const std::string& key, bool fallback) {
   read_.insert(key);
+  defaults_[key] = {false, fallback ? 1.0 : 0.0, {}};
   if (!source_.has(key)) return fallback;
   if (!source_.getBool(key, &fallback)) wrongType(*this, key, "a boolean");
   return fallback;
@@ -19,6 +20,7 @@ bool ParamReader::get(const std::string& key, bool fallback) {
 
 int ParamReader::get(const std::string& key, int fallback) {
   read_.insert(key);
+  defaults_[key] = {false, static_cast<double>(fallback), {}};
   if (!source_.has(key)) return fallback;
   if (!source_.getInt(key, &fallback)) wrongType(*this, key, "an integer");
   return fallback;
@@ -26,6 +28,7 @@ int ParamReader::get(const std::string& key, int fallback) {
 
 double ParamReader::get(const std::string& key, double fallback) {
   read_.insert(key);
+  defaults_[key] = {false, fallback, {}};
   if (!source_.has(key)) return fallback;
   if (!source_.getDouble(key, &fallback)) wrongType(*this, key, "a number");
   return fallback;
@@ -33,6 +36,7 @@ double ParamReader::get(const std::string& key, double fallback) {
 
 std::string ParamReader::get(const std::string& key, const std::string& fallback) {
   read_.insert(key);
+  defaults_[key] = {true, 0.0, fallback};
   std::string value = fallback;
   if (!source_.has(key)) return value;
   if (!source_.getString(key, &value)) wrongType(*this, key, "a string");

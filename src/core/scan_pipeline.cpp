@@ -31,7 +31,6 @@ const char* resetReasonName(ResetReason reason) {
     case ResetReason::kTimeGap: return "time_gap";
     case ResetReason::kDistanceBackwards: return "distance_backwards";
     case ResetReason::kDistanceJump: return "distance_jump";
-    case ResetReason::kManual: return "manual";
     case ResetReason::kCount: break;
   }
   return "unknown";

@@ -5,8 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace edenet {
-namespace geo {
+namespace edenet::geo {
 
 Polyline::Polyline(const std::vector<Point2>& vertices) {
   for (const Point2& p : vertices) {
@@ -60,5 +59,4 @@ void Polyline::project(const Point2& q, double* s_out, double* l_out) const {
   }
 }
 
-}  // namespace geo
-}  // namespace edenet
+}  // namespace edenet::geo

@@ -2,8 +2,10 @@
 
 #include <GeographicLib/UTMUPS.hpp>
 
-namespace edenet {
-namespace geo {
+#include <stdexcept>
+#include <string>
+
+namespace edenet::geo {
 
 int standardZone(const LatLon& ll) { return GeographicLib::UTMUPS::StandardZone(ll.lat_deg, ll.lon_deg); }
 
@@ -13,6 +15,20 @@ Utm toUtm(const LatLon& ll, int zone) {
   GeographicLib::UTMUPS::Forward(ll.lat_deg, ll.lon_deg, out.zone, out.north, out.easting, out.northing,
                                  gamma, k, zone > 0 ? zone : GeographicLib::UTMUPS::STANDARD);
   return out;
+}
+
+Utm toUtmIn(const LatLon& ll, int zone, bool north) {
+  Utm u;
+  try {
+    u = toUtm(ll, zone);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("lat " + std::to_string(ll.lat_deg) + ", lon " + std::to_string(ll.lon_deg) +
+                             " lies too far outside UTM zone " + std::to_string(zone) + " to project into it: " +
+                             e.what());
+  }
+  if (u.north != north) u.northing += north ? -1e7 : 1e7;  // southern false northing 10 000 km
+  u.north = north;
+  return u;
 }
 
 LatLon toLatLon(const Utm& utm) {
@@ -27,5 +43,4 @@ double gridConvergenceDeg(const Utm& utm) {
   return gamma;
 }
 
-}  // namespace geo
-}  // namespace edenet
+}  // namespace edenet::geo

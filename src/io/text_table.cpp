@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "edenet_localization/core/text.hpp"
+#include "edenet_localization/util/text.hpp"
 #include "edenet_localization/io/import_error.hpp"
 
 namespace edenet::io {

@@ -151,7 +151,7 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
     filter_.applyPrior(fix_easting_, fix_northing_, std::max(fix_sigma_, config_.gps_prior.sigma_m), evidence);
   }
   filter_.update(descriptor_.data(), neighbors_, evidence);
-  ++updates_;
+
 
   out->stamp = w.stamp(w.size() - 1);
   out->estimate = filter_.estimate();

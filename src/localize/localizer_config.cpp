@@ -32,7 +32,7 @@ FilterConfig readFilterConfig(ParamReader& p) {
   c.injection_weight = p.get("filter_injection_weight", c.injection_weight);
   c.cluster_radius_m = p.get("filter_cluster_radius_m", c.cluster_radius_m);
   c.confidence_radius_m = p.get("filter_confidence_radius_m", c.confidence_radius_m);
-  const std::string knots = p.get("filter_confidence_calibration", std::string());
+  const std::string knots = p.get("filter_confidence_calibration", std::string(kDefaultConfidenceCalibration));
   try {
     c.calibration = parseCalibration(knots);
   } catch (const std::invalid_argument& e) {

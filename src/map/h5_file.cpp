@@ -64,19 +64,18 @@ bool preadAll(int fd, char* out, std::size_t size, off_t offset) {
 }  // namespace
 
 H5Writer::H5Writer(const std::string& path, std::size_t userblock)
-    : path_(path), tmp_(path + ".tmp." + std::to_string(getpid())) {
+    : path_(path) {
   quiet();
   H5Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
   if (!fcpl.ok() || (userblock > 0 && H5Pset_userblock(fcpl, userblock) < 0)) {
     throw H5Error("cannot reserve a user block of " + std::to_string(userblock) + " bytes for " + path);
   }
-  file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
-  if (file_ < 0) throw H5Error("cannot create " + tmp_ + " (is the directory writable?)");
+  file_ = H5Fcreate(path_.temporary().c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+  if (file_ < 0) throw H5Error("cannot create " + path_.temporary() + " (is the directory writable?)");
 }
 
 H5Writer::~H5Writer() {
-  if (file_ >= 0) H5Fclose(file_);
-  if (!committed_) std::remove(tmp_.c_str());
+  if (file_ >= 0) H5Fclose(file_);  // before path_ removes the temporary
 }
 
 void H5Writer::attr(const char* name, const std::string& value) {
@@ -125,17 +124,15 @@ void H5Writer::dataset(const char* name, const std::vector<uint8_t>& v, const st
 void H5Writer::commit(const std::function<void(const std::string&)>& before_rename) {
   if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0 || H5Fclose(file_) < 0) {
     file_ = -1;
-    throw H5Error("cannot flush " + tmp_);
+    throw H5Error("cannot flush " + path_.temporary());
   }
   file_ = -1;
-  if (before_rename) before_rename(tmp_);
-  // The rename is atomic only once the bytes are on disk.
-  const int fd = open(tmp_.c_str(), O_RDONLY);
-  const bool synced = fd >= 0 && fsync(fd) == 0;
-  if (fd >= 0) close(fd);
-  if (!synced) throw H5Error("cannot sync " + tmp_);
-  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) throw H5Error("cannot rename " + tmp_ + " to " + path_);
-  committed_ = true;
+  if (before_rename) before_rename(path_.temporary());
+  try {
+    path_.commit();
+  } catch (const std::runtime_error& e) {
+    throw H5Error(e.what());
+  }
 }
 
 H5Reader::H5Reader(const std::string& path, const std::string& what) : path_(path), what_(what) {

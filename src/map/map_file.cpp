@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "edenet_localization/core/sha256.hpp"
+#include "edenet_localization/util/sha256.hpp"
 #include "edenet_localization/map/file_seal.hpp"
 #include "edenet_localization/map/h5_file.hpp"
 

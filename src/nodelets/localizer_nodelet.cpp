@@ -6,13 +6,13 @@
 
 #include "edenet_localization/ros/localizer_ros.hpp"
 
-namespace edenet_localization {
+namespace edenet::node {
 
 class LocalizerNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     try {
-      localizer_ = std::make_unique<edenet_ros::LocalizerRos>(getNodeHandle(), getPrivateNodeHandle(), getName());
+      localizer_ = std::make_unique<LocalizerRos>(getNodeHandle(), getPrivateNodeHandle(), getName());
     } catch (const std::exception& e) {
       // Rethrown so the manager reports a failed load instead of hosting a dead nodelet.
       NODELET_FATAL_STREAM(e.what());
@@ -20,9 +20,9 @@ class LocalizerNodelet : public nodelet::Nodelet {
     }
   }
 
-  std::unique_ptr<edenet_ros::LocalizerRos> localizer_;
+  std::unique_ptr<LocalizerRos> localizer_;
 };
 
-}  // namespace edenet_localization
+}  // namespace edenet::node
 
-PLUGINLIB_EXPORT_CLASS(edenet_localization::LocalizerNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(edenet::node::LocalizerNodelet, nodelet::Nodelet)

@@ -6,7 +6,7 @@
 int main(int argc, char** argv) {
   ros::init(argc, argv, "localizer");
   try {
-    edenet_ros::LocalizerRos localizer(ros::NodeHandle(), ros::NodeHandle("~"), ros::this_node::getName());
+    edenet::node::LocalizerRos localizer(ros::NodeHandle(), ros::NodeHandle("~"), ros::this_node::getName());
     ros::spin();
   } catch (const std::exception& e) {
     // A configuration or map problem will not fix itself: exit non-zero, do not loop.

@@ -1,8 +1,12 @@
 #include "edenet_localization/ros/conversions.hpp"
 
+#include <algorithm>
 #include <climits>
+#include <cmath>
 
-namespace edenet_ros {
+#include <tf2/utils.h>
+
+namespace edenet::node {
 
 namespace {
 int toInt(uint32_t value) { return value > static_cast<uint32_t>(INT_MAX) ? -1 : static_cast<int>(value); }
@@ -17,6 +21,24 @@ void fromMsg(const edenet_localization::GprScan& msg, edenet::Sweep* out) {
   out->data.assign(msg.data.begin(), msg.data.end());
 }
 
+edenet::geo::GpsFix fromMsg(const sensor_msgs::NavSatFix& msg) {
+  edenet::geo::GpsFix f;
+  f.stamp = msg.header.stamp.toSec();
+  f.lat_deg = msg.latitude;
+  f.lon_deg = msg.longitude;
+  f.has_fix = msg.status.status >= sensor_msgs::NavSatStatus::STATUS_FIX;
+  if (msg.position_covariance_type != sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN) {
+    const double variance = std::max(msg.position_covariance[0], msg.position_covariance[4]);
+    f.sigma_m = variance > 0 ? std::sqrt(variance) : 0.0;  // NaN stays NaN: usable() does not read it
+  }
+  return f;
+}
+
+edenet::PlanarPose fromMsg(const nav_msgs::Odometry& msg) {
+  const geometry_msgs::Point& p = msg.pose.pose.position;
+  return {msg.header.stamp.toSec(), p.x, p.y, tf2::getYaw(msg.pose.pose.orientation)};
+}
+
 edenet_localization::GprScanPtr toMsg(const edenet::Sweep& sweep, const std::string& frame_id) {
   edenet_localization::GprScanPtr msg(new edenet_localization::GprScan);
   msg->header.stamp.fromSec(sweep.stamp);
@@ -29,4 +51,4 @@ edenet_localization::GprScanPtr toMsg(const edenet::Sweep& sweep, const std::str
   return msg;
 }
 
-}  // namespace edenet_ros
+}  // namespace edenet::node

@@ -10,7 +10,7 @@
 
 #include "edenet_localization/geo/utm.hpp"
 
-namespace edenet_ros {
+namespace edenet::node {
 namespace {
 
 constexpr double kUnobserved = 1e6;     // variance of what the GPR cannot see
@@ -25,28 +25,6 @@ tf2::Transform planar(double x, double y, double yaw) {
 }
 
 }  // namespace
-
-void OdomPoses::add(const Pose& pose) {
-  if (!poses_.empty() && pose.stamp <= poses_.back().stamp) poses_.clear();  // looped bag
-  poses_.push_back(pose);
-  while (poses_.size() > 2 && poses_.front().stamp < pose.stamp - 5.0) poses_.pop_front();
-}
-
-bool OdomPoses::at(double stamp, Pose* out) const {
-  if (poses_.empty()) return false;
-  if (stamp <= poses_.front().stamp) { *out = poses_.front(); return true; }
-  if (stamp >= poses_.back().stamp) { *out = poses_.back(); return true; }
-  size_t k = poses_.size() - 1;
-  while (k > 0 && poses_[k - 1].stamp > stamp) --k;
-  const Pose& a = poses_[k - 1];
-  const Pose& b = poses_[k];
-  const double w = (stamp - a.stamp) / (b.stamp - a.stamp);
-  out->stamp = stamp;
-  out->x = a.x + w * (b.x - a.x);
-  out->y = a.y + w * (b.y - a.y);
-  out->yaw = a.yaw + w * std::remainder(b.yaw - a.yaw, 2.0 * M_PI);
-  return true;
-}
 
 uint8_t statusOf(edenet::FilterStatus status) {
   using M = edenet_localization::Localization;
@@ -126,7 +104,7 @@ sensor_msgs::NavSatFixPtr toNavSatFix(const edenet::LocalizerOutput& out, int ut
   return m;
 }
 
-geometry_msgs::TransformStamped mapToOdom(const edenet::LocalizerOutput& out, const OdomPoses::Pose& odom,
+geometry_msgs::TransformStamped mapToOdom(const edenet::LocalizerOutput& out, const edenet::PlanarPose& odom,
                                           const std::string& map_frame, const std::string& odom_frame) {
   const tf2::Transform map_base = planar(out.estimate.easting, out.estimate.northing, yawOf(out));
   const tf2::Transform odom_base = planar(odom.x, odom.y, odom.yaw);
@@ -148,4 +126,4 @@ geometry_msgs::TransformStamped mapToBase(const edenet::LocalizerOutput& out, co
   return t;
 }
 
-}  // namespace edenet_ros
+}  // namespace edenet::node

@@ -1,15 +1,11 @@
 #include "edenet_localization/ros/localizer_ros.hpp"
 
-#include <chrono>
 #include <cmath>
 
-#include <tf2/utils.h>
-
-#include "edenet_localization/geo/utm.hpp"
 #include "edenet_localization/ros/conversions.hpp"
 #include "edenet_localization/ros/param_reader.hpp"
 
-namespace edenet_ros {
+namespace edenet::node {
 namespace {
 
 std::unique_ptr<edenet::Localizer> makeLocalizer(const edenet::LocalizerConfig& params, std::string* weights_id) {
@@ -23,9 +19,10 @@ std::unique_ptr<edenet::Localizer> makeLocalizer(const edenet::LocalizerConfig& 
 edenet::LocalizerConfig readLocalizerParams(const ros::NodeHandle& private_nh) {
   const RosParamSource source(private_nh);
   edenet::ParamReader p(source);
-  const edenet::LocalizerConfig c = edenet::readLocalizerConfig(p);
+  edenet::LocalizerConfig c = edenet::readLocalizerConfig(p);
   p.accept("diagnostic_period");  // read by diagnostic_updater itself
   p.rejectUnknownKeys();
+  resolvePackageUrls(&c);
   return c;
 }
 
@@ -33,7 +30,12 @@ LocalizerRos::LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
     : name_(name),
       params_(readLocalizerParams(private_nh)),
       localizer_(makeLocalizer(params_, &weights_id_)),
-      travelled_(5.0, params_.odom_max_extrapolation_s),
+      input_(localizer_.get()),
+      sink_([this](const edenet::LocalizerInput::Pushed& p) {
+        countPush(p.sweep, p.result);
+        if (p.output) publish(*p.output);
+        addBusy(p.push_ms);
+      }),
       updater_(nh, private_nh, name) {
   updater_.setHardwareID("gpr");
   updater_.add("GPR input", this, &LocalizerRos::diagnoseInput);
@@ -48,8 +50,10 @@ LocalizerRos::LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
   odom_sub_ = nh.subscribe("odom", 200, &LocalizerRos::odomCallback, this);
   if (params_.gps_prior.enabled) fix_sub_ = nh.subscribe("gps/fix", 20, &LocalizerRos::fixCallback, this);
   // The timer fires even when no scan arrives, so silence shows up as an error.
-  diagnostics_timer_ = private_nh.createTimer(ros::Duration(params_.diagnostics_period_s),
-                                              [this](const ros::TimerEvent&) { updater_.force_update(); });
+  diagnostics_timer_ = private_nh.createTimer(ros::Duration(params_.diagnostics_period_s), [this](const ros::TimerEvent&) {
+    flushWhenInputStopped();
+    updater_.force_update();
+  });
   const edenet::DescriptorMap& map = localizer_->map();
   ROS_INFO_STREAM(name_ << ": map " << params_.map << " (" << map.size() << " entries, " << map.meta.runs.size()
                         << " runs, UTM zone " << map.meta.utm_zone << (map.meta.northern ? "N" : "S")
@@ -58,31 +62,31 @@ LocalizerRos::LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
 }
 
 void LocalizerRos::scanCallback(const edenet_localization::GprScanConstPtr& msg) {
-  const auto start = std::chrono::steady_clock::now();
   ++received_;
   last_receipt_wall_ = ros::WallTime::now().toSec();
-  fromMsg(*msg, &sweep_);
-  double distance = edenet::ScanPipeline::kNoDistance;
-  if (localizer_->pipeline().distanceMode()) {
-    std::lock_guard<std::mutex> lock(odom_mutex_);
-    if (!travelled_.at(sweep_.stamp, &distance)) distance = edenet::ScanPipeline::kNoDistance;
-  }
   {
-    std::lock_guard<std::mutex> lock(odom_mutex_);
-    if (have_fix_) localizer_->setGpsFix(fix_.stamp, fix_.easting, fix_.northing, fix_.sigma);
+    std::lock_guard<std::mutex> lock(input_mutex_);
+    fromMsg(*msg, &sweep_);
+    input_.addSweep(sweep_, sink_);
   }
-  bool produced = false;
-  const edenet::PushResult result = localizer_->push(sweep_, distance, &output_, &produced);
-  countPush(result);
-  if (produced) publish(output_);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void LocalizerRos::flushWhenInputStopped() {
+  // Sweeps still waiting for odometry when no more sweeps come (the end of a bag, a
+  // stopped array) go out with the distance there is, as localize_bag flushes at the end.
+  if (ros::WallTime::now().toSec() - last_receipt_wall_ <= params_.odom_max_extrapolation_s) return;
+  std::lock_guard<std::mutex> lock(input_mutex_);
+  if (input_.waitingSweeps() > 0) input_.flush(sink_);
+}
+
+void LocalizerRos::addBusy(double ms) {
   std::lock_guard<std::mutex> lock(messages_mutex_);
   busy_max_ms_ = std::max(busy_max_ms_, ms);
   busy_sum_ms_ += ms;
   ++busy_count_;
 }
 
-void LocalizerRos::countPush(const edenet::PushResult& result) {
+void LocalizerRos::countPush(const edenet::Sweep& sweep, const edenet::PushResult& result) {
   if (!result.accepted) {
     ++rejected_[static_cast<size_t>(result.fault)];
     ROS_WARN_STREAM_THROTTLE(2.0, name_ << ": rejected GprScan (" << edenet::faultName(result.fault)
@@ -92,7 +96,7 @@ void LocalizerRos::countPush(const edenet::PushResult& result) {
     return;
   }
   if (accepted_++ == 0) first_accept_wall_ = ros::WallTime::now().toSec();
-  last_stamp_ = sweep_.stamp;
+  last_stamp_ = sweep.stamp;
   window_fill_ = localizer_->pipeline().window().fill();
   if (window_fill_ >= 1.0) last_window_full_wall_ = ros::WallTime::now().toSec();
   if (result.reset != edenet::ResetReason::kNone) {
@@ -117,58 +121,43 @@ void LocalizerRos::publish(const edenet::LocalizerOutput& out) {
   pose_pub_.publish(toPoseMsg(out, o.map_frame));
   fix_pub_.publish(toNavSatFix(out, map.meta.utm_zone, map.meta.northern, o.base_frame));
   if (!o.publish_tf) return;
-  OdomPoses::Pose odom;
-  bool have_odom = false;
-  {
-    std::lock_guard<std::mutex> lock(odom_mutex_);
-    have_odom = odom_poses_.at(out.stamp, &odom);
-  }
+  edenet::PlanarPose odom;
+  const bool have_odom = input_.odometryPoseAt(out.stamp, &odom);  // called with input_mutex_ held
   tf_.sendTransform(have_odom ? mapToOdom(out, odom, o.map_frame, o.odom_frame)
                               : mapToBase(out, o.map_frame, o.base_frame));
 }
 
 void LocalizerRos::odomCallback(const nav_msgs::OdometryConstPtr& msg) {
   ++odom_received_;
-  const double stamp = msg->header.stamp.toSec();
-  const geometry_msgs::Point& p = msg->pose.pose.position;
-  const double yaw = tf2::getYaw(msg->pose.pose.orientation);
-  const edenet::OdometryFault fault = edenet::checkOdometry(stamp, p.x, p.y, yaw);
-  if (fault != edenet::OdometryFault::kNone) {  // refused before it touches any state
+  const edenet::PlanarPose pose = fromMsg(*msg);
+  edenet::OdometryFault fault;
+  bool restarted = false;
+  {
+    std::lock_guard<std::mutex> lock(input_mutex_);
+    fault = input_.addOdometry(pose, sink_, &restarted);
+  }
+  if (fault != edenet::OdometryFault::kNone) {
     ++odom_rejected_[static_cast<size_t>(fault)];
-    ROS_WARN_STREAM_THROTTLE(2.0, name_ << ": rejected odometry (" << edenet::odometryFaultName(fault)
-                                        << "): stamp " << stamp << ", x " << p.x << ", y " << p.y << ", yaw " << yaw);
+    ROS_WARN_STREAM_THROTTLE(2.0, name_ << ": rejected odometry (" << edenet::odometryFaultName(fault) << "): stamp "
+                                        << pose.stamp << ", x " << pose.x << ", y " << pose.y << ", yaw " << pose.yaw);
     return;
   }
   last_odom_wall_ = ros::WallTime::now().toSec();
-  std::lock_guard<std::mutex> lock(odom_mutex_);
-  odom_poses_.add({stamp, p.x, p.y, yaw});
-  if (travelled_.add(stamp, p.x, p.y) == edenet::TravelledDistance::Added::kRestarted) {
-    ROS_WARN_STREAM_THROTTLE(2.0, name_ << ": odometry stamp went backwards; travelled distance restarts");
-  }
+  if (restarted) ROS_WARN_STREAM_THROTTLE(2.0, name_ << ": odometry stamp went backwards; travelled distance restarts");
 }
 
 void LocalizerRos::fixCallback(const sensor_msgs::NavSatFixConstPtr& msg) {
   ++fixes_received_;
-  if (msg->status.status < sensor_msgs::NavSatStatus::STATUS_FIX || !std::isfinite(msg->latitude) ||
-      !std::isfinite(msg->longitude) || std::fabs(msg->latitude) > 84.0) {
-    ++fixes_ignored_;  // no fix, or outside UTM
-    return;
+  edenet::FixUse use;
+  {
+    std::lock_guard<std::mutex> lock(input_mutex_);
+    use = input_.addFix(fromMsg(*msg));
   }
-  const edenet::DescriptorMap& map = localizer_->map();
-  edenet::geo::Utm utm = edenet::geo::toUtm({msg->latitude, msg->longitude}, map.meta.utm_zone);
-  if (utm.north != map.meta.northern) utm.northing += utm.north ? 1e7 : -1e7;  // the map's false northing
-  double sigma = 0.0;
-  if (msg->position_covariance_type != sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN) {
-    sigma = std::sqrt(std::max(msg->position_covariance[0], msg->position_covariance[4]));
-  }
-  if (!std::isfinite(utm.easting) || !std::isfinite(utm.northing)) {
-    ++fixes_ignored_;
+  if (use != edenet::FixUse::kUsed) {
+    ++fixes_ignored_;  // no fix, or outside UTM / too far from the map's zone
     return;
   }
   last_fix_wall_ = ros::WallTime::now().toSec();
-  std::lock_guard<std::mutex> lock(odom_mutex_);
-  fix_ = {msg->header.stamp.toSec(), utm.easting, utm.northing, std::isfinite(sigma) ? sigma : 0.0};
-  have_fix_ = true;
 }
 
 void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -329,4 +318,4 @@ void LocalizerRos::diagnoseLocalization(diagnostic_updater::DiagnosticStatusWrap
   }
 }
 
-}  // namespace edenet_ros
+}  // namespace edenet::node

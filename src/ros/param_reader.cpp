@@ -1,8 +1,10 @@
 #include "edenet_localization/ros/param_reader.hpp"
 
+#include <ros/package.h>
+
 #include <set>
 
-namespace edenet_ros {
+namespace edenet::node {
 
 std::vector<std::string> RosParamSource::keys() const {
   std::vector<std::string> names;
@@ -17,4 +19,19 @@ std::vector<std::string> RosParamSource::keys() const {
   return {keys.begin(), keys.end()};
 }
 
-}  // namespace edenet_ros
+std::string resolvePackageUrl(const std::string& url, const std::string& what) {
+  static const std::string kScheme = "package://";
+  if (url.compare(0, kScheme.size(), kScheme) != 0) return url;
+  const size_t slash = url.find('/', kScheme.size());
+  const std::string package = url.substr(kScheme.size(), slash - kScheme.size());
+  const std::string root = package.empty() ? std::string() : ros::package::getPath(package);
+  if (root.empty()) throw ConfigError(what + " = '" + url + "': no ROS package '" + package + "' found");
+  return slash == std::string::npos ? root : root + url.substr(slash);
+}
+
+void resolvePackageUrls(edenet::LocalizerConfig* config) {
+  config->weights = resolvePackageUrl(config->weights, "parameter weights");
+  config->map = resolvePackageUrl(config->map, "parameter map");
+}
+
+}  // namespace edenet::node

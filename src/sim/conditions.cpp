@@ -1,7 +1,6 @@
 #include "edenet_localization/sim/conditions.hpp"
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 bool conditionPreset(const std::string& name, Condition* out) {
   Condition c;
@@ -29,5 +28,4 @@ bool conditionPreset(const std::string& name, Condition* out) {
   return true;
 }
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 VehicleMotion::VehicleMotion(const geo::Polyline& route, const MotionConfig& c, uint64_t run_seed)
     : route_(route),
@@ -100,5 +99,4 @@ void OdometrySimulator::integrate(const VehicleState& truth, double dt) {
   yaw_ += w_ * dt;
 }
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

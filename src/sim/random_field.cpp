@@ -4,8 +4,7 @@
 
 #include "edenet_localization/sim/rng.hpp"
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 RandomField::RandomField(uint64_t seed, uint64_t stream, double sigma, double corr_along_m,
                          double corr_across_m, int modes)
@@ -22,5 +21,4 @@ double RandomField::operator()(double s, double l) const {
   return scale_ * sum;
 }
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

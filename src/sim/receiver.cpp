@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
@@ -136,5 +135,4 @@ void Receiver::process(double t, float* traces) {
   }
 }
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -3,8 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 std::string resolvePresets(const RunConfig& c, SensorConfig* sensor, Condition* condition, GpsModel* gps) {
   if (!sensorPreset(c.sensor, sensor)) return "sensor = '" + c.sensor + "': allowed grounded | cmu";
@@ -127,5 +126,4 @@ bool RunSimulator::next(SimStep* out) {
   return true;
 }
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

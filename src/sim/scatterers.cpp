@@ -5,8 +5,7 @@
 
 #include "edenet_localization/sim/rng.hpp"
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 namespace {
 
@@ -164,5 +163,4 @@ const std::vector<int>& ScattererIndex::near(double s) const {
   return buckets_[b];
 }
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -1,7 +1,6 @@
 #include "edenet_localization/sim/sensor.hpp"
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 bool sensorPreset(const std::string& name, SensorConfig* out) {
   SensorConfig s;
@@ -58,5 +57,4 @@ bool sensorPreset(const std::string& name, SensorConfig* out) {
   return true;
 }
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

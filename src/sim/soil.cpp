@@ -4,8 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 std::vector<SoilLayer> defaultRoadLayers() {
   // Values from standard GPR tables (Daniels 2004, Table 4.2; Saarenketo 2006 for roads)
@@ -156,5 +155,4 @@ double Column::transmission(double z) const {
   return f;
 }
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

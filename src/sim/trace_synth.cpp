@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 namespace {
 constexpr double kDeg = 3.141592653589793 / 180.0;
@@ -199,5 +198,4 @@ double TraceSynth::pointTravelTime(double s, double l, double depth, double offs
   return 2 * (opt + n_snow_ * ob.h_snow) / kC;
 }
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -2,8 +2,7 @@
 
 #include <cmath>
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 WaveletTable::WaveletTable(double freq_mhz, double sample_interval_ns, int oversample)
     : freq_ghz_(freq_mhz / 1000.0), dt_(sample_interval_ns), half_ns_(1.0 / (freq_mhz / 1000.0)), over_(oversample) {
@@ -32,5 +31,4 @@ void WaveletTable::add(float* trace, int samples, double t_ns, double amp) const
     if (idx >= 0 && idx < n) trace[k] += a * table_[idx];
 }
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -4,8 +4,7 @@
 
 #include "edenet_localization/sim/rng.hpp"
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 namespace {
 constexpr double kDeg = 3.141592653589793 / 180.0;
@@ -68,5 +67,4 @@ void World::finish() {
   index_ = ScattererIndex(route_, scatterers_, config_.index_reach_m);
 }
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -19,19 +19,19 @@
 #include <string>
 #include <vector>
 
-#include "build_map_args.hpp"
+#include "edenet_localization/offline/build_map_args.hpp"
 #include "edenet_localization/map/map_file.hpp"
 #include "edenet_localization/model/edenet.hpp"
-#include "edenet_localization/ros/bag_validator.hpp"
-#include "map_extension.hpp"
+#include "edenet_localization/offline/bag_validator.hpp"
+#include "edenet_localization/offline/map_extension.hpp"
 
 namespace {
 
-using namespace edenet_tools;
+using namespace edenet::offline;
 
 // "19N" -> zone 19, north. Empty: not given.
-edenet_ros::UtmZone parseZone(const std::string& text) {
-  edenet_ros::UtmZone z;
+edenet::offline::UtmZone parseZone(const std::string& text) {
+  edenet::offline::UtmZone z;
   if (text.empty()) return z;
   const char hemi = text.back();
   size_t used = 0;
@@ -59,10 +59,10 @@ std::string baseName(const std::string& path) { return path.substr(path.find_las
 // The validation pass over every bag: prints each report (with --validate-only, or
 // unless --quiet). A fatal problem in any bag: false with --validate-only, otherwise
 // throws listing each bag's first fatal problem.
-bool validateAll(const BuildMapArgs& args, const edenet_ros::ValidationOptions& options) {
+bool validateAll(const BuildMapArgs& args, const edenet::offline::ValidationOptions& options) {
   std::string fatal;
   for (const std::string& path : args.bags) {
-    const edenet_ros::BagReport report = edenet_ros::validateBag(path, args.common.topics, options);
+    const edenet::offline::BagReport report = edenet::offline::validateBag(path, args.common.topics, options);
     if (args.validate_only || !args.common.quiet) std::cout << report.text();
     if (report.fatal()) fatal += "\n  " + report.firstFatal();
     if (!args.validate_only && !report.fatal() && report.pose_source == args.common.topics.pose &&
@@ -83,9 +83,9 @@ struct Builder {
   const edenet::WeightsFile& weights;
   edenet::EdenetEngine& engine;
 
-  void addRun(const std::string& path, const edenet_ros::UtmZone& zone, bool zone_given, edenet::DescriptorMap* map) {
-    const edenet_ros::SurveyTopics& topics = args.common.topics;
-    const edenet_ros::SurveyBag bag(path, topics, zone);
+  void addRun(const std::string& path, const edenet::offline::UtmZone& zone, bool zone_given, edenet::DescriptorMap* map) {
+    const edenet::offline::SurveyTopics& topics = args.common.topics;
+    const edenet::offline::SurveyBag bag(path, topics, zone);
     if (bag.utmZone() != 0) {  // poses from GPS: projected into `zone`, or the bag's own fixes' zone
       map->meta.utm_zone = bag.utmZone();
       map->meta.northern = bag.utmNorth();
@@ -103,7 +103,7 @@ struct Builder {
     engine.reset();
     std::vector<float> descriptor(map->dim);
     bool have_last = false;
-    edenet_ros::TimedPose last;  // pose of the previous entry: entries every stride_m of travel
+    edenet::PlanarPose last;  // pose of the previous entry: entries every stride_m of travel
     size_t entries = 0, unposed = 0;
     const SurveyRunStats stats = pushSurvey(bag, pipeline, "build_map " + map->meta.runs.back(), args.common.quiet,
                                             [&](const edenet::Sweep& sweep, const edenet::PushResult& res) {
@@ -116,7 +116,7 @@ struct Builder {
       for (int k = res.columns_added; k > 0; --k) {
         const int i = w.size() - k;
         if (!engine.pushColumn(w.column(i), descriptor.data())) continue;
-        edenet_ros::TimedPose pose;
+        edenet::PlanarPose pose;
         if (!bag.poseAt(w.stamp(i), &pose)) {
           ++unposed;
           continue;
@@ -136,13 +136,14 @@ struct Builder {
 
 int run(const BuildMapArgs& args) {
   const edenet::LocalizerConfig config = loadConfig(args.common);
-  edenet_ros::ValidationOptions options;
+  edenet::offline::ValidationOptions options;
   options.max_scan_gap_s = args.max_scan_gap_s >= 0 ? args.max_scan_gap_s : config.window.max_gap_s;
   options.max_fix_gap_s = args.max_fix_gap_s;
   options.need_odometry = config.window.spacing_m > 0;
   if (args.validate_only && args.weights.empty()) return validateAll(args, options) ? 0 : 1;
 
-  const edenet::WeightsFile weights = edenet::readWeightsFile(args.weights);
+  // --weights, else the configuration's (the shipped default weights).
+  const edenet::WeightsFile weights = edenet::readWeightsFile(args.weights.empty() ? config.weights : args.weights);
   options.expected_channels = weights.arch.channels;
   if (args.validate_only) return validateAll(args, options) ? 0 : 1;
 
@@ -160,7 +161,7 @@ int run(const BuildMapArgs& args) {
   build.preprocessing = config.preprocess.canonical();
   build.window_length = config.window.length;
   build.window_spacing_m = config.window.spacing_m;
-  const edenet_ros::UtmZone given = parseZone(args.utm_zone);
+  const edenet::offline::UtmZone given = parseZone(args.utm_zone);
   build.utm_zone = given.zone;
   build.northern = given.north;
 
@@ -197,7 +198,7 @@ int run(const BuildMapArgs& args) {
   for (size_t r = 0; r < args.bags.size(); ++r) {
     map.meta.sources.push_back(checksums[r] + " " + args.bags[r]);
     map.meta.runs.push_back(baseName(args.bags[r]));
-    const edenet_ros::UtmZone zone{map.meta.utm_zone, map.meta.northern};  // zone 0 until a bag fixes it
+    const edenet::offline::UtmZone zone{map.meta.utm_zone, map.meta.northern};  // zone 0 until a bag fixes it
     builder.addRun(args.bags[r], zone, given.zone != 0, &map);
   }
   if (map.size() == old_entries) throw std::runtime_error("no map entry: no full window with a pose in any bag");

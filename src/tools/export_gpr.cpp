@@ -3,7 +3,7 @@
 #include <iostream>
 #include <string>
 
-#include "bag_io.hpp"
+#include "edenet_localization/offline/recording_bag.hpp"
 #include "edenet_localization/io/array_export.hpp"
 
 int main(int argc, char** argv) {
@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
     return argc == 2 ? 0 : 2;
   }
   try {
-    const edenet::io::GprRecording rec = edenet_tools::readRecordingBag(argv[1]);
+    const edenet::io::GprRecording rec = edenet::offline::readRecordingBag(argv[1]);
     edenet::io::writeArrayExport(argv[2], rec);
     std::cout << argv[2] << ": " << rec.sweeps.size() << " sweeps, " << rec.validPositions() << " positions\n";
     return 0;

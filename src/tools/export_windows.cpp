@@ -18,11 +18,11 @@
 #include <vector>
 
 #include "edenet_localization/map/h5_file.hpp"
-#include "offline_tool.hpp"
+#include "edenet_localization/offline/tool_common.hpp"
 
 namespace {
 
-using namespace edenet_tools;
+using namespace edenet::offline;
 
 constexpr int kWindowsFormatVersion = 1;
 
@@ -63,7 +63,7 @@ struct Columns {
 
 int run(const Args& args) {
   const edenet::LocalizerConfig config = loadConfig(args.common);
-  const edenet_ros::SurveyBag bag(args.bag, args.common.topics);
+  const edenet::offline::SurveyBag bag(args.bag, args.common.topics);
   edenet::ScanPipeline pipeline(config.preprocess, config.window);
   Columns out;
   int segment = 0, channels = 0;
@@ -89,7 +89,7 @@ int run(const Args& args) {
       out.stamp.push_back(w.stamp(i));
       out.distance.push_back(w.distance(i));
       out.segment.push_back(segment);
-      edenet_ros::TimedPose pose;
+      edenet::PlanarPose pose;
       const bool posed = bag.poseAt(w.stamp(i), &pose);
       unposed += !posed;
       out.easting.push_back(posed ? pose.x : NAN);

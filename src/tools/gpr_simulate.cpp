@@ -10,34 +10,37 @@
 #include <string>
 #include <vector>
 
-#include "edenet_localization/core/progress.hpp"
+#include "edenet_localization/util/atomic_file.hpp"
+#include "edenet_localization/util/progress.hpp"
 #include "edenet_localization/sim/run.hpp"
-#include "sim_args.hpp"
-#include "sim_bag_writer.hpp"
+#include "edenet_localization/offline/sim_args.hpp"
+#include "edenet_localization/offline/sim_bag_writer.hpp"
 
 namespace {
 
 // The world as CSV (one row per route vertex and per scatterer), for maps and checks.
 void writeWorldCsv(const edenet::sim::World& w, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  FILE* f = std::fopen(tmp.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + tmp);
-  std::fprintf(f, "# utm_zone=%d%s world_seed=%llu\n", w.utmZone(), w.utmNorth() ? "N" : "S",
-               static_cast<unsigned long long>(w.config().seed));
-  std::fprintf(f, "kind,id,type,easting,northing,easting_b,northing_b,lat,lon,depth_m,radius_m,metal,eps_r\n");
+  edenet::AtomicTextFile file(path);
+  std::ostream& out = file.stream();
+  char line[512];
+  std::snprintf(line, sizeof line, "# utm_zone=%d%s world_seed=%llu\n", w.utmZone(), w.utmNorth() ? "N" : "S",
+                static_cast<unsigned long long>(w.config().seed));
+  out << line << "kind,id,type,easting,northing,easting_b,northing_b,lat,lon,depth_m,radius_m,metal,eps_r\n";
   for (size_t i = 0; i < w.route().vertices().size(); ++i) {
     const auto& p = w.route().vertices()[i];
     const auto ll = w.latLon(p);
-    std::fprintf(f, "route,%zu,vertex,%.3f,%.3f,,,%.9f,%.9f,,,,\n", i, p.x, p.y, ll.lat_deg, ll.lon_deg);
+    std::snprintf(line, sizeof line, "route,%zu,vertex,%.3f,%.3f,,,%.9f,%.9f,,,,\n", i, p.x, p.y, ll.lat_deg,
+                  ll.lon_deg);
+    out << line;
   }
   for (const auto& sc : w.scatterers()) {
     const auto ll = w.latLon(sc.a);
-    std::fprintf(f, "scatterer,%d,%s,%.3f,%.3f,%.3f,%.3f,%.9f,%.9f,%.3f,%.3f,%d,%.2f\n", sc.id, sc.type.c_str(),
-                 sc.a.x, sc.a.y, sc.b.x, sc.b.y, ll.lat_deg, ll.lon_deg, sc.depth_m, sc.radius_m, sc.metal ? 1 : 0,
-                 sc.eps_r);
+    std::snprintf(line, sizeof line, "scatterer,%d,%s,%.3f,%.3f,%.3f,%.3f,%.9f,%.9f,%.3f,%.3f,%d,%.2f\n", sc.id,
+                  sc.type.c_str(), sc.a.x, sc.a.y, sc.b.x, sc.b.y, ll.lat_deg, ll.lon_deg, sc.depth_m, sc.radius_m,
+                  sc.metal ? 1 : 0, sc.eps_r);
+    out << line;
   }
-  if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot write " + path);
+  file.commit();
 }
 
 }  // namespace
@@ -48,9 +51,9 @@ int main(int argc, char** argv) {
   ros::removeROSArgs(argc, argv, plain);
   std::vector<char*> plain_argv;
   for (std::string& a : plain) plain_argv.push_back(&a[0]);
-  edenet_tools::SimArgs args;
+  edenet::offline::SimArgs args;
   std::string message;
-  if (!edenet_tools::parseSimArgs(static_cast<int>(plain_argv.size()), plain_argv.data(), &args, &message)) {
+  if (!edenet::offline::parseSimArgs(static_cast<int>(plain_argv.size()), plain_argv.data(), &args, &message)) {
     const bool help = message.rfind("usage", 0) == 0;
     std::fprintf(help ? stdout : stderr, "%s", message.c_str());
     return help ? 0 : 2;
@@ -61,10 +64,10 @@ int main(int argc, char** argv) {
     const edenet::sim::World world(args.world);
     if (!args.world_csv.empty()) writeWorldCsv(world, args.world_csv);
     edenet::sim::RunSimulator sim(world, args.run);
-    edenet_tools::SimTopics topics;
+    edenet::offline::SimTopics topics;
     topics.gpr_frame = args.frame_id;
-    auto sink = args.live ? edenet_tools::makeLiveSink(topics) : edenet_tools::makeBagSink(args.out, topics);
-    sink->info(args.run.epoch_s, edenet_tools::describe(args, world.utmZone(), world.utmNorth(), sim.config().motion.speed_mps));
+    auto sink = args.live ? edenet::offline::makeLiveSink(topics) : edenet::offline::makeBagSink(args.out, topics);
+    sink->info(args.run.epoch_s, edenet::offline::describe(args, world.utmZone(), world.utmNorth(), sim.config().motion.speed_mps));
     edenet::ProgressBar progress("gpr_simulate", "m", !args.quiet);
     const double s0 = sim.motion().startS(), span = std::max(1e-9, sim.motion().endS() - s0);
     edenet::sim::SimStep step;

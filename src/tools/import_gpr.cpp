@@ -13,7 +13,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "bag_io.hpp"
+#include "edenet_localization/util/atomic_file.hpp"
+#include "edenet_localization/offline/recording_bag.hpp"
 #include "edenet_localization/io/grid.hpp"
 #include "edenet_localization/io/import_error.hpp"
 #include "edenet_localization/io/importer.hpp"
@@ -165,16 +166,16 @@ void importGrid(const Args& a) {
   for (int k : a.grid_opt.reversed)
     absent += std::none_of(lines.begin(), lines.end(), [k](const io::GridLine& l) { return l.index == k; });
   if (absent) std::fprintf(stderr, "import_gpr: --reversed-lines: %zu of the lines named are not in %s\n", absent, a.grid.c_str());
-  const std::string tmp = a.out + ".tmp-" + std::to_string(getpid());
-  fs::create_directory(tmp);
-  try {
+  edenet::AtomicPath folder(a.out, edenet::AtomicPath::Kind::kDirectory);
+  const std::string& tmp = folder.temporary();
+  {
     std::ofstream csv(tmp + "/lines.csv");
     csv.precision(12);  // projected coordinates need their centimetres
     csv << "line,file,bag,traces,reversed,first_x,first_y,last_x,last_y\n";
     for (size_t l = 0; l < lines.size(); ++l) {
       const io::GprRecording& rec = recs[l];
       const std::string bag = lines[l].stem + ".bag";
-      edenet_tools::writeRecordingBag(tmp + "/" + bag, rec, a.frame_id);
+      edenet::offline::writeRecordingBag(tmp + "/" + bag, rec, a.frame_id);
       const auto first = rec.positions.empty() ? io::TracePosition{} : rec.positions.front();
       const auto last = rec.positions.empty() ? io::TracePosition{} : rec.positions.back();
       csv << lines[l].index << "," << lines[l].path << "," << bag << "," << rec.sweeps.size() << ","
@@ -184,12 +185,8 @@ void importGrid(const Args& a) {
     }
     csv.close();
     if (!csv) throw std::runtime_error(tmp + "/lines.csv: write failed");
-    fs::rename(tmp, a.out);
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(tmp, ignored);
-    throw;
   }
+  folder.commit();
   std::printf("%s: %zu lines (k = %d..%d)\n", a.out.c_str(), lines.size(), lines.front().index, lines.back().index);
 }
 }  // namespace
@@ -211,7 +208,7 @@ int main(int argc, char** argv) {
     }
     const io::Format f = a.format.empty() ? io::detectFormat(a.input) : io::parseFormat(a.format);
     const io::GprRecording rec = importLine(a, f, a.input, a.opt);
-    edenet_tools::writeRecordingBag(a.out, rec, a.frame_id);
+    edenet::offline::writeRecordingBag(a.out, rec, a.frame_id);
     summary(a.out, rec);
     return 0;
   } catch (const std::exception& e) {  // ImportError names file, field, fault

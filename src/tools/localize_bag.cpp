@@ -1,29 +1,21 @@
-// localize_bag: the online localizer replayed offline, straight from a bag (no master,
-// no playback, as fast as the CPU allows). The same edenet::Localizer class the nodelet
-// runs, fed the same sweeps and travelled distance, so the numbers it prints are the
-// localizer's, not an approximation. Writes one CSV row per estimate, with the bag's
-// ground truth (pose topic or GPS) beside it, and prints a summary.
+// localize_bag: the online localizer replayed offline, straight from a bag (no master, no
+// playback, as fast as the CPU allows): one CSV row per estimate with the bag's ground
+// truth beside it (edenet::offline::replayBag). Score the CSV with scripts/score_replay.py.
 //
-// Usage: rosrun edenet_localization localize_bag --map MAP.h5 [--weights W.edenet] --bag Q.bag
-//          --out OUT.csv [--config YAML] [--set key=value]... [--scan-topic T] ... [--quiet]
+// Usage: rosrun edenet_localization localize_bag --map MAP.h5 --bag Q.bag --out OUT.csv
+//          [--weights W.edenet] [--config YAML] [--overlay YAML]... [--set key=value]... [--quiet]
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
-#include <ros/package.h>
-
-#include "edenet_localization/core/atomic_file.hpp"
-#include "edenet_localization/localize/localizer.hpp"
-#include "offline_tool.hpp"
+#include "edenet_localization/offline/bag_replay.hpp"
 
 namespace {
 
-using namespace edenet_tools;
+using namespace edenet::offline;
 
 struct Args {
   std::string bag, out;
@@ -32,7 +24,7 @@ struct Args {
 
 [[noreturn]] void usage(const std::string& error) {
   std::cerr << "localize_bag: " << error << "\n"
-            << "usage: localize_bag --map MAP.h5 --weights W.edenet --bag QUERY.bag --out OUT.csv\n         "
+            << "usage: localize_bag --map MAP.h5 --bag QUERY.bag --out OUT.csv [--weights W.edenet]\n         "
             << kCommonUsage << "\n";
   std::exit(2);
 }
@@ -58,58 +50,15 @@ double percentile(std::vector<double> v, double p) {
 }
 
 int run(const Args& args) {
-  edenet::LocalizerConfig config = loadConfig(args.common);
-  if (config.weights.empty()) {  // as localizer.launch: the shipped weights by default
-    config.weights = ros::package::getPath("edenet_localization") + "/config/weights/edenet_grounded_v1.edenet";
-  }
-  edenet::LocalizerModel model = edenet::loadLocalizerModel(config);
-  edenet::Localizer localizer(config, model.weights, std::move(model.map));
-  const edenet::DescriptorMap& map = localizer.map();
-  const edenet_ros::SurveyBag bag(args.bag, args.common.topics, {map.meta.utm_zone, map.meta.northern});
-
-  edenet::AtomicTextFile csv(args.out);
-  csv.stream() << "stamp,status,easting,northing,confidence,stddev_m,map_entry,descriptor_distance,"
-                  "truth_easting,truth_northing,error_m,latency_ms,raw_confidence\n";
-  std::vector<double> latency, errors_tracking;
-  size_t outputs = 0, tracking = 0;
-  edenet::LocalizerOutput out;
-  bool produced = false;
-  double push_ms = 0.0;
-  const SurveyRunStats stats = pushSurvey(
-      bag, localizer.pipeline().distanceMode(), "localize_bag", args.common.quiet,
-      [&](const edenet::Sweep& sweep, double distance) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const edenet::PushResult r = localizer.push(sweep, distance, &out, &produced);
-        push_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        latency.push_back(push_ms);
-        return r;
-      },
-      [&](const edenet::Sweep&, const edenet::PushResult&) {
-        if (!produced) return;
-        ++outputs;
-        const edenet::FilterEstimate& e = out.estimate;
-        edenet_ros::TimedPose truth;
-        const bool have_truth = bag.poseAt(out.stamp, &truth);
-        const double error = have_truth ? std::hypot(e.easting - truth.x, e.northing - truth.y) : NAN;
-        if (e.status == edenet::FilterStatus::kTracking) {
-          ++tracking;
-          if (have_truth) errors_tracking.push_back(error);
-        }
-        char line[512];
-        std::snprintf(line, sizeof line, "%.6f,%s,%.3f,%.3f,%.4f,%.3f,%u,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f\n", out.stamp,
-                      edenet::filterStatusName(e.status), e.easting, e.northing, e.confidence, e.stddev_m, e.entry,
-                      out.descriptor_distance, have_truth ? truth.x : NAN, have_truth ? truth.y : NAN, error, push_ms,
-                      e.raw_confidence);
-        csv.stream() << line;
-      });
-  csv.commit();
+  const ReplayStats s = replayBag(loadConfig(args.common), args.bag, args.common.topics, args.out, args.common.quiet);
   std::printf("localize_bag: %s: %zu sweeps (%zu rejected, %zu resets), %zu estimates, %zu tracking (%.1f%%)\n",
-              args.bag.c_str(), stats.sweeps, stats.rejected, stats.resets, outputs, tracking,
-              outputs ? 100.0 * tracking / outputs : 0.0);
-  std::printf("localize_bag: error while tracking p50 %.2f m, p95 %.2f m; per-sweep time p50 %.3f ms, p99 %.3f ms"
-              " (%lu global searches) -> %s\n",
-              percentile(errors_tracking, 50), percentile(errors_tracking, 95), percentile(latency, 50),
-              percentile(latency, 99), static_cast<unsigned long>(localizer.globalSearches()), args.out.c_str());
+              args.bag.c_str(), s.input.sweeps, s.input.rejected, s.input.resets, s.outputs, s.tracking,
+              s.outputs ? 100.0 * s.tracking / s.outputs : 0.0);
+  if (s.fixes > 0) std::printf("localize_bag: GPS prior from %zu of %zu fixes\n", s.fixes_used, s.fixes);
+  std::printf("localize_bag: per-sweep time p50 %.3f ms, p99 %.3f ms (%lu global searches) -> %s"
+              " (errors: scripts/score_replay.py %s)\n",
+              percentile(s.push_ms, 50), percentile(s.push_ms, 99), static_cast<unsigned long>(s.global_searches),
+              args.out.c_str(), args.out.c_str());
   return 0;
 }
 

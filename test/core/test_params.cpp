@@ -53,6 +53,32 @@ TEST(FlatYaml, ShippedLocalizerConfigLoads) {
   EXPECT_EQ(win.length, 100);
 }
 
+// The struct initialisers are the defaults of every reader (a key missing from a user's
+// file or the parameter server takes them); the shipped yaml documents them. Each key of
+// the yaml must hold exactly its struct default, and every key a reader knows must be in
+// the yaml, so the two are one source.
+TEST(ParamReader, TheShippedYamlHoldsEveryKeyWithItsStructDefault) {
+  const FlatYaml y = FlatYaml::load(std::string(EDENET_SOURCE_DIR) + "/config/localizer.yaml");
+  ParamReader p(y);
+  edenet::readLocalizerConfig(p);
+  ASSERT_GT(p.defaults().size(), 50u);
+  for (const auto& [key, def] : p.defaults()) {
+    ASSERT_TRUE(y.has(key)) << key << " is read but not documented in config/localizer.yaml";
+    if (def.is_text) {
+      std::string value;
+      ASSERT_TRUE(y.getString(key, &value)) << key;
+      EXPECT_EQ(value, def.text) << key << ": the yaml says '" << value << "', the struct default '" << def.text << "'";
+    } else {
+      double value = 0.0;
+      bool flag = false;
+      if (y.getBool(key, &flag)) value = flag ? 1.0 : 0.0;
+      else ASSERT_TRUE(y.getDouble(key, &value)) << key;
+      EXPECT_DOUBLE_EQ(value, def.number) << key << ": the yaml says " << value << ", the struct default " << def.number;
+    }
+  }
+  for (const std::string& key : y.keys()) EXPECT_TRUE(p.defaults().count(key)) << key << " is in the yaml but read by no one";
+}
+
 TEST(FlatYaml, ParsesScalarsCommentsAndQuotes) {
   const FlatYaml y = FlatYaml::parse("a: 3   # three\nb: 2.5e-1\nc: true\nd: 'x # not a comment'\n\n# only\ne: word\n",
                                      "t");

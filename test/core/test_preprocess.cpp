@@ -26,6 +26,9 @@ PreprocessConfig plain(int bins, double crop_end_ns, double time_zero_ns) {
   c.crop_start_ns = 0.0;
   c.crop_end_ns = crop_end_ns;
   c.depth_bins = bins;
+  c.first_break_offset_ns = 0.0;
+  c.gain_linear_per_ns = 0.0;
+  c.gain_exp_db_per_ns = 0.0;
   return c;
 }
 
@@ -299,6 +302,7 @@ TEST(BackgroundRemover, RunsInTheScanPipelineOnEveryColumn) {
   p.background_window = 4;
   edenet::WindowConfig w;
   w.length = 6;
+  w.spacing_m = 0.0;  // one column per sweep
   edenet::ScanPipeline pipe(p, w);
   auto ringing = [](int, int d) { return 10.0f * std::cos(0.7f * d); };
   for (int n = 0; n < 5; ++n) pipe.push(makeSweep(1, 9, 0.1, 0.01 * n, ringing));

@@ -30,12 +30,14 @@ PreprocessConfig linearPreprocessing() {
   p.crop_end_ns = 30.0;
   p.depth_bins = kBins;
   p.gain_linear_per_ns = 0.1;
+  p.gain_exp_db_per_ns = 0.0;
   return p;
 }
 
 WindowConfig timeWindow(int length) {
   WindowConfig w;
   w.length = length;
+  w.spacing_m = 0.0;
   return w;
 }
 

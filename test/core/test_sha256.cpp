@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "edenet_localization/core/sha256.hpp"
+#include "edenet_localization/util/sha256.hpp"
 
 namespace {
 std::string hex(const std::string& s) { return edenet::toHex(edenet::sha256(s.data(), s.size())); }

@@ -7,7 +7,7 @@
 #include "edenet_localization/model/weights_file.hpp"
 #include "fuzz_targets.hpp"
 
-namespace edenet_fuzz {
+namespace edenet::fuzz {
 
 int fuzzWeights(const uint8_t* data, size_t size) {
   try {
@@ -40,4 +40,4 @@ int fuzzYaml(const uint8_t* data, size_t size) {
   return 0;
 }
 
-}  // namespace edenet_fuzz
+}  // namespace edenet::fuzz

@@ -8,7 +8,7 @@
 #include "edenet_localization/io/importer.hpp"
 #include "fuzz_targets.hpp"
 
-namespace edenet_fuzz {
+namespace edenet::fuzz {
 namespace {
 
 using edenet::io::Format;
@@ -57,4 +57,4 @@ int fuzzIpr(const uint8_t* data, size_t size) {
   return readParts(Format::kIpr, data, size, {"line_0.iprh", "line_0.iprb"});
 }
 
-}  // namespace edenet_fuzz
+}  // namespace edenet::fuzz

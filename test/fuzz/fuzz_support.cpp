@@ -9,7 +9,7 @@
 
 #include "fuzz_targets.hpp"
 
-namespace edenet_fuzz {
+namespace edenet::fuzz {
 
 const std::vector<std::pair<std::string, Target>>& targets() {
   static const std::vector<std::pair<std::string, Target>> all = {
@@ -58,4 +58,4 @@ std::string ScratchDir::write(const std::string& name, const std::string& bytes)
   return file;
 }
 
-}  // namespace edenet_fuzz
+}  // namespace edenet::fuzz

@@ -5,7 +5,7 @@
 #include "edenet_localization/core/scan_pipeline.hpp"
 #include "fuzz_targets.hpp"
 
-namespace edenet_fuzz {
+namespace edenet::fuzz {
 namespace {
 
 // Reads a T from the front of the input, or zero when it is used up.
@@ -53,4 +53,4 @@ int fuzzSweep(const uint8_t* data, size_t size) {
   return 0;
 }
 
-}  // namespace edenet_fuzz
+}  // namespace edenet::fuzz

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-namespace edenet_fuzz {
+namespace edenet::fuzz {
 
 using Target = int (*)(const uint8_t* data, size_t size);
 
@@ -49,4 +49,4 @@ class ScratchDir {
   std::string path_;
 };
 
-}  // namespace edenet_fuzz
+}  // namespace edenet::fuzz

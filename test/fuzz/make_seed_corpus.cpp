@@ -93,14 +93,14 @@ int main(int argc, char** argv) {
   root = argv[1];
   const std::string config = argv[2];
   mkdir(root.c_str(), 0755);
-  iotest::TempDir tmp;
+  edenet::test::TempDir tmp;
 
   const edenet::EdenetArch arch = [] {
-    edenet::EdenetArch a = edenet_test::smallArch();
+    edenet::EdenetArch a = edenet::test::smallArch();
     a.descriptor_dim = 8;
     return a;
   }();
-  const auto w = edenet_test::randomWeightsBytes(arch, 1);
+  const auto w = edenet::test::randomWeightsBytes(arch, 1);
   put("weights", "small", std::string(w.begin(), w.end()));
 
   put("map", "kdtree", mapSeed("kdtree", tmp.file("kdtree.h5")));
@@ -113,12 +113,12 @@ int main(int argc, char** argv) {
   put("sweep", "array", sweepSeed(11, 32, 0.1, 0.075, 6));
   put("sweep", "single", sweepSeed(1, 64, 0.25, 0.0, 6));
 
-  iotest::writeDt1(tmp.file("line"), {{1, 2, 3, 4}, {5, 6, 7, 8}, {9, 10, 11, 12}}, 8.0, 0.05, "metres", 100.0, 0.1);
+  edenet::test::writeDt1(tmp.file("line"), {{1, 2, 3, 4}, {5, 6, 7, 8}, {9, 10, 11, 12}}, 8.0, 0.05, "metres", 100.0, 0.1);
   put("dt1", "line", joinParts({fileBytes(tmp.file("line.DT1")), fileBytes(tmp.file("line.HD"))}));
 
-  iotest::DztSpec dzt;
+  edenet::test::DztSpec dzt;
   dzt.scans = {{32768, 32800, 32700, 32768, 32768, 32900, 32600, 32768}, {32768, 32768, 32768, 32768, 32768, 32768, 32768, 32768}};
-  const auto dzt_bytes = iotest::dztBytes(dzt);
+  const auto dzt_bytes = edenet::test::dztBytes(dzt);
   put("dzt", "one_channel", joinParts({std::string(dzt_bytes.begin(), dzt_bytes.end()),
                                       "$GPGGA,120000.00,4222.0,N,07105.0,W,4,10,0.9,10.0,M,0.0,M,,*4C\n"}));
 
@@ -133,13 +133,13 @@ int main(int argc, char** argv) {
   edenet::io::writeNpyRaw(tmp.file("run.npy"), "|u1", {3, 4, 2}, std::vector<uint8_t>(24, 7).data(), 24);
   edenet::io::writeNpy(tmp.file("run_UTM_point.npy"), {3, 2, 2}, std::vector<double>(12, 330000.0));
   put("npy", "pair", joinParts({fileBytes(tmp.file("run.npy")), fileBytes(tmp.file("run_UTM_point.npy"))}));
-  iotest::IprSpec ipr;
+  edenet::test::IprSpec ipr;
   ipr.traces = {{1, -2, 3, -4}, {5, -6, 7, -8}, {9, -10, 11, -12}};
-  iotest::writeIpr(tmp.file("wheel_0"), ipr);
+  edenet::test::writeIpr(tmp.file("wheel_0"), ipr);
   put("ipr", "wheel16", joinParts({fileBytes(tmp.file("wheel_0.iprh")), fileBytes(tmp.file("wheel_0.iprb"))}));
   ipr.bits = 32;
   ipr.trigger = "time";
-  iotest::writeIpr(tmp.file("time_0"), ipr);
+  edenet::test::writeIpr(tmp.file("time_0"), ipr);
   put("ipr", "time32", joinParts({fileBytes(tmp.file("time_0.iprh")), fileBytes(tmp.file("time_0.iprb"))}));
   std::cout << "seed corpus written under " << root << "\n";
   return 0;

@@ -20,7 +20,7 @@ std::string corpusRoot() { return EDENET_FUZZ_CORPUS; }
 }  // namespace
 
 TEST(FuzzCorpus, EveryTargetHasACorpus) {
-  for (const auto& [name, target] : edenet_fuzz::targets()) {
+  for (const auto& [name, target] : edenet::fuzz::targets()) {
     const fs::path dir = fs::path(corpusRoot()) / name;
     ASSERT_TRUE(fs::is_directory(dir)) << dir;
     EXPECT_GT(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 0) << dir;
@@ -28,7 +28,7 @@ TEST(FuzzCorpus, EveryTargetHasACorpus) {
 }
 
 TEST(FuzzCorpus, EveryInputIsReadOrRefused) {
-  for (const auto& [name, target] : edenet_fuzz::targets()) {
+  for (const auto& [name, target] : edenet::fuzz::targets()) {
     std::vector<fs::path> inputs;
     for (const auto& e : fs::directory_iterator(fs::path(corpusRoot()) / name)) inputs.push_back(e.path());
     std::sort(inputs.begin(), inputs.end());

@@ -10,7 +10,7 @@
 #include "edenet_localization/io/npy.hpp"
 #include "io_test_support.hpp"
 
-namespace iotest {
+namespace edenet::test {
 
 struct DztSpec {
   int nchan = 1, nsamp = 8, bits = 16, rh_data = 0;  // rh_data 0: 1024 * nchan
@@ -111,4 +111,4 @@ inline void writeIpr(const std::string& stem, const IprSpec& s) {
   writeBytes(stem + ".iprb", b);
 }
 
-}  // namespace iotest
+}  // namespace edenet::test

@@ -20,7 +20,7 @@
 #error "EDENET_REPO_ROOT must be defined by cmake/importers.cmake"
 #endif
 
-namespace iotest {
+namespace edenet::test {
 
 /// ../shared/data/real beside the repository root, or "" when this clone has none.
 inline std::string realDir() {
@@ -37,8 +37,8 @@ inline bool realFilesRequired() {
 
 // Skips the test when ../shared/data/real is absent (a user's clone), fails it under CI=true.
 #define IOTEST_REQUIRE_REAL(dir)                                                                  \
-  const std::string dir = iotest::realDir();                                                      \
-  if (dir.empty() && iotest::realFilesRequired())                                                 \
+  const std::string dir = edenet::test::realDir();                                                      \
+  if (dir.empty() && edenet::test::realFilesRequired())                                                 \
     GTEST_FAIL() << "real GPR files not found at " EDENET_REPO_ROOT "/../shared/data/real, and CI=true" \
                     " requires them";                                                             \
   if (dir.empty()) GTEST_SKIP() << "real GPR files not found at " EDENET_REPO_ROOT                \
@@ -89,4 +89,4 @@ inline bool exists(const std::string& path) {
   return stat(path.c_str(), &st) == 0;
 }
 
-}  // namespace iotest
+}  // namespace edenet::test

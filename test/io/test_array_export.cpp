@@ -35,7 +35,7 @@ GprRecording sample(int n) {
 }  // namespace
 
 TEST(ArrayExport, WritesArraysAndMeta) {
-  iotest::TempDir dir;
+  edenet::test::TempDir dir;
   const GprRecording rec = sample(4);
   writeArrayExport(dir.file("out"), rec);
   const NpyArray data = NpyArray::load(dir.file("out/data.npy"));
@@ -50,7 +50,7 @@ TEST(ArrayExport, WritesArraysAndMeta) {
   EXPECT_EQ(pos.at({2, 0}), 1.0);
   EXPECT_EQ(pos.at({2, 1}), 49.5);
   EXPECT_TRUE(std::isnan(pos.at({2, 4})));  // no yaw given
-  const std::vector<uint8_t> meta_bytes = iotest::readBytes(dir.file("out/meta.json"));
+  const std::vector<uint8_t> meta_bytes = edenet::test::readBytes(dir.file("out/meta.json"));
   const std::string meta(meta_bytes.begin(), meta_bytes.end());
   EXPECT_NE(meta.find("\"sample_interval_ns\": 0.125"), std::string::npos) << meta;
   EXPECT_NE(meta.find("\"position_kind\": \"geodetic\""), std::string::npos);
@@ -58,12 +58,12 @@ TEST(ArrayExport, WritesArraysAndMeta) {
 }
 
 TEST(ArrayExport, RefusesExistingTargetAndMixedShapesLeavingNothing) {
-  iotest::TempDir dir;
+  edenet::test::TempDir dir;
   GprRecording rec = sample(3);
   writeArrayExport(dir.file("out"), rec);
   EXPECT_THROW(writeArrayExport(dir.file("out"), rec), std::runtime_error);
   rec.sweeps[2].samples = 2;
   rec.sweeps[2].data.resize(4);
   EXPECT_THROW(writeArrayExport(dir.file("mixed"), rec), std::runtime_error);
-  EXPECT_FALSE(iotest::exists(dir.file("mixed")));
+  EXPECT_FALSE(edenet::test::exists(dir.file("mixed")));
 }

@@ -5,13 +5,13 @@
 
 #include <cmath>
 
-#include "../../src/tools/bag_io.hpp"
+#include "edenet_localization/offline/recording_bag.hpp"
 #include "edenet_localization/io/dzt.hpp"
 #include "edenet_localization/io/npy.hpp"
 #include "io_test_support.hpp"
 
 using namespace edenet::io;
-using iotest::TempDir;
+using edenet::test::TempDir;
 
 namespace {
 GprRecording sample(PositionKind kind, const std::string& crs) {
@@ -74,8 +74,8 @@ TEST(BagIo, EveryPositionKindRoundTrips) {
                                   std::pair{PositionKind::kLocal, "local"}}) {
     const GprRecording rec = sample(kind, crs);
     const std::string bag = dir.file(std::string(positionKindName(kind)) + ".bag");
-    edenet_tools::writeRecordingBag(bag, rec, "gpr_array");
-    const GprRecording back = edenet_tools::readRecordingBag(bag);
+    edenet::offline::writeRecordingBag(bag, rec, "gpr_array");
+    const GprRecording back = edenet::offline::readRecordingBag(bag);
     EXPECT_EQ(back.position_kind, kind);
     EXPECT_EQ(back.crs, crs);
     EXPECT_EQ(back.metadata.at("format"), "test");
@@ -84,8 +84,8 @@ TEST(BagIo, EveryPositionKindRoundTrips) {
       EXPECT_EQ(back.positions[0].fix_status, kFixSbas);
     }
   }
-  EXPECT_EQ(edenet_tools::poseFrame(sample(PositionKind::kProjected, "UTM")), "utm");
-  EXPECT_EQ(edenet_tools::poseFrame(sample(PositionKind::kLocal, "local")), "map");
+  EXPECT_EQ(edenet::offline::poseFrame(sample(PositionKind::kProjected, "UTM")), "utm");
+  EXPECT_EQ(edenet::offline::poseFrame(sample(PositionKind::kLocal, "local")), "map");
 }
 
 TEST(ImportTool, RealDztToBagAndBackToArrays) {
@@ -94,7 +94,7 @@ TEST(ImportTool, RealDztToBagAndBackToArrays) {
   const std::string dzt = real + "/dlilien_ImpDAR/test_gssi.DZT";
   ASSERT_EQ(run(std::string(IMPORT_GPR_BIN) + " --out " + dir.file("run.bag") + " " + dzt), 0);
   const GprRecording direct = readDzt(dzt, ImportOptions{});
-  const GprRecording bag = edenet_tools::readRecordingBag(dir.file("run.bag"));
+  const GprRecording bag = edenet::offline::readRecordingBag(dir.file("run.bag"));
   EXPECT_EQ(bag.position_kind, PositionKind::kGeodetic);
   EXPECT_EQ(bag.validPositions(), 313u);
   expectSame(direct, bag, false);
@@ -105,17 +105,17 @@ TEST(ImportTool, RealDztToBagAndBackToArrays) {
   EXPECT_EQ(NpyArray::load(dir.file("arrays/positions.npy")).at({23, 0}), 1.0);
   // A second export to the same folder is refused and leaves the first intact.
   EXPECT_EQ(run(std::string(EXPORT_GPR_BIN) + " " + dir.file("run.bag") + " " + dir.file("arrays")), 1);
-  EXPECT_TRUE(iotest::exists(dir.file("arrays/meta.json")));
+  EXPECT_TRUE(edenet::test::exists(dir.file("arrays/meta.json")));
 }
 
 TEST(ImportTool, FailedImportLeavesTargetUntouched) {
   TempDir dir;
-  iotest::writeBytes(dir.file("bad.DZT"), std::vector<uint8_t>(1000, 0));  // shorter than a header
+  edenet::test::writeBytes(dir.file("bad.DZT"), std::vector<uint8_t>(1000, 0));  // shorter than a header
   EXPECT_EQ(run(std::string(IMPORT_GPR_BIN) + " --out " + dir.file("new.bag") + " " + dir.file("bad.DZT")), 1);
-  EXPECT_FALSE(iotest::exists(dir.file("new.bag")));
-  iotest::writeText(dir.file("old.bag"), "previous contents");
+  EXPECT_FALSE(edenet::test::exists(dir.file("new.bag")));
+  edenet::test::writeText(dir.file("old.bag"), "previous contents");
   EXPECT_EQ(run(std::string(IMPORT_GPR_BIN) + " --out " + dir.file("old.bag") + " " + dir.file("bad.DZT")), 1);
-  const std::vector<uint8_t> old = iotest::readBytes(dir.file("old.bag"));
+  const std::vector<uint8_t> old = edenet::test::readBytes(dir.file("old.bag"));
   EXPECT_EQ(std::string(old.begin(), old.end()), "previous contents");
   // No temporary left beside the target either.
   EXPECT_EQ(run("ls " + dir.path() + " | grep -q tmp"), 1);

@@ -11,7 +11,7 @@
 #include "format_writers.hpp"
 
 using namespace edenet::io;
-using iotest::TempDir;
+using edenet::test::TempDir;
 
 namespace {
 enum class Outcome { kValid, kImportError };
@@ -49,7 +49,7 @@ std::vector<std::string> stage(const TempDir& dir, const std::vector<std::string
   std::vector<std::string> out;
   for (const std::string& f : files) {
     const std::string copy = dir.file(f.substr(f.find_last_of('/') + 1));
-    iotest::copyFile(f, copy);
+    edenet::test::copyFile(f, copy);
     out.push_back(copy);
   }
   return out;
@@ -59,34 +59,34 @@ std::vector<std::string> stage(const TempDir& dir, const std::vector<std::string
 /// sizes a shorter but complete file is a legitimate result.
 void truncations(Format format, const std::string& data, const std::string& victim, const ImportOptions& opt,
                  std::initializer_list<size_t> extra, const std::function<bool(size_t)>& valid_ok) {
-  const std::vector<uint8_t> original = iotest::readBytes(victim);
+  const std::vector<uint8_t> original = edenet::test::readBytes(victim);
   ASSERT_FALSE(original.empty());
   ASSERT_EQ(attempt(format, data, opt, "intact " + victim), Outcome::kValid);
   for (size_t cut : cutPoints(original.size(), extra)) {
-    iotest::writeBytes(victim, original, cut);
+    edenet::test::writeBytes(victim, original, cut);
     const Outcome o = attempt(format, data, opt, victim + " cut at " + std::to_string(cut));
     if (o == Outcome::kValid) {
       EXPECT_TRUE(valid_ok(cut)) << victim << " cut at " << cut << " read as a valid recording";
     }
   }
-  iotest::writeBytes(victim, original);
+  edenet::test::writeBytes(victim, original);
 }
 
 /// Sets each byte of [0, header) to ~b and to 0xFF, and every 31st byte up to `span` to ~b.
 void flips(Format format, const std::string& data, const std::string& victim, const ImportOptions& opt, size_t header,
            size_t span) {
-  const std::vector<uint8_t> original = iotest::readBytes(victim);
+  const std::vector<uint8_t> original = edenet::test::readBytes(victim);
   std::vector<uint8_t> bytes = original;
   for (size_t k = 0; k < span && k < bytes.size(); k += k < header ? 1 : 31) {
     for (uint8_t v : {static_cast<uint8_t>(~original[k]), uint8_t{0xFF}}) {
       if (k >= header && v == 0xFF) continue;
       bytes[k] = v;
-      iotest::writeBytes(victim, bytes);
+      edenet::test::writeBytes(victim, bytes);
       attempt(format, data, opt, victim + " byte " + std::to_string(k) + " = " + std::to_string(v));
     }
     bytes[k] = original[k];
   }
-  iotest::writeBytes(victim, original);
+  edenet::test::writeBytes(victim, original);
 }
 }  // namespace
 
@@ -124,7 +124,7 @@ TEST(Fuzz, Dt1PulseEkkoWithGps) {
   const auto never = [](size_t) { return false; };  // the HD gives the trace count
   truncations(Format::kDt1, f[0], f[0], opt, {128, 3128}, never);
   // The HD is complete enough once its last required key (POSITION UNITS) is whole.
-  const std::vector<uint8_t> hd_bytes = iotest::readBytes(f[1]);
+  const std::vector<uint8_t> hd_bytes = edenet::test::readBytes(f[1]);
   const std::string hd(hd_bytes.begin(), hd_bytes.end());
   const size_t units_end = hd.find("POSITION UNITS     = ft") + std::string("POSITION UNITS     = ft").size();
   truncations(Format::kDt1, f[0], f[1], opt, {}, [units_end](size_t n) { return n >= units_end; });
@@ -176,8 +176,8 @@ TEST(Fuzz, SyntheticCmuAndGrounded) {
   TempDir dir;
   std::string meas;
   for (int i = 0; i < 20; ++i) meas += std::to_string(10 + i * 0.05) + ",1,-2,300,4000\n";
-  iotest::writeText(dir.file("gpr_meas.csv"), meas);
-  iotest::writeText(dir.file("ts_meas.csv"), "10.0,0,0,0\n11.0,1,1,0\n");
+  edenet::test::writeText(dir.file("gpr_meas.csv"), meas);
+  edenet::test::writeText(dir.file("ts_meas.csv"), "10.0,0,0,0\n11.0,1,1,0\n");
   ImportOptions opt;
   opt.sample_interval_ns = 0.1;
   truncations(Format::kCmu, dir.path(), dir.file("gpr_meas.csv"), opt, {}, [](size_t) { return true; });

@@ -7,19 +7,19 @@
 #include "format_writers.hpp"
 
 using namespace edenet::io;
-using iotest::TempDir;
+using edenet::test::TempDir;
 
 namespace {
 void dt1Line(const TempDir& dir, const std::string& stem, int traces) {
   std::vector<std::vector<int16_t>> t(traces, std::vector<int16_t>{1, 2, 3, 4});
-  iotest::writeDt1(dir.file(stem), t, 4.0, 0.05, "m", 100.0, 0.1);
+  edenet::test::writeDt1(dir.file(stem), t, 4.0, 0.05, "m", 100.0, 0.1);
 }
 }  // namespace
 
 TEST(Grid, LinesAreNumberedByTheNumberInTheirName) {
   TempDir dir;
   for (const char* stem : {"XLINE10", "XLINE2", "XLINE03"}) dt1Line(dir, stem, 3);
-  iotest::writeText(dir.file("topo_XLINE2.txt"), "N,E,Z\n");  // not a line file
+  edenet::test::writeText(dir.file("topo_XLINE2.txt"), "N,E,Z\n");  // not a line file
   EXPECT_EQ(detectGridFormat(dir.path()), Format::kDt1);
   const std::vector<GridLine> lines = listGridLines(dir.path(), Format::kDt1, -1);
   ASSERT_EQ(lines.size(), 3u);
@@ -35,10 +35,10 @@ TEST(Grid, LinesAreNumberedByTheNumberInTheirName) {
 
 TEST(Grid, ImpulseRadarLinesOfOneChannel) {
   TempDir dir;
-  iotest::IprSpec s;
+  edenet::test::IprSpec s;
   s.traces = {{1, 2}, {3, 4}};
   for (const char* stem : {"beach_0001_0", "beach_0001_1", "beach_0002_0", "beach_0002_1", "beach_0003_0"})
-    iotest::writeIpr(dir.file(stem), s);
+    edenet::test::writeIpr(dir.file(stem), s);
   EXPECT_EQ(detectGridFormat(dir.path()), Format::kIpr);
   std::vector<GridLine> lines = listGridLines(dir.path(), Format::kIpr, -1);  // channel 0
   ASSERT_EQ(lines.size(), 3u);

@@ -12,7 +12,7 @@
 #include "format_writers.hpp"
 
 using namespace edenet::io;
-using iotest::TempDir;
+using edenet::test::TempDir;
 
 namespace {
 template <typename Read>
@@ -27,13 +27,13 @@ std::string fieldOf(Read read) {
 
 // The test writer's HD with `key` set to `value`.
 void setHd(const std::string& hd, const std::string& key, const std::string& value) {
-  const std::vector<uint8_t> b = iotest::readBytes(hd);
+  const std::vector<uint8_t> b = edenet::test::readBytes(hd);
   std::string text(b.begin(), b.end());
   const size_t at = text.find(key);
   ASSERT_NE(at, std::string::npos) << key;
   const size_t eq = text.find('=', at), end = text.find('\n', at);
   text.replace(eq + 1, end - eq - 1, " " + value);
-  iotest::writeText(hd, text);
+  edenet::test::writeText(hd, text);
 }
 }  // namespace
 
@@ -52,17 +52,17 @@ TEST(HeaderLimits, AbsurdHdValuesAreRefusedByName) {
       {"STEP SIZE USED", "-0.05"},
   };
   for (const auto& [key, value] : cases) {
-    iotest::writeDt1(dir.file("L"), traces, 4.0, 0.05, "m", 100.0, 0.1);
+    edenet::test::writeDt1(dir.file("L"), traces, 4.0, 0.05, "m", 100.0, 0.1);
     setHd(dir.file("L.HD"), key, value);
     EXPECT_EQ(fieldOf([&] { readDt1(dir.file("L.DT1"), ImportOptions{}); }), key) << key << " = " << value;
   }
-  iotest::writeDt1(dir.file("L"), traces, 4.0, 0.05, "m", 100.0, 0.1);
+  edenet::test::writeDt1(dir.file("L"), traces, 4.0, 0.05, "m", 100.0, 0.1);
   EXPECT_EQ(fieldOf([&] { readDt1(dir.file("L.DT1"), ImportOptions{}); }), "(no error)");
 }
 
 TEST(HeaderLimits, SampleIntervalOptionIsRangeChecked) {
   TempDir dir;
-  iotest::writeText(dir.file("gpr_meas.csv"), "1.0,1,2,3\n2.0,1,2,3\n");
+  edenet::test::writeText(dir.file("gpr_meas.csv"), "1.0,1,2,3\n2.0,1,2,3\n");
   ImportOptions opt;
   for (double bad : {1e300, -1.0, 0.0, 5000.0}) {
     opt.sample_interval_ns = bad;
@@ -71,14 +71,14 @@ TEST(HeaderLimits, SampleIntervalOptionIsRangeChecked) {
   opt.sample_interval_ns = 0.1;
   EXPECT_EQ(fieldOf([&] { readCmu(dir.path(), opt); }), "(no error)");
   // The same check for every reader: an override of a DT1's interval.
-  iotest::writeDt1(dir.file("L"), std::vector<std::vector<int16_t>>(2, {1, 2}), 4.0, 0.05, "m", 100.0, 0.1);
+  edenet::test::writeDt1(dir.file("L"), std::vector<std::vector<int16_t>>(2, {1, 2}), 4.0, 0.05, "m", 100.0, 0.1);
   opt.sample_interval_ns = 1e300;
   EXPECT_EQ(fieldOf([&] { readDt1(dir.file("L.DT1"), opt); }), "--sample-interval-ns");
 }
 
 TEST(HeaderLimits, MalaIntervalsAndFrequency) {
   TempDir dir;
-  iotest::writeBytes(dir.file("m.rd3"), std::vector<uint8_t>(2 * 4 * 3, 0));
+  edenet::test::writeBytes(dir.file("m.rd3"), std::vector<uint8_t>(2 * 4 * 3, 0));
   const std::pair<const char*, const char*> cases[] = {
       {"SAMPLES:4\nFREQUENCY:1e-300\nTIME INTERVAL: 0.5\n", "FREQUENCY (1000 / MHz)"},
       {"SAMPLES:4\nFREQUENCY:1000\nTIME INTERVAL: 1e300\n", "TIME INTERVAL"},
@@ -86,7 +86,7 @@ TEST(HeaderLimits, MalaIntervalsAndFrequency) {
       {"SAMPLES:4\nFREQUENCY:1000\nTIMEWINDOW:4294967295\nTIME INTERVAL: 0.5\n", "TIMEWINDOW"},
   };
   for (const auto& [rad, field] : cases) {
-    iotest::writeText(dir.file("m.rad"), rad);
+    edenet::test::writeText(dir.file("m.rad"), rad);
     EXPECT_EQ(fieldOf([&] { readMala(dir.file("m.rd3"), ImportOptions{}); }), field) << rad;
   }
 }

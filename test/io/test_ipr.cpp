@@ -14,11 +14,11 @@
 #include "format_writers.hpp"
 
 using namespace edenet::io;
-using iotest::TempDir;
+using edenet::test::TempDir;
 
 namespace {
-iotest::IprSpec spec(int bits, size_t traces = 5, size_t samples = 4) {
-  iotest::IprSpec s;
+edenet::test::IprSpec spec(int bits, size_t traces = 5, size_t samples = 4) {
+  edenet::test::IprSpec s;
   s.bits = bits;
   for (size_t i = 0; i < traces; ++i) {
     std::vector<int32_t> t;
@@ -46,8 +46,8 @@ class IprBits : public ::testing::TestWithParam<int> {};
 
 TEST_P(IprBits, WheelTriggeredPairRoundTrips) {
   TempDir dir;
-  const iotest::IprSpec s = spec(GetParam());
-  iotest::writeIpr(dir.file("line_0"), s);
+  const edenet::test::IprSpec s = spec(GetParam());
+  edenet::test::writeIpr(dir.file("line_0"), s);
   const GprRecording rec = readIpr(dir.file("line_0.iprb"), ImportOptions{});  // either file of the pair
   ASSERT_EQ(rec.sweeps.size(), 5u);
   double t0 = 0.0;
@@ -76,10 +76,10 @@ INSTANTIATE_TEST_SUITE_P(Int16AndInt32, IprBits, ::testing::Values(16, 32));
 
 TEST(SyntheticIpr, TimeTriggerStampsFromTimeIntervalAndNoPositions) {
   TempDir dir;
-  iotest::IprSpec s = spec(32);
+  edenet::test::IprSpec s = spec(32);
   s.trigger = "Time";
   s.time_interval = 0.25;
-  iotest::writeIpr(dir.file("t_0"), s);
+  edenet::test::writeIpr(dir.file("t_0"), s);
   const GprRecording rec = readIpr(dir.file("t_0.iprh"), ImportOptions{});
   for (size_t i = 1; i < 5; ++i) EXPECT_NEAR(rec.sweeps[i].stamp - rec.sweeps[i - 1].stamp, 0.25, 1e-6);
   EXPECT_EQ(rec.position_kind, PositionKind::kNone);  // a time-triggered line has no distance
@@ -87,7 +87,7 @@ TEST(SyntheticIpr, TimeTriggerStampsFromTimeIntervalAndNoPositions) {
   // Without STOP TIME a wheel line falls back to DISTANCE INTERVAL / --speed.
   s.trigger = "wheel";
   s.drop = {"STOP TIME"};
-  iotest::writeIpr(dir.file("t_0"), s);
+  edenet::test::writeIpr(dir.file("t_0"), s);
   ImportOptions opt;
   opt.speed_mps = 0.5;
   const GprRecording wheel = readIpr(dir.file("t_0.iprh"), opt);
@@ -97,8 +97,8 @@ TEST(SyntheticIpr, TimeTriggerStampsFromTimeIntervalAndNoPositions) {
 
 TEST(SyntheticIpr, ChannelChoosesTheFilePair) {
   TempDir dir;
-  iotest::writeIpr(dir.file("dual_0"), spec(16, 3, 4));
-  iotest::writeIpr(dir.file("dual_1"), spec(32, 6, 8));  // the other frequency: its own shape
+  edenet::test::writeIpr(dir.file("dual_0"), spec(16, 3, 4));
+  edenet::test::writeIpr(dir.file("dual_1"), spec(32, 6, 8));  // the other frequency: its own shape
   ImportOptions opt;
   opt.channel = 1;
   const GprRecording one = importRecording(detectFormat(dir.file("dual_0.iprh")), dir.file("dual_0.iprh"), opt);
@@ -108,16 +108,16 @@ TEST(SyntheticIpr, ChannelChoosesTheFilePair) {
   EXPECT_EQ(readIpr(dir.file("dual_0.iprh"), ImportOptions{}).sweeps.size(), 3u);
   opt.channel = 2;  // CHANNELS: 2 -> no channel 2
   EXPECT_NE(fault(dir.file("dual_0"), opt).find("file"), std::string::npos);  // no dual_2 pair
-  iotest::writeIpr(dir.file("dual_2"), spec(16, 3, 4));
+  edenet::test::writeIpr(dir.file("dual_2"), spec(16, 3, 4));
   EXPECT_EQ(fault(dir.file("dual_0"), opt).substr(0, 8), "CHANNELS");
 }
 
 TEST(SyntheticIpr, TruncatedOrPaddedDataIsRefusedByLastTrace) {
   TempDir dir;
-  iotest::writeIpr(dir.file("c_0"), spec(32));
-  const std::vector<uint8_t> whole = iotest::readBytes(dir.file("c_0.iprb"));
+  edenet::test::writeIpr(dir.file("c_0"), spec(32));
+  const std::vector<uint8_t> whole = edenet::test::readBytes(dir.file("c_0.iprb"));
   for (size_t cut : {size_t{0}, size_t{1}, whole.size() - 16, whole.size() - 1}) {  // incl. a whole trace less
-    iotest::writeBytes(dir.file("c_0.iprb"), whole, cut);
+    edenet::test::writeBytes(dir.file("c_0.iprb"), whole, cut);
     const std::string f = fault(dir.file("c_0"));
     EXPECT_EQ(f.substr(0, 5), "size:") << cut;
     EXPECT_NE(f.find("LAST TRACE 5"), std::string::npos) << f;
@@ -125,7 +125,7 @@ TEST(SyntheticIpr, TruncatedOrPaddedDataIsRefusedByLastTrace) {
   }
   std::vector<uint8_t> longer = whole;
   longer.resize(whole.size() + 16);
-  iotest::writeBytes(dir.file("c_0.iprb"), longer);
+  edenet::test::writeBytes(dir.file("c_0.iprb"), longer);
   EXPECT_EQ(fault(dir.file("c_0")).substr(0, 5), "size:");
 }
 
@@ -133,53 +133,53 @@ TEST(SyntheticIpr, HeaderFaultsNameTheField) {
   TempDir dir;
   struct Case {
     std::string field;
-    std::function<void(iotest::IprSpec*)> damage;
+    std::function<void(edenet::test::IprSpec*)> damage;
   };
   const std::vector<Case> cases = {
-      {"DATA VERSION", [](iotest::IprSpec* s) { s->drop = {"DATA VERSION"}; }},
-      {"SAMPLES", [](iotest::IprSpec* s) { s->drop = {"SAMPLES"}; }},
-      {"TIMEWINDOW", [](iotest::IprSpec* s) { s->drop = {"TIMEWINDOW"}; }},
-      {"LAST TRACE", [](iotest::IprSpec* s) { s->drop = {"LAST TRACE"}; }},
-      {"TRIG SOURCE", [](iotest::IprSpec* s) { s->drop = {"TRIG SOURCE"}; }},
-      {"DISTANCE INTERVAL", [](iotest::IprSpec* s) { s->drop = {"DISTANCE INTERVAL"}; }},
-      {"TIME INTERVAL", [](iotest::IprSpec* s) { s->trigger = "time", s->drop = {"TIME INTERVAL"}; }},
-      {"TIMEWINDOW", [](iotest::IprSpec* s) { s->window_ns = 4294967295.0; }},
-      {"TIMEWINDOW", [](iotest::IprSpec* s) { s->window_ns = -1.0; }},
-      {"DISTANCE INTERVAL", [](iotest::IprSpec* s) { s->distance_interval = 1e9; }},
-      {"DISTANCE INTERVAL", [](iotest::IprSpec* s) { s->distance_interval = 0.0; }},
-      {"TIME INTERVAL", [](iotest::IprSpec* s) { s->trigger = "time", s->time_interval = -0.1; }},
-      {"TRIG SOURCE", [](iotest::IprSpec* s) { s->trigger = "gps"; }},
-      {"DATE", [](iotest::IprSpec* s) { s->date = "30.05.2023"; }},
-      {"START TIME", [](iotest::IprSpec* s) { s->start = "25:00:00"; }},
+      {"DATA VERSION", [](edenet::test::IprSpec* s) { s->drop = {"DATA VERSION"}; }},
+      {"SAMPLES", [](edenet::test::IprSpec* s) { s->drop = {"SAMPLES"}; }},
+      {"TIMEWINDOW", [](edenet::test::IprSpec* s) { s->drop = {"TIMEWINDOW"}; }},
+      {"LAST TRACE", [](edenet::test::IprSpec* s) { s->drop = {"LAST TRACE"}; }},
+      {"TRIG SOURCE", [](edenet::test::IprSpec* s) { s->drop = {"TRIG SOURCE"}; }},
+      {"DISTANCE INTERVAL", [](edenet::test::IprSpec* s) { s->drop = {"DISTANCE INTERVAL"}; }},
+      {"TIME INTERVAL", [](edenet::test::IprSpec* s) { s->trigger = "time", s->drop = {"TIME INTERVAL"}; }},
+      {"TIMEWINDOW", [](edenet::test::IprSpec* s) { s->window_ns = 4294967295.0; }},
+      {"TIMEWINDOW", [](edenet::test::IprSpec* s) { s->window_ns = -1.0; }},
+      {"DISTANCE INTERVAL", [](edenet::test::IprSpec* s) { s->distance_interval = 1e9; }},
+      {"DISTANCE INTERVAL", [](edenet::test::IprSpec* s) { s->distance_interval = 0.0; }},
+      {"TIME INTERVAL", [](edenet::test::IprSpec* s) { s->trigger = "time", s->time_interval = -0.1; }},
+      {"TRIG SOURCE", [](edenet::test::IprSpec* s) { s->trigger = "gps"; }},
+      {"DATE", [](edenet::test::IprSpec* s) { s->date = "30.05.2023"; }},
+      {"START TIME", [](edenet::test::IprSpec* s) { s->start = "25:00:00"; }},
   };
   for (const Case& c : cases) {
-    iotest::IprSpec s = spec(16);
+    edenet::test::IprSpec s = spec(16);
     c.damage(&s);
-    iotest::writeIpr(dir.file("h_0"), s);
+    edenet::test::writeIpr(dir.file("h_0"), s);
     const std::string f = fault(dir.file("h_0"));
     EXPECT_EQ(f.substr(0, c.field.size() + 1), c.field + ":") << f;
   }
   // Wrong DATA VERSION: neither 16 nor 32; and a 16-bit header over 32-bit data.
-  iotest::IprSpec s = spec(16);
+  edenet::test::IprSpec s = spec(16);
   s.extra = "";
-  iotest::writeIpr(dir.file("v_0"), s);
-  std::vector<uint8_t> hdr = iotest::readBytes(dir.file("v_0.iprh"));
+  edenet::test::writeIpr(dir.file("v_0"), s);
+  std::vector<uint8_t> hdr = edenet::test::readBytes(dir.file("v_0.iprh"));
   std::string text(hdr.begin(), hdr.end());
   text.replace(text.find("DATA VERSION: 16"), 16, "DATA VERSION: 24");
-  iotest::writeText(dir.file("v_0.iprh"), text);
+  edenet::test::writeText(dir.file("v_0.iprh"), text);
   EXPECT_EQ(fault(dir.file("v_0")).substr(0, 13), "DATA VERSION:");
   text.replace(text.find("DATA VERSION: 24"), 16, "DATA VERSION: 32");
-  iotest::writeText(dir.file("v_0.iprh"), text);
+  edenet::test::writeText(dir.file("v_0.iprh"), text);
   EXPECT_EQ(fault(dir.file("v_0")).substr(0, 5), "size:");  // twice the bytes LAST TRACE allows
   // SAMPLES of 0 or a fraction, LAST TRACE of 0.
   for (const char* bad : {"SAMPLES: 0", "SAMPLES: 4.5", "LAST TRACE: 0"}) {
-    iotest::writeIpr(dir.file("v_0"), spec(16));
-    hdr = iotest::readBytes(dir.file("v_0.iprh"));
+    edenet::test::writeIpr(dir.file("v_0"), spec(16));
+    hdr = edenet::test::readBytes(dir.file("v_0.iprh"));
     text.assign(hdr.begin(), hdr.end());
     const std::string key = std::string(bad).substr(0, std::string(bad).find(':'));
     const size_t at = text.find(key + ":");
     text.replace(at, text.find('\r', at) - at, bad);
-    iotest::writeText(dir.file("v_0.iprh"), text);
+    edenet::test::writeText(dir.file("v_0.iprh"), text);
     EXPECT_EQ(fault(dir.file("v_0")).substr(0, key.size() + 1), key + ":") << bad;
   }
 }

@@ -11,16 +11,16 @@ using namespace edenet::io;
 namespace {
 // A valid 3-element .npy and the ImportError field of reading a damaged copy of it.
 struct DamagedNpy {
-  iotest::TempDir dir;
+  edenet::test::TempDir dir;
   std::vector<uint8_t> good;
   size_t header_size = 0;
   DamagedNpy() {
     writeNpy(dir.file("ok.npy"), {3}, std::vector<float>{1, 2, 3});
-    good = iotest::readBytes(dir.file("ok.npy"));
+    good = edenet::test::readBytes(dir.file("ok.npy"));
     header_size = good[8];
   }
   std::string fieldOf(const std::vector<uint8_t>& bytes) const {
-    iotest::writeBytes(dir.file("bad.npy"), bytes);
+    edenet::test::writeBytes(dir.file("bad.npy"), bytes);
     try {
       NpyArray::load(dir.file("bad.npy"));
     } catch (const ImportError& e) {
@@ -39,7 +39,7 @@ struct DamagedNpy {
 }  // namespace
 
 TEST(Npy, FloatAndDoubleRoundTrip) {
-  iotest::TempDir dir;
+  edenet::test::TempDir dir;
   const std::vector<float> f = {1.5f, -2.25f, 3e7f, -0.f, 5.f, 6.f};
   writeNpy(dir.file("f.npy"), {2, 3}, f);
   const NpyArray a = NpyArray::load(dir.file("f.npy"));
@@ -54,11 +54,11 @@ TEST(Npy, FloatAndDoubleRoundTrip) {
   EXPECT_EQ(b.atFlat(0), d[0]);
   EXPECT_EQ(b.atFlat(1), d[1]);
   // The header is 64-byte aligned as NumPy writes it (data starts at a multiple of 64).
-  EXPECT_EQ((iotest::readBytes(dir.file("d.npy")).size() - 16) % 64, 0u);
+  EXPECT_EQ((edenet::test::readBytes(dir.file("d.npy")).size() - 16) % 64, 0u);
 }
 
 TEST(Npy, IntegerTypesAndFortranOrder) {
-  iotest::TempDir dir;
+  edenet::test::TempDir dir;
   const uint8_t u8[] = {0, 255, 7, 8};
   writeNpyRaw(dir.file("u1.npy"), "|u1", {4}, u8, sizeof(u8));
   EXPECT_EQ(NpyArray::load(dir.file("u1.npy")).atFlat(1), 255.0);
@@ -109,7 +109,7 @@ TEST(Npy, ReadsWhatNumpyWrote) {
   header += '\n';
   std::vector<uint8_t> bytes = {0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0, static_cast<uint8_t>(header.size()), 0};
   bytes.insert(bytes.end(), header.begin(), header.end());
-  for (int16_t v : {1, 2, 3, 4}) iotest::put<int16_t>(&bytes, bytes.size(), v);
+  for (int16_t v : {1, 2, 3, 4}) edenet::test::put<int16_t>(&bytes, bytes.size(), v);
   const NpyArray a = NpyArray::parse(ByteBuffer("np.npy", bytes));
   EXPECT_EQ(a.shape(), (std::vector<size_t>{2, 2}));
   EXPECT_EQ(a.at({1, 0}), 3.0);
@@ -118,10 +118,10 @@ TEST(Npy, ReadsWhatNumpyWrote) {
 TEST(Npy, WriterMatchesNumpyByteForByte) {
   // np.save of the same [[1, 2], [3, 4]] '<i2' array is 136 bytes: magic, 1.0, header
   // length 118 (0x76), the dict padded with spaces, '\n', then 8 data bytes.
-  iotest::TempDir dir;
+  edenet::test::TempDir dir;
   const int16_t v[] = {1, 2, 3, 4};
   writeNpyRaw(dir.file("w.npy"), "<i2", {2, 2}, v, sizeof(v));
-  const std::vector<uint8_t> b = iotest::readBytes(dir.file("w.npy"));
+  const std::vector<uint8_t> b = edenet::test::readBytes(dir.file("w.npy"));
   ASSERT_EQ(b.size(), 136u);
   EXPECT_EQ(b[8], 0x76);
   std::string numpy_header = "{'descr': '<i2', 'fortran_order': False, 'shape': (2, 2), }";

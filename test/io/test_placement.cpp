@@ -10,19 +10,19 @@
 #include "format_writers.hpp"
 
 using namespace edenet::io;
-using iotest::TempDir;
+using edenet::test::TempDir;
 
 namespace {
 // A wheel-triggered DZT line of `n` scans at 10 scans/m (trace i at 0.1 i m), with a mark.
 std::string dztLine(const TempDir& dir, int n = 5) {
-  iotest::DztSpec spec;
+  edenet::test::DztSpec spec;
   spec.sps = 0.f;
   spec.spm = 10.f;
   for (int i = 0; i < n; ++i) {
     spec.scans.push_back(std::vector<uint32_t>(8, 32768u + i));
     spec.scans[i][1] = i == 2 ? 1 : 0;  // sample 1 is the mark word: scan 2 has a mark
   }
-  iotest::writeBytes(dir.file("line.DZT"), iotest::dztBytes(spec));
+  edenet::test::writeBytes(dir.file("line.DZT"), edenet::test::dztBytes(spec));
   return dir.file("line.DZT");
 }
 
@@ -51,7 +51,7 @@ TEST(PositionsTable, EveryHeaderOrderGivesTheSamePositions) {
       "distance,N,E,Z\n0,200,100,5\n0.4,192,104,7\n",         // by distance along the line (0.1 m / trace)
   };
   for (const char* text : tables) {
-    iotest::writeText(dir.file("pos.txt"), text);
+    edenet::test::writeText(dir.file("pos.txt"), text);
     ImportOptions opt;
     opt.positions_file = dir.file("pos.txt");
     const GprRecording rec = placed(dzt, opt);
@@ -75,14 +75,14 @@ TEST(PositionsTable, LocalXyAndElevationOnlyProfiles) {
   const std::string dzt = dztLine(dir);
   ImportOptions opt;
   opt.positions_file = dir.file("pos.txt");
-  iotest::writeText(dir.file("pos.txt"), "x y z\n0 1 0\n1 1 0\n2 1 0\n3 1 0\n4 1 0\n");
+  edenet::test::writeText(dir.file("pos.txt"), "x y z\n0 1 0\n1 1 0\n2 1 0\n3 1 0\n4 1 0\n");
   GprRecording rec = placed(dzt, opt);
   EXPECT_EQ(rec.position_kind, PositionKind::kLocal);
   EXPECT_EQ(rec.crs, "local");
   EXPECT_DOUBLE_EQ(rec.positions[3].x, 3.0);
   EXPECT_DOUBLE_EQ(rec.positions[3].y, 1.0);
   // distance,elevation (headerless: GPRPy's profile): x = distance, only inside the profile.
-  iotest::writeText(dir.file("pos.txt"), "0.1 10\n0.3 12\n");
+  edenet::test::writeText(dir.file("pos.txt"), "0.1 10\n0.3 12\n");
   rec = placed(dzt, opt);
   EXPECT_FALSE(rec.positions[0].valid);
   EXPECT_DOUBLE_EQ(rec.positions[2].x, 0.2);
@@ -115,7 +115,7 @@ TEST(PositionsTable, FaultsNameTheLineOrColumn) {
       {"Z\n1\n2\n", "rows"},                            // elevation only, not one row per trace
   };
   for (const auto& [text, field] : cases) {
-    iotest::writeText(dir.file("pos.txt"), text);
+    edenet::test::writeText(dir.file("pos.txt"), text);
     EXPECT_EQ(faultField(dzt, opt), field) << text;
   }
 }
@@ -163,7 +163,7 @@ TEST(LineGeometry, KnownPositionsFromOriginAzimuthAndSpacing) {
 TEST(LineGeometry, ReversedTableRowsAndCrsNames) {
   TempDir dir;
   const std::string dzt = dztLine(dir);
-  iotest::writeText(dir.file("pos.txt"), "N,E,Z\n0,-0.5,1\n0,-0.25,1\n0,0,1\n0,0.25,1\n0,0.5,1\n");
+  edenet::test::writeText(dir.file("pos.txt"), "N,E,Z\n0,-0.5,1\n0,-0.25,1\n0,0,1\n0,0.25,1\n0,0.5,1\n");
   ImportOptions opt;
   opt.positions_file = dir.file("pos.txt");
   opt.reversed = true;  // the traces run against the rows: trace 0 takes the last row
@@ -189,7 +189,7 @@ TEST(LineGeometry, ReversedTableRowsAndCrsNames) {
 TEST(LineGeometry, ConflictsAndMissingDistancesAreRefused) {
   TempDir dir;
   const std::string dzt = dztLine(dir);
-  iotest::writeText(dir.file("pos.txt"), "E,N\n0,0\n1,0\n2,0\n3,0\n4,0\n");
+  edenet::test::writeText(dir.file("pos.txt"), "E,N\n0,0\n1,0\n2,0\n3,0\n4,0\n");
   ImportOptions opt;
   opt.positions_file = dir.file("pos.txt");
   opt.line_geometry = true;
@@ -205,9 +205,9 @@ TEST(LineGeometry, ConflictsAndMissingDistancesAreRefused) {
   opt.trace_spacing_m = 1e9;
   EXPECT_EQ(faultField(dzt, opt), "--trace-spacing");
   // A time-triggered file has no distances: the line needs --trace-spacing.
-  iotest::DztSpec timed;
+  edenet::test::DztSpec timed;
   for (int i = 0; i < 3; ++i) timed.scans.push_back(std::vector<uint32_t>(8, 32768u));
-  iotest::writeBytes(dir.file("timed.DZT"), iotest::dztBytes(timed));
+  edenet::test::writeBytes(dir.file("timed.DZT"), edenet::test::dztBytes(timed));
   opt = ImportOptions{};
   opt.line_geometry = true;
   EXPECT_EQ(faultField(dir.file("timed.DZT"), opt), "--trace-spacing");
@@ -220,10 +220,10 @@ TEST(Placement, PositionsTableWorksForEveryFormat) {
   TempDir dir;
   std::vector<uint8_t> b;
   for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 4; ++k) iotest::put<int16_t>(&b, b.size(), static_cast<int16_t>(i + k));
-  iotest::writeBytes(dir.file("m.rd3"), b);
-  iotest::writeText(dir.file("m.rad"), "SAMPLES:4\nFREQUENCY:1000.0\nTIME INTERVAL: 0.5\n");
-  iotest::writeText(dir.file("pos.txt"), "trace,x,y\n0,0,0\n2,1,0\n");
+    for (int k = 0; k < 4; ++k) edenet::test::put<int16_t>(&b, b.size(), static_cast<int16_t>(i + k));
+  edenet::test::writeBytes(dir.file("m.rd3"), b);
+  edenet::test::writeText(dir.file("m.rad"), "SAMPLES:4\nFREQUENCY:1000.0\nTIME INTERVAL: 0.5\n");
+  edenet::test::writeText(dir.file("pos.txt"), "trace,x,y\n0,0,0\n2,1,0\n");
   ImportOptions opt;
   opt.positions_file = dir.file("pos.txt");
   const GprRecording rec = placed(dir.file("m.rd3"), opt);

@@ -15,7 +15,7 @@
 #include "format_writers.hpp"
 
 using namespace edenet::io;
-using iotest::TempDir;
+using edenet::test::TempDir;
 
 namespace {
 // Words for scan i, sample k of channel c: distinct, spanning the type's range.
@@ -38,7 +38,7 @@ class DztBits : public ::testing::TestWithParam<int> {};
 TEST_P(DztBits, TwoChannelFileRoundTrips) {
   const int bits = GetParam();
   TempDir dir;
-  iotest::DztSpec spec;
+  edenet::test::DztSpec spec;
   spec.nchan = 2;
   spec.nsamp = 6;
   spec.bits = bits;
@@ -52,7 +52,7 @@ TEST_P(DztBits, TwoChannelFileRoundTrips) {
       for (int k = 0; k < 6; ++k) scan.push_back(word(bits, i, c, k));
     spec.scans.push_back(scan);
   }
-  iotest::writeBytes(dir.file("x.DZT"), iotest::dztBytes(spec));
+  edenet::test::writeBytes(dir.file("x.DZT"), edenet::test::dztBytes(spec));
   ImportOptions opt;
   opt.channel_spacing_m = 0.25;
   opt.keep_header_samples = true;
@@ -84,12 +84,12 @@ INSTANTIATE_TEST_SUITE_P(AllDepths, DztBits, ::testing::Values(8, 16, 32));
 
 TEST(SyntheticDzt, DistanceTriggeredWithoutRateUsesSpeedAndDzgPositions) {
   TempDir dir;
-  iotest::DztSpec spec;
+  edenet::test::DztSpec spec;
   spec.sps = 0.f;
   spec.spm = 10.f;
   spec.rh_data = 1;  // small rh_data: offset 1024 * 1
   for (int i = 0; i < 4; ++i) spec.scans.push_back(std::vector<uint32_t>(8, 32768u + i));
-  iotest::writeBytes(dir.file("d.DZT"), iotest::dztBytes(spec));
+  edenet::test::writeBytes(dir.file("d.DZT"), edenet::test::dztBytes(spec));
   ImportOptions opt;
   opt.speed_mps = 2.0;
   GprRecording rec = readDzt(dir.file("d.DZT"), opt);
@@ -99,7 +99,7 @@ TEST(SyntheticDzt, DistanceTriggeredWithoutRateUsesSpeedAndDzgPositions) {
   EXPECT_DOUBLE_EQ(rec.positions[3].x, 0.3);
   EXPECT_EQ(rec.sweeps[2].data[5], 2.f);
   // A DZG beside it wins: fixes at scans 1 and 3, one with a bad checksum later.
-  iotest::writeText(dir.file("d.DZG"),
+  edenet::test::writeText(dir.file("d.DZG"),
                     "$GSSIS,1,-1\n$GPGGA,120000,4500.0000,N,00700.0000,E,4,10,0.9,100.0,M,,M,,\n\n"
                     "$GSSIS,3,-1\n$GPGGA,120001,4500.6000,N,00701.2000,E,4,10,0.9,102.0,M,,M,,\n");
   rec = readDzt(dir.file("d.DZT"), opt);
@@ -110,7 +110,7 @@ TEST(SyntheticDzt, DistanceTriggeredWithoutRateUsesSpeedAndDzgPositions) {
   EXPECT_DOUBLE_EQ(rec.positions[2].y, 7.01);
   EXPECT_DOUBLE_EQ(rec.positions[2].z, 101.0);
   EXPECT_EQ(rec.positions[3].fix_status, kFixGbas);  // RTK
-  iotest::writeText(dir.file("d.DZG"), "$GSSIS,1,-1\n$GPGGA,120000,4500.0000,N,00700.0000,E,4,10,0.9,100.0,M,,M,,*00\n");
+  edenet::test::writeText(dir.file("d.DZG"), "$GSSIS,1,-1\n$GPGGA,120000,4500.0000,N,00700.0000,E,4,10,0.9,100.0,M,,M,,*00\n");
   EXPECT_THROW(readDzt(dir.file("d.DZT"), opt), ImportError);
 }
 
@@ -118,7 +118,7 @@ TEST(SyntheticDt1, MetresAndPerTraceClock) {
   TempDir dir;
   std::vector<std::vector<int16_t>> traces;
   for (int i = 0; i < 6; ++i) traces.push_back({static_cast<int16_t>(-32768 + i), 0, 32767, static_cast<int16_t>(i * 11)});
-  iotest::writeDt1(dir.file("L"), traces, 2.0, 0.5, "m", 86399.0, 0.5);  // crosses midnight
+  edenet::test::writeDt1(dir.file("L"), traces, 2.0, 0.5, "m", 86399.0, 0.5);  // crosses midnight
   const GprRecording rec = readDt1(dir.file("L.DT1"), ImportOptions{});
   ASSERT_EQ(rec.sweeps.size(), 6u);
   double date = 0.0;
@@ -135,10 +135,10 @@ TEST(SyntheticMala, Rd7WithCorRoundTrips) {
   TempDir dir;
   std::vector<uint8_t> b;
   for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 4; ++k) iotest::put<int32_t>(&b, b.size(), (i - 1) * 1000000 + k);
-  iotest::writeBytes(dir.file("m.rd7"), b);
-  iotest::writeText(dir.file("m.rad"), "SAMPLES:4\nFREQUENCY:1000.0\nTIME INTERVAL: 0.5\nLAST TRACE:3\n");
-  iotest::writeText(dir.file("m.cor"), "1\t2020-01-01\t00:00:00\t10.0\tS\t20.0\tE\t5.0\tM\t1\n"
+    for (int k = 0; k < 4; ++k) edenet::test::put<int32_t>(&b, b.size(), (i - 1) * 1000000 + k);
+  edenet::test::writeBytes(dir.file("m.rd7"), b);
+  edenet::test::writeText(dir.file("m.rad"), "SAMPLES:4\nFREQUENCY:1000.0\nTIME INTERVAL: 0.5\nLAST TRACE:3\n");
+  edenet::test::writeText(dir.file("m.cor"), "1\t2020-01-01\t00:00:00\t10.0\tS\t20.0\tE\t5.0\tM\t1\n"
                                        "3\t2020-01-01\t00:00:01\t11.0\tS\t21.0\tE\t7.0\tM\t1\n");
   const GprRecording rec = readMala(dir.file("m.rd7"), ImportOptions{});
   ASSERT_EQ(rec.sweeps.size(), 3u);
@@ -151,7 +151,7 @@ TEST(SyntheticMala, Rd7WithCorRoundTrips) {
   EXPECT_DOUBLE_EQ(rec.positions[1].y, 20.5);
   EXPECT_DOUBLE_EQ(rec.positions[1].z, 6.0);
   // LAST TRACE disagreeing with the size is refused.
-  iotest::writeText(dir.file("m.rad"), "SAMPLES:4\nFREQUENCY:1000.0\nTIME INTERVAL: 0.5\nLAST TRACE:4\n");
+  edenet::test::writeText(dir.file("m.rad"), "SAMPLES:4\nFREQUENCY:1000.0\nTIME INTERVAL: 0.5\nLAST TRACE:4\n");
   EXPECT_THROW(readMala(dir.file("m.rd7"), ImportOptions{}), ImportError);
 }
 
@@ -160,9 +160,9 @@ TEST(SyntheticCmu, CsvSequenceRoundTrips) {
   std::string meas = "t,a1,a2,a3\n";  // a header row is allowed
   for (int i = 0; i < 5; ++i)
     meas += std::to_string(100.0 + i * 0.05) + "," + std::to_string(-32768 + i) + "," + std::to_string(i) + ",32767\n";
-  iotest::writeText(dir.file("gpr_meas.csv"), meas);
-  iotest::writeText(dir.file("ts_meas.csv"), "100.0,0,0,1\n100.1,1,2,1\n");
-  iotest::writeText(dir.file("we_odom.csv"), "99.9,0.0\n100.2,0.6\n");
+  edenet::test::writeText(dir.file("gpr_meas.csv"), meas);
+  edenet::test::writeText(dir.file("ts_meas.csv"), "100.0,0,0,1\n100.1,1,2,1\n");
+  edenet::test::writeText(dir.file("we_odom.csv"), "99.9,0.0\n100.2,0.6\n");
   ImportOptions opt;
   opt.sample_interval_ns = 0.2;
   const GprRecording rec = readCmu(dir.path(), opt);
@@ -181,7 +181,7 @@ TEST(SyntheticCmu, CsvSequenceRoundTrips) {
   EXPECT_DOUBLE_EQ(rec.odometry[1].distance_m, 0.6);
   // No sample interval: refused by name; a non-integer count: refused by line.
   EXPECT_THROW(readCmu(dir.path(), ImportOptions{}), ImportError);
-  iotest::writeText(dir.file("gpr_meas.csv"), "1.0,1,2\n2.0,1.5,2\n");
+  edenet::test::writeText(dir.file("gpr_meas.csv"), "1.0,1,2\n2.0,1.5,2\n");
   try {
     readCmu(dir.path(), opt);
     FAIL();
@@ -231,9 +231,9 @@ TEST(Importer, PositionsOptionIsRefusedWhereItCannotApply) {
   // by name is a table with --no-positions, and a .npy of channel points off GROUNDED.
   TempDir dir;
   std::vector<uint8_t> b(2 * 4 * 3, 0);
-  iotest::writeBytes(dir.file("x.rd3"), b);
-  iotest::writeText(dir.file("x.rad"), "SAMPLES:4\nFREQUENCY:1000.0\nTIME INTERVAL: 0.5\n");
-  iotest::writeText(dir.file("points.txt"), "trace,E,N\n0,1,2\n2,3,4\n");
+  edenet::test::writeBytes(dir.file("x.rd3"), b);
+  edenet::test::writeText(dir.file("x.rad"), "SAMPLES:4\nFREQUENCY:1000.0\nTIME INTERVAL: 0.5\n");
+  edenet::test::writeText(dir.file("points.txt"), "trace,E,N\n0,1,2\n2,3,4\n");
   ImportOptions opt;
   opt.positions_file = dir.file("points.txt");
   opt.no_positions = true;

@@ -12,7 +12,7 @@
 
 #include "edenet_localization/GprScan.h"
 
-namespace survey_writer {
+namespace edenet::test::survey_writer {
 
 inline std::string tempBag(const std::string& name) {
   return "/tmp/edenet_mapbuilder_" + std::to_string(getpid()) + "_" + name + ".bag";
@@ -61,4 +61,4 @@ inline void fix(rosbag::Bag& bag, double t, double lat, double lon, bool has_fix
   bag.write("/gps/fix", m.header.stamp, m);
 }
 
-}  // namespace survey_writer
+}  // namespace edenet::test::survey_writer

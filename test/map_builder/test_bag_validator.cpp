@@ -4,14 +4,14 @@
 #include <cstdio>
 #include <vector>
 
-#include "edenet_localization/ros/bag_validator.hpp"
+#include "edenet_localization/offline/bag_validator.hpp"
 #include "survey_writer.hpp"
 
-using edenet_ros::BagReport;
-using edenet_ros::Finding;
-using edenet_ros::SurveyTopics;
-using edenet_ros::ValidationOptions;
-namespace sw = survey_writer;
+using edenet::offline::BagReport;
+using edenet::offline::Finding;
+using edenet::offline::SurveyTopics;
+using edenet::offline::ValidationOptions;
+namespace sw = edenet::test::survey_writer;
 
 namespace {
 
@@ -20,7 +20,7 @@ constexpr double kRate = 126.0;
 
 BagReport validate(const std::string& path, ValidationOptions options = {}) {
   ros::Time::init();
-  return edenet_ros::validateBag(path, SurveyTopics(), options);
+  return edenet::offline::validateBag(path, SurveyTopics(), options);
 }
 
 const Finding& get(const BagReport& r, const std::string& kind) {
@@ -197,7 +197,7 @@ TEST(BagValidator, UnreadableBagThrowsNamingIt) {
   try {
     validate(path);
     FAIL() << "no exception";
-  } catch (const edenet_ros::SurveyBagError& e) {
+  } catch (const edenet::offline::SurveyBagError& e) {
     EXPECT_NE(std::string(e.what()).find("bag " + path), std::string::npos) << e.what();
   }
   std::remove(path.c_str());

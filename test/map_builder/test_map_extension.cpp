@@ -4,11 +4,11 @@
 
 #include <stdexcept>
 
-#include "build_map_args.hpp"
-#include "map_extension.hpp"
+#include "edenet_localization/offline/build_map_args.hpp"
+#include "edenet_localization/offline/map_extension.hpp"
 
 using edenet::MapMetadata;
-using edenet_tools::extensionMismatch;
+using edenet::offline::extensionMismatch;
 
 namespace {
 
@@ -26,7 +26,7 @@ MapMetadata metadata() {
 
 std::string indexError(const std::map<std::string, std::string>& flags) {
   try {
-    edenet_tools::indexConfig({}, flags);
+    edenet::offline::indexConfig({}, flags);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -68,16 +68,16 @@ TEST(MapExtension, EachMismatchIsNamedWithBothValues) {
 }
 
 TEST(MapExtension, SourceIsFoundByWholeChecksumOnly) {
-  EXPECT_EQ(edenet_tools::sourceWithChecksum(metadata(), "4567ef00"), "4567ef00 /data/b.bag");
-  EXPECT_EQ(edenet_tools::sourceWithChecksum(metadata(), "4567"), "");  // a prefix is not the checksum
-  EXPECT_EQ(edenet_tools::sourceWithChecksum(metadata(), "99"), "");
+  EXPECT_EQ(edenet::offline::sourceWithChecksum(metadata(), "4567ef00"), "4567ef00 /data/b.bag");
+  EXPECT_EQ(edenet::offline::sourceWithChecksum(metadata(), "4567"), "");  // a prefix is not the checksum
+  EXPECT_EQ(edenet::offline::sourceWithChecksum(metadata(), "99"), "");
 }
 
 TEST(IndexFlags, AppliedOverTheBaseAndValidated) {
   edenet::IndexConfig base;
   base.type = "kmeans";
   base.branching = 16;
-  const edenet::IndexConfig c = edenet_tools::indexConfig(base, {{"checks", "64"}, {"trees", "8"}});
+  const edenet::IndexConfig c = edenet::offline::indexConfig(base, {{"checks", "64"}, {"trees", "8"}});
   EXPECT_EQ(c.type, "kmeans");  // kept from the base (an extended map's own settings)
   EXPECT_EQ(c.branching, 16);
   EXPECT_EQ(c.checks, 64);

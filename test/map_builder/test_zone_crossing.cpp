@@ -9,13 +9,12 @@
 #include <cstdio>
 #include <vector>
 
-#include "edenet_localization/ros/survey_bag.hpp"
+#include "edenet_localization/offline/survey_bag.hpp"
 #include "survey_writer.hpp"
 
-namespace sw = survey_writer;
-using edenet_ros::SurveyBag;
-using edenet_ros::TimedPose;
-using edenet_ros::UtmZone;
+namespace sw = edenet::test::survey_writer;
+using edenet::offline::SurveyBag;
+using edenet::offline::UtmZone;
 
 namespace {
 
@@ -52,7 +51,7 @@ class ZoneCrossing : public ::testing::Test {
     size_t outside = 0;
     double last_e = 0.0;
     for (int k = 0; k < kFixes; ++k) {
-      TimedPose p;
+      edenet::PlanarPose p;
       EXPECT_TRUE(bag.poseAt(kT0 + 0.1 * k, &p)) << k;
       double e = 0.0, n = 0.0;
       independentUtm(zone, north, latOf(k), lonOf(k), &e, &n);
@@ -75,7 +74,7 @@ std::string ZoneCrossing::path_;
 }  // namespace
 
 TEST_F(ZoneCrossing, FirstFixFixesTheZoneAndTheRestFollowIt) {
-  const SurveyBag bag(path_, edenet_ros::SurveyTopics());
+  const SurveyBag bag(path_, edenet::offline::SurveyTopics());
   EXPECT_EQ(bag.utmZone(), 19);  // the first fix is east of -72
   EXPECT_TRUE(bag.utmNorth());
   const size_t outside = checkAgainstIndependent(bag, 19, true);
@@ -85,7 +84,7 @@ TEST_F(ZoneCrossing, FirstFixFixesTheZoneAndTheRestFollowIt) {
 }
 
 TEST_F(ZoneCrossing, TheMapsZoneIsForcedOnTheBag) {
-  const SurveyBag bag(path_, edenet_ros::SurveyTopics(), UtmZone{18, true});
+  const SurveyBag bag(path_, edenet::offline::SurveyTopics(), UtmZone{18, true});
   EXPECT_EQ(bag.utmZone(), 18);
   const size_t outside = checkAgainstIndependent(bag, 18, true);
   EXPECT_EQ(outside, 200u);  // k = 0..199 lie east of -72 deg
@@ -93,7 +92,7 @@ TEST_F(ZoneCrossing, TheMapsZoneIsForcedOnTheBag) {
 }
 
 TEST_F(ZoneCrossing, ForcedHemisphereMovesOnlyTheFalseNorthing) {
-  const SurveyBag bag(path_, edenet_ros::SurveyTopics(), UtmZone{19, false});
+  const SurveyBag bag(path_, edenet::offline::SurveyTopics(), UtmZone{19, false});
   EXPECT_FALSE(bag.utmNorth());
   EXPECT_EQ(checkAgainstIndependent(bag, 19, false), static_cast<size_t>(kFixes));
   EXPECT_EQ(bag.fixesOutsideZone(), static_cast<size_t>(kFixes));
@@ -101,9 +100,9 @@ TEST_F(ZoneCrossing, ForcedHemisphereMovesOnlyTheFalseNorthing) {
 
 TEST_F(ZoneCrossing, AZoneTooFarAwayIsRefusedNamingIt) {
   try {
-    SurveyBag bag(path_, edenet_ros::SurveyTopics(), UtmZone{30, true});
+    SurveyBag bag(path_, edenet::offline::SurveyTopics(), UtmZone{30, true});
     FAIL() << "no exception";
-  } catch (const edenet_ros::SurveyBagError& e) {
+  } catch (const edenet::offline::SurveyBagError& e) {
     EXPECT_NE(std::string(e.what()).find("too far outside UTM zone 30"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(path_), std::string::npos) << e.what();
   }
@@ -119,8 +118,8 @@ TEST(SurveyBagPoses, ExactStampIgnoresTheGapLimitInterpolationDoesNot) {
     for (int i = 0; i < 3; ++i) sw::scan(bag, kT0 + 16.0 * i);
     for (int i = 0; i < 3; ++i) sw::pose(bag, kT0 + 16.0 * i, 10.0 * i, 1.0);
   }
-  const SurveyBag bag(path, edenet_ros::SurveyTopics(), UtmZone{19, true});
-  TimedPose p;
+  const SurveyBag bag(path, edenet::offline::SurveyTopics(), UtmZone{19, true});
+  edenet::PlanarPose p;
   ASSERT_TRUE(bag.poseAt(kT0 + 16.0, &p));
   EXPECT_DOUBLE_EQ(p.x, 10.0);
   EXPECT_DOUBLE_EQ(p.y, 1.0);

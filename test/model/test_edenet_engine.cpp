@@ -7,7 +7,6 @@
 #include <random>
 
 #include "edenet_localization/core/rolling_window.hpp"
-#include "edenet_localization/model/batch_forward.hpp"
 #include "edenet_localization/model/edenet.hpp"
 #include "weights_fixture.hpp"
 
@@ -38,7 +37,7 @@ double maxAbsDiff(const std::vector<float>& x, const std::vector<float>& y) {
 }
 
 void expectIncrementalEqualsFull(const edenet::EdenetArch& a, edenet::Normalization norm, int pushes) {
-  const auto bytes = edenet_test::encodeWeights(a, edenet_test::randomTensors(a, 11), 1,
+  const auto bytes = edenet::test::encodeWeights(a, edenet::test::randomTensors(a, 11), 1,
                                                 edenet::normalizationName(norm));
   const auto w = edenet::parseWeightsFile("fixture", bytes);
   edenet::EdenetEngine incremental(w, requestFor(a)), full(w, requestFor(a));
@@ -71,31 +70,31 @@ void expectIncrementalEqualsFull(const edenet::EdenetArch& a, edenet::Normalizat
 }  // namespace
 
 TEST(EdenetEngine, IncrementalEqualsFullGabor) {
-  expectIncrementalEqualsFull(edenet_test::smallArch("gabor", true, 2), edenet::Normalization::kZScore, 130);
+  expectIncrementalEqualsFull(edenet::test::smallArch("gabor", true, 2), edenet::Normalization::kZScore, 130);
 }
 
 TEST(EdenetEngine, IncrementalEqualsFullPlainConv) {
   // Free kernels are not zero-DC: the z-score offset term is non-zero and must be exact.
-  expectIncrementalEqualsFull(edenet_test::smallArch("conv", true, 2), edenet::Normalization::kZScore, 127);
+  expectIncrementalEqualsFull(edenet::test::smallArch("conv", true, 2), edenet::Normalization::kZScore, 127);
 }
 
 TEST(EdenetEngine, IncrementalEqualsFullNoDaaNoPoolingNoNormalisation) {
-  auto a = edenet_test::smallArch("gabor", false, 1);
+  auto a = edenet::test::smallArch("gabor", false, 1);
   a.pool_depth = 1;
   a.si_kernel1 = 3;
   expectIncrementalEqualsFull(a, edenet::Normalization::kNone, 106);
 }
 
 TEST(EdenetEngine, IncrementalEqualsFullTimePoolingFour) {
-  auto a = edenet_test::smallArch("conv", true, 4);
+  auto a = edenet::test::smallArch("conv", true, 4);
   a.kernel_sizes = {7, 3};
   a.daa_squeeze = "mean";
   expectIncrementalEqualsFull(a, edenet::Normalization::kZScore, 113);
 }
 
 TEST(EdenetEngine, ResetStartsOver) {
-  const auto a = edenet_test::smallArch();
-  const auto w = edenet::parseWeightsFile("fixture", edenet_test::randomWeightsBytes(a, 12));
+  const auto a = edenet::test::smallArch();
+  const auto w = edenet::parseWeightsFile("fixture", edenet::test::randomWeightsBytes(a, 12));
   edenet::EdenetEngine e(w, requestFor(a));
   std::mt19937 rng(1);
   std::vector<std::vector<float>> cols;
@@ -111,8 +110,8 @@ TEST(EdenetEngine, ResetStartsOver) {
 
 TEST(EdenetEngine, ZScoreMakesDescriptorInvariantToOffsetAndGain) {
   // Known answer: with z-score normalisation, a * x + b (a > 0) gives the same window.
-  const auto a = edenet_test::smallArch("conv");
-  const auto w = edenet::parseWeightsFile("fixture", edenet_test::randomWeightsBytes(a, 13));
+  const auto a = edenet::test::smallArch("conv");
+  const auto w = edenet::parseWeightsFile("fixture", edenet::test::randomWeightsBytes(a, 13));
   edenet::EdenetEngine e1(w, requestFor(a)), e2(w, requestFor(a));
   std::mt19937 rng(2);
   std::vector<float> d1(a.descriptor_dim), d2(a.descriptor_dim);
@@ -127,29 +126,10 @@ TEST(EdenetEngine, ZScoreMakesDescriptorInvariantToOffsetAndGain) {
 
 TEST(EdenetMacs, DefaultArchitectureMatchesThePythonCount) {
   // scripts/edenet/macs.py count_macs(EdenetConfig()) (also asserted in test_edenet_model.py).
-  auto a = edenet_test::smallArch();
+  auto a = edenet::test::smallArch();
   a.descriptor_dim = 256;
   const edenet::EdenetMacs m = edenet::countMacs(a);
   EXPECT_EQ(m.window, 7993472);
   EXPECT_EQ(m.column, 1315072);
   EXPECT_EQ(m.lgf_column, 16 * 32 * (15 * 15 + 9 * 9 + 5 * 5));
-}
-
-TEST(ForwardBatch, ThreadsGiveExactlyTheSingleThreadedDescriptors) {
-  const auto a = edenet_test::smallArch();
-  const auto w = edenet::parseWeightsFile("fixture", edenet_test::randomWeightsBytes(a, 21));
-  const edenet::EdenetEngine engine(w, requestFor(a));
-  std::mt19937 rng(5);
-  std::normal_distribution<float> g;
-  const std::size_t n = 7, in = static_cast<std::size_t>(a.channels) * a.depth_bins * a.length;
-  std::vector<float> windows(n * in);
-  for (float& v : windows) v = g(rng);
-  std::vector<float> one(n * a.descriptor_dim), three(n * a.descriptor_dim);
-  edenet::forwardBatch(engine, windows.data(), n, one.data());
-  edenet::forwardBatch(engine, windows.data(), n, three.data(), 3);
-  EXPECT_EQ(one, three);
-  edenet::EdenetEngine direct(w, requestFor(a));
-  std::vector<float> d(a.descriptor_dim);
-  direct.forward(windows.data() + 4 * in, d.data());
-  EXPECT_EQ(std::vector<float>(one.begin() + 4 * a.descriptor_dim, one.begin() + 5 * a.descriptor_dim), d);
 }

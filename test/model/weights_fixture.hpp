@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "edenet_localization/core/sha256.hpp"
+#include "edenet_localization/util/sha256.hpp"
 #include "edenet_localization/model/weights_file.hpp"
 
-namespace edenet_test {
+namespace edenet::test {
 
 inline edenet::EdenetArch smallArch(const std::string& filter = "gabor", bool daa = true, int pool_time = 2) {
   edenet::EdenetArch a;
@@ -114,4 +114,4 @@ inline std::vector<std::uint8_t> randomWeightsBytes(const edenet::EdenetArch& a,
   return encodeWeights(a, randomTensors(a, seed));
 }
 
-}  // namespace edenet_test
+}  // namespace edenet::test

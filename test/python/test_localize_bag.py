@@ -4,7 +4,9 @@ with other weights, or no map at all, is refused by name and writes nothing."""
 import csv
 import os
 import statistics
+import re
 import subprocess
+import sys
 
 import pytest
 
@@ -86,3 +88,40 @@ def test_two_builds_and_two_replays_give_identical_outputs(survey):
         outputs.append([{k: v for k, v in row.items() if k != "latency_ms"} for row in rows])
     assert len(outputs[0]) > 1000
     assert outputs[0] == outputs[1] == outputs[2]
+
+
+def test_the_running_nodelet_and_localize_bag_give_the_same_outputs(survey):
+    """One bag played at its recorded rate into the shipped launch file (the nodelet in its
+    manager, on a private master) and read by localize_bag: both feed the localizer through
+    the same input adapter (odometry -> distance, sweeps that wait for the odometry
+    covering them), so every output is the same, row for row."""
+    sys.path.insert(0, os.path.join(ROOT, "scripts"))
+    from evaluation import nodelet_replay
+    config = os.path.join(ROOT, "config", "localizer.yaml")
+    node_csv, bag_csv = survey / "node.csv", survey / "bag.csv"
+    nodelet_replay.localize(os.path.join(ROOT, "build"), str(survey / "map.h5"), WEIGHTS, str(survey / "query.bag"),
+                            str(node_csv), config, [])
+    r = run("localize_bag", "--map", str(survey / "map.h5"), "--bag", str(survey / "query.bag"), "--out", str(bag_csv),
+            "--quiet")
+    assert r.returncode == 0, r.stderr
+    same = ("stamp", "status", "easting", "northing", "confidence", "stddev_m", "map_entry")
+    node = [tuple(row[k] for k in same) for row in csv.DictReader(open(node_csv))]
+    bag = [tuple(row[k] for k in same) for row in csv.DictReader(open(bag_csv))]
+    assert len(bag) > 1000
+    assert node == bag, next(((i, a, b) for i, (a, b) in enumerate(zip(node, bag)) if a != b), (len(node), len(bag)))
+
+
+def test_the_gps_prior_works_offline(survey):
+    """gps_prior: true makes localize_bag read the bag's fixes, as the node subscribes to
+    them: every fix of the simulator's GPS is usable and the prior changes the estimates."""
+    outputs = {}
+    for prior in ("false", "true"):
+        out = survey / f"prior_{prior}.csv"
+        r = run("localize_bag", "--map", str(survey / "map.h5"), "--bag", str(survey / "query.bag"), "--out", str(out),
+                "--set", f"gps_prior={prior}", "--quiet")
+        assert r.returncode == 0, r.stderr
+        assert ("GPS prior from" in r.stdout) == (prior == "true"), r.stdout
+        outputs[prior] = [(row["easting"], row["northing"], row["confidence"]) for row in csv.DictReader(open(out))]
+    used, read = (int(v) for v in re.search(r"GPS prior from (\d+) of (\d+) fixes", r.stdout).groups())
+    assert read > 50 and used == read, r.stdout
+    assert outputs["true"] != outputs["false"]

@@ -41,7 +41,7 @@ TEST(BagRoundTrip, GprScanSurvivesWriteAndRead) {
     rosbag::Bag bag(path, rosbag::bagmode::Write);
     for (int i = 0; i < kSweeps; ++i) {
       const edenet::Sweep s = i < 25 ? patternSweep(11, 369, i) : patternSweep(1, 201, i);
-      const auto msg = edenet_ros::toMsg(s, "gpr_array");
+      const auto msg = edenet::node::toMsg(s, "gpr_array");
       bag.write("/gpr/scan", msg->header.stamp, *msg);
     }
   }
@@ -54,7 +54,7 @@ TEST(BagRoundTrip, GprScanSurvivesWriteAndRead) {
     const auto msg = m.instantiate<edenet_localization::GprScan>();
     ASSERT_TRUE(msg) << "message " << i << " is not a GprScan";
     EXPECT_EQ(msg->header.frame_id, "gpr_array");
-    edenet_ros::fromMsg(*msg, &back);
+    edenet::node::fromMsg(*msg, &back);
     const edenet::Sweep sent = i < 25 ? patternSweep(11, 369, i) : patternSweep(1, 201, i);
     EXPECT_NEAR(back.stamp, sent.stamp, 1e-9);
     EXPECT_EQ(back.channels, sent.channels);
@@ -77,11 +77,11 @@ TEST(Conversions, OversizedCountsAreRejectedByValidation) {
   msg.sample_interval_ns = 0.1;
   msg.channel_spacing_m = 0.1;
   edenet::Sweep s;
-  edenet_ros::fromMsg(msg, &s);
+  edenet::node::fromMsg(msg, &s);
   EXPECT_EQ(edenet::validateSweep(s).fault, edenet::SweepFault::kNoChannels);
 
   msg.channels = 11;
   msg.data.resize(11 * 368);  // one sample short per channel
-  edenet_ros::fromMsg(msg, &s);
+  edenet::node::fromMsg(msg, &s);
   EXPECT_EQ(edenet::validateSweep(s).fault, edenet::SweepFault::kSizeMismatch);
 }

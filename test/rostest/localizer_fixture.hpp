@@ -15,7 +15,7 @@
 
 #include "edenet_localization/GprScan.h"
 
-namespace edenet_test {
+namespace edenet::test {
 
 using Status = diagnostic_msgs::DiagnosticStatus;
 
@@ -158,4 +158,4 @@ class LocalizerInput : public ::testing::Test {
   std::map<std::string, Status> latest_;
 };
 
-}  // namespace edenet_test
+}  // namespace edenet::test

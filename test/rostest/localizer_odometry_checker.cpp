@@ -5,7 +5,7 @@
 
 namespace {
 
-using edenet_test::LocalizerInput;
+using edenet::test::LocalizerInput;
 using Status = diagnostic_msgs::DiagnosticStatus;
 
 TEST_F(LocalizerInput, ResamplesByTravelledDistance) {

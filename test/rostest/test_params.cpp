@@ -7,8 +7,8 @@
 #include "edenet_localization/ros/localizer_ros.hpp"
 #include "edenet_localization/ros/param_reader.hpp"
 
-using edenet_ros::ConfigError;
-using edenet_ros::readLocalizerParams;
+using edenet::node::ConfigError;
+using edenet::node::readLocalizerParams;
 
 namespace {
 

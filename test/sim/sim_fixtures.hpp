@@ -7,7 +7,7 @@
 
 #include "edenet_localization/sim/world.hpp"
 
-namespace simtest {
+namespace edenet::test {
 
 /// A straight east-going route of `length` m with explicit layers and scatterers.
 inline edenet::sim::World straightWorld(std::vector<edenet::sim::SoilLayer> layers,
@@ -46,4 +46,4 @@ inline double pickPeak(const std::vector<float>& trace, double dt, double t_lo, 
   return (best + off) * dt;
 }
 
-}  // namespace simtest
+}  // namespace edenet::test

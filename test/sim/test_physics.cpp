@@ -46,13 +46,13 @@ Condition preset(const char* name) {
 
 TEST(Physics, FlatInterfaceAtComputedTwoWayTimeAndAmplitude) {
   // eps 4 (v = c/2) for 0.8 m over eps 9: R = (2 - 3) / (2 + 3) = -0.2.
-  const World w = simtest::straightWorld({simtest::flatLayer(4.0, 5.0, 0.8), simtest::flatLayer(9.0, 10.0, 0)}, {});
+  const World w = edenet::test::straightWorld({edenet::test::flatLayer(4.0, 5.0, 0.8), edenet::test::flatLayer(9.0, 10.0, 0)}, {});
   const SensorConfig s = grounded();
   const TraceSynth ts(w, s, preset("sunny"), {0.0}, only(false, true, false));
   const std::vector<float> tr = synth(ts, s, 100.0);
   const double expected_t = s.direct_time_ns + 2 * 0.32 / kC + 2 * 0.8 * std::sqrt(4.0) / kC;
   double amp = 0;
-  const double t = simtest::pickPeak(tr, s.sample_interval_ns, expected_t - 1.5, expected_t + 1.5, -1, &amp);
+  const double t = edenet::test::pickPeak(tr, s.sample_interval_ns, expected_t - 1.5, expected_t + 1.5, -1, &amp);
   EXPECT_NEAR(t, expected_t, 0.01);
   // Amplitude: A0 (1 - Rg^2) R 10^(-2 * 0.8 * 5 / 20) / (2 (h + z / n)), Rg = (1-2)/(1+2).
   const double rg = -1.0 / 3.0;
@@ -61,12 +61,12 @@ TEST(Physics, FlatInterfaceAtComputedTwoWayTimeAndAmplitude) {
 }
 
 TEST(Physics, GroundSurfaceEchoAtTheAntennaHeight) {
-  const World w = simtest::straightWorld({simtest::flatLayer(5.0, 2.0, 0)}, {});
+  const World w = edenet::test::straightWorld({edenet::test::flatLayer(5.0, 2.0, 0)}, {});
   const SensorConfig s = grounded();
   const TraceSynth ts(w, s, preset("sunny"), {0.0}, only(true, false, false));
   const std::vector<float> tr = synth(ts, s, 50.0);
   const double expected_t = s.direct_time_ns + 2 * s.antenna_height_m / kC;
-  EXPECT_NEAR(simtest::pickPeak(tr, s.sample_interval_ns, 0, 10, -1), expected_t, 0.01);
+  EXPECT_NEAR(edenet::test::pickPeak(tr, s.sample_interval_ns, 0, 10, -1), expected_t, 0.01);
 }
 
 TEST(Physics, PointScattererHyperbolaGivesBackTheWaveSpeed) {
@@ -78,7 +78,7 @@ TEST(Physics, PointScattererHyperbolaGivesBackTheWaveSpeed) {
   sc.depth_m = d;
   sc.radius_m = a;
   sc.metal = true;
-  const World w = simtest::straightWorld({simtest::flatLayer(9.0, 3.0, 0)}, {sc});
+  const World w = edenet::test::straightWorld({edenet::test::flatLayer(9.0, 3.0, 0)}, {sc});
   SensorConfig s = grounded();
   s.antenna_height_m = 0.0;
   s.beam_halfwidth_deg = 60;
@@ -90,7 +90,7 @@ TEST(Physics, PointScattererHyperbolaGivesBackTheWaveSpeed) {
   std::vector<double> xs, ts_;
   for (double x = x0 - 0.9; x <= x0 + 0.9 + 1e-9; x += 0.05) {
     const std::vector<float> tr = synth(ts, s, x);
-    const double t = simtest::pickPeak(tr, s.sample_interval_ns, 0, 36.9, -1);
+    const double t = edenet::test::pickPeak(tr, s.sample_interval_ns, 0, 36.9, -1);
     xs.push_back(x);
     ts_.push_back(t);
     if (t < t_apex) t_apex = t, x_apex = x;
@@ -110,8 +110,8 @@ TEST(Physics, PointScattererHyperbolaGivesBackTheWaveSpeed) {
   for (float y : outside) ASSERT_EQ(y, 0.0f);
   // The beam weight falls off with angle.
   double a_apex = 0, a_side = 0;
-  simtest::pickPeak(synth(ts, s, x0), s.sample_interval_ns, 0, 36.9, -1, &a_apex);
-  simtest::pickPeak(synth(ts, s, x0 + 0.8), s.sample_interval_ns, 0, 36.9, -1, &a_side);
+  edenet::test::pickPeak(synth(ts, s, x0), s.sample_interval_ns, 0, 36.9, -1, &a_apex);
+  edenet::test::pickPeak(synth(ts, s, x0 + 0.8), s.sample_interval_ns, 0, 36.9, -1, &a_side);
   EXPECT_LT(std::fabs(a_side), 0.7 * std::fabs(a_apex));
 }
 
@@ -130,7 +130,7 @@ TEST(Physics, RefractionObeysSnell) {
 
 TEST(Physics, RainShiftsAnInterfaceLaterByTheDocumentedAmount) {
   const double z = 1.0, eps = 6.0;
-  const World w = simtest::straightWorld({simtest::flatLayer(eps, 5.0, z), simtest::flatLayer(12.0, 10.0, 0)}, {});
+  const World w = edenet::test::straightWorld({edenet::test::flatLayer(eps, 5.0, z), edenet::test::flatLayer(12.0, 10.0, 0)}, {});
   const SensorConfig s = grounded();
   const Condition rain = preset("rainy");
   const TraceSynth dry(w, s, preset("sunny"), {0.0}, only(false, true, false));
@@ -147,15 +147,15 @@ TEST(Physics, RainShiftsAnInterfaceLaterByTheDocumentedAmount) {
   ASSERT_GT(predicted, 1.0);  // the numbers make the shift clearly measurable (> 10 samples)
   const double t_dry_expected = s.direct_time_ns + 2 * 0.32 / kC + 2 * z * std::sqrt(eps) / kC;
   double a_dry = 0, a_wet = 0;
-  const double t_dry = simtest::pickPeak(synth(dry, s, 80.0), s.sample_interval_ns, t_dry_expected - 1, t_dry_expected + 1, -1, &a_dry);
-  const double t_wet = simtest::pickPeak(synth(wet, s, 80.0), s.sample_interval_ns, t_dry_expected + predicted - 1, t_dry_expected + predicted + 1, -1, &a_wet);
+  const double t_dry = edenet::test::pickPeak(synth(dry, s, 80.0), s.sample_interval_ns, t_dry_expected - 1, t_dry_expected + 1, -1, &a_dry);
+  const double t_wet = edenet::test::pickPeak(synth(wet, s, 80.0), s.sample_interval_ns, t_dry_expected + predicted - 1, t_dry_expected + predicted + 1, -1, &a_wet);
   EXPECT_NEAR(t_dry, t_dry_expected, 0.01);
   EXPECT_NEAR(t_wet - t_dry, predicted, 0.02);
   EXPECT_LT(std::fabs(a_wet), std::fabs(a_dry));  // wetter soil attenuates more
 }
 
 TEST(Physics, SnowMovesTheSurfaceEchoUpAndAddsASnowSurfaceEcho) {
-  const World w = simtest::straightWorld({simtest::flatLayer(6.0, 2.0, 0)}, {});
+  const World w = edenet::test::straightWorld({edenet::test::flatLayer(6.0, 2.0, 0)}, {});
   const SensorConfig s = grounded();
   Condition snow = preset("snowy");
   snow.snow_depth_sigma_m = 0.0;  // exactly snow_depth_m everywhere ...
@@ -165,21 +165,21 @@ TEST(Physics, SnowMovesTheSurfaceEchoUpAndAddsASnowSurfaceEcho) {
   const double hs = snow.snow_depth_m, ns = std::sqrt(snow.snow_eps);
   const double t_snow = s.direct_time_ns + 2 * (0.32 - hs) / kC;
   const double t_ground = t_snow + 2 * hs * ns / kC;
-  EXPECT_NEAR(simtest::pickPeak(tr, s.sample_interval_ns, t_snow - 0.4, t_snow + 0.4, -1), t_snow, 0.03);
+  EXPECT_NEAR(edenet::test::pickPeak(tr, s.sample_interval_ns, t_snow - 0.4, t_snow + 0.4, -1), t_snow, 0.03);
   EXPECT_GT(t_ground - t_snow, 2.0);
-  EXPECT_NEAR(simtest::pickPeak(tr, s.sample_interval_ns, t_ground - 0.4, t_ground + 0.4, -1), t_ground, 0.03);
+  EXPECT_NEAR(edenet::test::pickPeak(tr, s.sample_interval_ns, t_ground - 0.4, t_ground + 0.4, -1), t_ground, 0.03);
 }
 
 TEST(Physics, LossLowersTheEchoFrequencyAsConstantQPredicts) {
   // 20 dB/m for 0.5 m: 20 dB two-way at 400 MHz. The Ricker's main lobe (zero crossing
   // to zero crossing, sqrt(2) / (pi f)) widens by 1 / peakFrequencyRatio(20 dB).
-  const World w = simtest::straightWorld({simtest::flatLayer(4.0, 20.0, 0.5), simtest::flatLayer(16.0, 20.0, 0)}, {});
+  const World w = edenet::test::straightWorld({edenet::test::flatLayer(4.0, 20.0, 0.5), edenet::test::flatLayer(16.0, 20.0, 0)}, {});
   const SensorConfig s = grounded();
   const TraceSynth ts(w, s, preset("sunny"), {0.0}, only(false, true, false));
   const std::vector<float> tr = synth(ts, s, 30.0);
   const double dt = s.sample_interval_ns;
   const double te = s.direct_time_ns + 2 * 0.32 / kC + 2 * 0.5 * 2.0 / kC;
-  const int kp = static_cast<int>(std::lround(simtest::pickPeak(tr, dt, te - 1, te + 1, -1) / dt));
+  const int kp = static_cast<int>(std::lround(edenet::test::pickPeak(tr, dt, te - 1, te + 1, -1) / dt));
   auto crossing = [&](int dir) {  // first sign change from the peak outward, interpolated
     int k = kp;
     while (tr[k + dir] < 0) k += dir;

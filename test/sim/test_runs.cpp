@@ -183,7 +183,7 @@ TEST(Run, MapAndQueryPassesOverlapAndSeeAScattererAtTheSameUtmPlace) {
                             st.sweep.data.begin() + (centre + 1) * st.sweep.samples);
       double amp = 0;
       for (float& v : tr) v -= 128.0f;  // 8-bit offset binary
-      const double t = simtest::pickPeak(tr, 1.0, 0, st.sweep.samples, -1, &amp);
+      const double t = edenet::test::pickPeak(tr, 1.0, 0, st.sweep.samples, -1, &amp);
       if (amp < -3 && t < best_t) {  // earliest arrival = apex of the hyperbola
         best_t = t;
         apex[run] = st.truth.p;  // centre channel = array centre

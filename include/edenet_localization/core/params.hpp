@@ -4,6 +4,7 @@
 // one read is an error (a typo never passes silently).
 #pragma once
 
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -55,9 +56,19 @@ class ParamReader {
   /// "<where>/<key>" for messages.
   std::string name(const std::string& key) const { return source_.where() + "/" + key; }
 
+  /// The default each key was read with (the struct initialisers): a test holds them
+  /// equal to the shipped config/localizer.yaml, so the two cannot drift apart.
+  struct Default {
+    bool is_text = false;
+    double number = 0.0;  ///< numbers and booleans (0/1)
+    std::string text;
+  };
+  const std::map<std::string, Default>& defaults() const { return defaults_; }
+
  private:
   const ParamSource& source_;
   std::set<std::string> read_;
+  std::map<std::string, Default> defaults_;
 };
 
 /// The scan core's parameters (keys as in config/localizer.yaml), validated.

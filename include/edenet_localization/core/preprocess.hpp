@@ -73,17 +73,17 @@ bool parseNormalization(const std::string& text, Normalization* mode);
 /// Preprocessing parameters. Names match the yaml keys (config/*.yaml).
 struct PreprocessConfig {
   bool remove_dc = true;
-  double dewow_window_ns = 0.0;  ///< 0 disables dewow
-  TimeZeroMode time_zero_mode = TimeZeroMode::kFixed;
+  double dewow_window_ns = 5.0;  ///< 0 disables dewow
+  TimeZeroMode time_zero_mode = TimeZeroMode::kFirstBreakCommon;
   double time_zero_ns = 0.0;            ///< kFixed: time zero in the unit's time base
   double first_break_threshold = 0.5;   ///< (0, 1]: fraction of the trace's max |a|
-  double first_break_offset_ns = 0.0;   ///< time zero = first break - offset
+  double first_break_offset_ns = 1.0;   ///< time zero = first break - offset
   double crop_start_ns = 0.0;           ///< after time zero, >= 0
-  double crop_end_ns = 40.0;            ///< after time zero, > crop_start_ns
+  double crop_end_ns = 32.0;            ///< after time zero, > crop_start_ns
   int depth_bins = 64;                  ///< D'
-  double gain_linear_per_ns = 0.0;      ///< a >= 0
-  double gain_exp_db_per_ns = 0.0;      ///< b >= 0
-  double gain_max = 1000.0;             ///< >= 1
+  double gain_linear_per_ns = 0.1;      ///< a >= 0
+  double gain_exp_db_per_ns = 0.3;      ///< b >= 0
+  double gain_max = 100.0;              ///< >= 1
   int background_window = 0;            ///< columns in the causal mean trace; 0 = off
   Normalization normalization = Normalization::kZScore;
 

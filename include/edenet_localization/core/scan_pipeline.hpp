@@ -17,7 +17,7 @@ namespace edenet {
 /// How columns enter the window.
 struct WindowConfig {
   int length = 100;                 ///< L, columns per window
-  double spacing_m = 0.0;           ///< > 0: one column every spacing_m of travelled distance
+  double spacing_m = 0.05;          ///< > 0: one column every spacing_m of travelled distance
                                     ///< (needs odometry); 0: one column per sweep_stride sweeps
   int sweep_stride = 1;             ///< time mode: keep every n-th sweep
   double max_gap_s = 0.5;           ///< a longer silence between sweeps resets the window
@@ -35,7 +35,6 @@ enum class ResetReason : uint8_t {
   kTimeGap,           ///< more than max_gap_s since the previous sweep
   kDistanceBackwards, ///< travelled distance decreased (odometry reset)
   kDistanceJump,      ///< travelled distance jumped more than max_distance_jump_m
-  kManual,            ///< reset() called
   kCount
 };
 const char* resetReasonName(ResetReason reason);

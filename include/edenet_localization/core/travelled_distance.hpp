@@ -31,6 +31,7 @@ class TravelledDistance {
   bool at(double stamp, double* distance) const;
 
   bool empty() const { return samples_.empty(); }
+  double newestStamp() const { return samples_.back().stamp; }  ///< only when !empty()
   double total() const { return samples_.empty() ? 0.0 : samples_.back().distance; }
   void clear() { samples_.clear(); }
 

@@ -6,8 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace edenet {
-namespace geo {
+namespace edenet::geo {
 
 struct Point2 {
   double x = 0.0;
@@ -45,5 +44,4 @@ class Polyline {
   std::vector<double> s_;  // cumulative arc length at each vertex
 };
 
-}  // namespace geo
-}  // namespace edenet
+}  // namespace edenet::geo

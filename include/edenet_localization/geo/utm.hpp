@@ -2,8 +2,7 @@
 // series of Karney 2011, sub-millimetre inside a zone).
 #pragma once
 
-namespace edenet {
-namespace geo {
+namespace edenet::geo {
 
 struct LatLon {
   double lat_deg = 0.0;
@@ -23,9 +22,13 @@ int standardZone(const LatLon& ll);
 /// Forward projection; `zone` <= 0 picks the standard zone, otherwise that zone is forced
 /// (a route that crosses a zone boundary stays in one metric frame).
 Utm toUtm(const LatLon& ll, int zone = 0);
+/// Projection into the given zone and hemisphere, whatever the position's own: a run that
+/// crosses a zone boundary or the equator stays in one metric frame (the other hemisphere
+/// only moves the false northing by 10 000 km). Throws std::runtime_error when the
+/// position lies too far from the zone for GeographicLib to project it.
+Utm toUtmIn(const LatLon& ll, int zone, bool north);
 LatLon toLatLon(const Utm& utm);
 /// Grid convergence at the position (deg): angle from grid north to true north.
 double gridConvergenceDeg(const Utm& utm);
 
-}  // namespace geo
-}  // namespace edenet
+}  // namespace edenet::geo

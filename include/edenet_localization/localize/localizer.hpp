@@ -62,7 +62,6 @@ class Localizer {
   const ScanPipeline& pipeline() const { return pipeline_; }
   const LocalizerConfig& config() const { return config_; }
   uint64_t globalSearches() const { return global_searches_; }
-  uint64_t updates() const { return updates_; }
 
  private:
   void search(const float* query, LocalizerOutput* out);
@@ -84,7 +83,7 @@ class Localizer {
   bool have_fix_ = false;
   double fix_stamp_ = 0.0, fix_easting_ = 0.0, fix_northing_ = 0.0, fix_sigma_ = 0.0;
   FilterStatus last_status_ = FilterStatus::kInitializing;  // of the previous update
-  uint64_t updates_ = 0, global_searches_ = 0, since_global_ = 0;
+  uint64_t global_searches_ = 0, since_global_ = 0;
 };
 
 }  // namespace edenet

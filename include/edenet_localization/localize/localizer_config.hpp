@@ -45,7 +45,8 @@ struct LocalizerConfig {
   FilterConfig filter;
   GpsPriorConfig gps_prior;
   OutputConfig output;
-  std::string weights;                    ///< EDENet weights file (required by the localizer)
+  /// EDENet weights file; package://<pkg>/<path> is resolved by the ROS layer and the tools.
+  std::string weights = "package://edenet_localization/config/weights/edenet_grounded_v1.edenet";
   std::string map;                        ///< map file from build_map (required by the localizer)
   double expected_rate_hz = 126.0;        ///< input rate diagnostics compare against
   double rate_tolerance = 0.5;            ///< accepted fraction below/above expected_rate_hz

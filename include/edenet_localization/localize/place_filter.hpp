@@ -27,6 +27,16 @@
 
 namespace edenet {
 
+/// Parses "raw:calibrated raw:calibrated ..." (what filter_confidence_calibration holds).
+/// Throws std::invalid_argument naming the fault.
+std::vector<std::pair<double, double>> parseCalibration(const std::string& text);
+
+/// The default weights' calibration, fitted by scripts/calibrate_confidence.py on replays
+/// of simulator worlds 5 and 7 (docs/localizer.md); their raw confidence is over-confident.
+constexpr char kDefaultConfidenceCalibration[] =
+    "0.021:0.012 0.048:0.154 0.084:0.176 0.143:0.314 0.259:0.427 0.431:0.587 0.594:0.616 0.702:0.623 "
+    "0.783:0.661 0.837:0.689 0.876:0.770 0.910:0.822";
+
 struct FilterConfig {
   int particles = 400;
   double likelihood_sigma = 0.25;     ///< descriptor-distance scale of a match
@@ -42,18 +52,15 @@ struct FilterConfig {
   double confidence_radius_m = 2.0;   ///< confidence = posterior mass this close to the estimate
   /// Raw confidence -> calibrated (piecewise linear through (0, 0) and these knots,
   /// flat after the last; scripts/calibrate_confidence.py fits them). Empty: raw.
-  std::vector<std::pair<double, double>> calibration;
-  double tracking_confidence = 0.5;   ///< at or above: TRACKING
-  double lost_confidence = 0.2;       ///< below: LOST (between: RELOCALIZING)
+  std::vector<std::pair<double, double>> calibration = parseCalibration(kDefaultConfidenceCalibration);
+  double tracking_confidence = 0.6;   ///< at or above: TRACKING
+  double lost_confidence = 0.3;       ///< below: LOST (between: RELOCALIZING)
   unsigned seed = 1;
 
   /// Empty when valid, otherwise "name = value: what is allowed".
   std::string validate() const;
 };
 
-/// Parses "raw:calibrated raw:calibrated ..." (what filter_confidence_calibration holds).
-/// Throws std::invalid_argument naming the fault.
-std::vector<std::pair<double, double>> parseCalibration(const std::string& text);
 /// The calibrated confidence of `raw` under `knots`.
 double calibrate(const std::vector<std::pair<double, double>>& knots, double raw);
 

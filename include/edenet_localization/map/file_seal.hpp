@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "edenet_localization/core/sha256.hpp"
+#include "edenet_localization/util/sha256.hpp"
 
 namespace edenet {
 

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "edenet_localization/util/atomic_file.hpp"
+
 namespace edenet {
 
 class H5Error : public std::runtime_error {
@@ -36,8 +38,8 @@ class H5Handle {
   herr_t (*close_)(hid_t);
 };
 
-/// Writes a new HDF5 file atomically: everything goes to `<path>.tmp.<pid>`; commit()
-/// flushes, fsyncs and renames it over `path`. Destroyed without commit() (an exception,
+/// Writes a new HDF5 file atomically (edenet::AtomicPath): commit() flushes it and
+/// renames it over `path`. Destroyed without commit() (an exception,
 /// a crash), the temporary is removed and `path` is untouched.
 class H5Writer {
  public:
@@ -61,13 +63,12 @@ class H5Writer {
   /// renames it over the target.
   void commit(const std::function<void(const std::string&)>& before_rename = {});
 
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return path_.target(); }
 
  private:
   void write(const char* name, hid_t file_type, hid_t mem_type, const void* data, const std::vector<hsize_t>& dims);
-  std::string path_, tmp_;
+  AtomicPath path_;
   hid_t file_ = -1;
-  bool committed_ = false;
 };
 
 /// Reads an HDF5 file; every failure is an H5Error "<what> <path>: <fault>".

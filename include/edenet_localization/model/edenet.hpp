@@ -10,7 +10,7 @@
 //    LGF((x - mu) s) = s (LGF(x) - mu LGF(1)). The cheap global part (DAA, shift-invariant
 //    unit, aggregation) is then recomputed over the cached responses.
 // Not thread-safe (scratch buffers): one engine per thread; copies are independent.
-// Single-threaded; forwardBatch() (batch_forward.hpp) spreads many windows over threads.
+// Single-threaded.
 #pragma once
 
 #include <Eigen/Core>

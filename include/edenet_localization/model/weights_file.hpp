@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "edenet_localization/core/preprocess.hpp"
-#include "edenet_localization/core/sha256.hpp"
+#include "edenet_localization/util/sha256.hpp"
 
 namespace edenet {
 

@@ -1,10 +1,9 @@
 // The localizer's answer as ROS messages: the package's Localization message, a
 // PoseWithCovarianceStamped in the map's UTM frame, a NavSatFix of the same position (for
 // GPS consumers such as robot_localization's navsat_transform) and the REP-105
-// map -> odom transform. Pure conversions: no publishers, no state beyond odometry.
+// map -> odom transform. Pure conversions: no publishers, no state.
 #pragma once
 
-#include <deque>
 #include <string>
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
@@ -12,25 +11,10 @@
 #include <sensor_msgs/NavSatFix.h>
 
 #include "edenet_localization/Localization.h"
+#include "edenet_localization/core/pose_history.hpp"
 #include "edenet_localization/localize/localizer.hpp"
 
-namespace edenet_ros {
-
-/// Odometry poses of the last few seconds, looked up at an output's stamp (outputs are
-/// stamped with their newest sweep, which odometry brackets a little later).
-class OdomPoses {
- public:
-  struct Pose {
-    double stamp = 0.0, x = 0.0, y = 0.0, yaw = 0.0;
-  };
-  void add(const Pose& pose);
-  /// Interpolated pose at `stamp` (the nearest end when outside the history); false if empty.
-  bool at(double stamp, Pose* out) const;
-  void clear() { poses_.clear(); }
-
- private:
-  std::deque<Pose> poses_;
-};
+namespace edenet::node {
 
 /// Status constant of the message for a filter status.
 uint8_t statusOf(edenet::FilterStatus status);
@@ -43,10 +27,10 @@ geometry_msgs::PoseWithCovarianceStampedPtr toPoseMsg(const edenet::LocalizerOut
 sensor_msgs::NavSatFixPtr toNavSatFix(const edenet::LocalizerOutput& out, int utm_zone, bool northern,
                                       const std::string& frame);
 /// map -> odom such that map -> odom -> base equals the estimate at the output's stamp.
-geometry_msgs::TransformStamped mapToOdom(const edenet::LocalizerOutput& out, const OdomPoses::Pose& odom,
+geometry_msgs::TransformStamped mapToOdom(const edenet::LocalizerOutput& out, const edenet::PlanarPose& odom,
                                           const std::string& map_frame, const std::string& odom_frame);
 /// map -> base directly (no odometry).
 geometry_msgs::TransformStamped mapToBase(const edenet::LocalizerOutput& out, const std::string& map_frame,
                                           const std::string& base_frame);
 
-}  // namespace edenet_ros
+}  // namespace edenet::node

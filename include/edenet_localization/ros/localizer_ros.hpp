@@ -8,7 +8,9 @@
 //      map_frame), localization/fix (NavSatFix), tf map_frame -> odom_frame (with
 //      odometry) or map_frame -> base_frame (without), /diagnostics.
 // Pose, fix and tf are published while the filter is TRACKING or RELOCALIZING; the
-// Localization message for every estimate (LOST included).
+// Localization message for every estimate (LOST included). A sweep that arrives before
+// the odometry covering its stamp waits for it (edenet::LocalizerInput), so the estimate
+// may be published from the odometry callback.
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -26,12 +28,12 @@
 
 #include "edenet_localization/GprScan.h"
 #include "edenet_localization/core/odometry_check.hpp"
-#include "edenet_localization/core/travelled_distance.hpp"
+#include "edenet_localization/localize/localizer_input.hpp"
 #include "edenet_localization/localize/localizer.hpp"
 #include "edenet_localization/localize/localizer_config.hpp"
 #include "edenet_localization/ros/localization_outputs.hpp"
 
-namespace edenet_ros {
+namespace edenet::node {
 
 /// Reads and validates the private namespace (keys of config/localizer.yaml); throws
 /// ConfigError naming the parameter.
@@ -47,7 +49,9 @@ class LocalizerRos {
   void odomCallback(const nav_msgs::OdometryConstPtr& msg);
   void fixCallback(const sensor_msgs::NavSatFixConstPtr& msg);
   void publish(const edenet::LocalizerOutput& out);
-  void countPush(const edenet::PushResult& result);
+  void countPush(const edenet::Sweep& sweep, const edenet::PushResult& result);
+  void addBusy(double ms);
+  void flushWhenInputStopped();
   void diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status);
   void diagnoseWindow(diagnostic_updater::DiagnosticStatusWrapper& status);
   void diagnoseLocalization(diagnostic_updater::DiagnosticStatusWrapper& status);
@@ -57,20 +61,16 @@ class LocalizerRos {
   std::string weights_id_;  // before localizer_: makeLocalizer() fills it while localizer_ is built
   std::unique_ptr<edenet::Localizer> localizer_;
   edenet::Sweep sweep_;  // reused per callback
-  edenet::LocalizerOutput output_;
 
   ros::Subscriber scan_sub_, odom_sub_, fix_sub_;
   ros::Publisher localization_pub_, pose_pub_, fix_pub_;
   tf2_ros::TransformBroadcaster tf_;
-  edenet::TravelledDistance travelled_;  // guarded by odom_mutex_
-  OdomPoses odom_poses_;                 // guarded by odom_mutex_
-  struct Fix {
-    double stamp = 0.0, easting = 0.0, northing = 0.0, sigma = 0.0;
-  };
-  Fix fix_;                              // latest usable GPS fix, guarded by odom_mutex_
-  bool have_fix_ = false;                // guarded by odom_mutex_
+  // Every input goes through the ROS-free adapter that localize_bag feeds too; the
+  // callbacks may run on several threads of a manager, so one mutex serialises it.
+  edenet::LocalizerInput input_;  // guarded by input_mutex_
+  edenet::LocalizerInput::Sink sink_;
+  std::mutex input_mutex_;
   std::atomic<uint64_t> fixes_received_{0}, fixes_ignored_{0};
-  std::mutex odom_mutex_;
   std::atomic<uint64_t> odom_received_{0};
   std::array<std::atomic<uint64_t>, static_cast<size_t>(edenet::OdometryFault::kCount)> odom_rejected_{};
   // Wall clock of the last usable odometry sample, GPS fix and estimate (0: none yet): the
@@ -115,4 +115,4 @@ class LocalizerRos {
   std::mutex messages_mutex_;
 };
 
-}  // namespace edenet_ros
+}  // namespace edenet::node

@@ -9,8 +9,9 @@
 #include <vector>
 
 #include "edenet_localization/core/params.hpp"
+#include "edenet_localization/localize/localizer_config.hpp"
 
-namespace edenet_ros {
+namespace edenet::node {
 
 using edenet::ConfigError;
 
@@ -31,4 +32,11 @@ class RosParamSource : public edenet::ParamSource {
   ros::NodeHandle nh_;
 };
 
-}  // namespace edenet_ros
+/// `package://<package>/<path>` (the ROS resource convention of URDF meshes and
+/// camera_info_url) as a file path in that package; any other text unchanged. Throws
+/// ConfigError naming `what` when the package is not found.
+std::string resolvePackageUrl(const std::string& url, const std::string& what);
+/// The weights and map paths of `config` resolved as above.
+void resolvePackageUrls(edenet::LocalizerConfig* config);
+
+}  // namespace edenet::node

@@ -4,8 +4,7 @@
 
 #include <string>
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 struct Condition {
   std::string name = "sunny";
@@ -32,5 +31,4 @@ struct Condition {
 /// "sunny" | "rainy" | "snowy"; false if unknown.
 bool conditionPreset(const std::string& name, Condition* out);
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

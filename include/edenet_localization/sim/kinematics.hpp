@@ -9,8 +9,7 @@
 #include "edenet_localization/sim/random_field.hpp"
 #include "edenet_localization/sim/rng.hpp"
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 struct MotionConfig {
   double speed_mps = 0.0;          ///< mean speed; <= 0: the sensor preset's default
@@ -95,5 +94,4 @@ class OdometrySimulator {
   double x_ = 0, y_ = 0, yaw_ = 0, v_ = 0, w_ = 0;
 };
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -8,8 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 class RandomField {
  public:
@@ -28,5 +27,4 @@ class RandomField {
   double scale_ = 0.0;  // sigma * sqrt(2 / modes)
 };
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -10,8 +10,7 @@
 #include "edenet_localization/sim/rng.hpp"
 #include "edenet_localization/sim/sensor.hpp"
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 struct NoiseRates {
   bool thermal = true;
@@ -55,5 +54,4 @@ class Receiver {
   float lo_ = 0, hi_ = 0, offset_ = 0;
 };
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -6,8 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 /// SplitMix64: seeds independent streams from (seed, stream id).
 inline uint64_t splitmix64(uint64_t x) {
@@ -62,5 +61,4 @@ class Rng {
   uint64_t s_[4];
 };
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

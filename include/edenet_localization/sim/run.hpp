@@ -13,8 +13,7 @@
 #include "edenet_localization/sim/receiver.hpp"
 #include "edenet_localization/sim/trace_synth.hpp"
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 struct RunConfig {
   std::string sensor = "grounded";   ///< sensorPreset()
@@ -92,5 +91,4 @@ class RunSimulator {
 /// Parses presets into (sensor, condition, gps); empty string when fine, else the error.
 std::string resolvePresets(const RunConfig& config, SensorConfig* sensor, Condition* condition, GpsModel* gps);
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

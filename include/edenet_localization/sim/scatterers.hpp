@@ -12,8 +12,7 @@
 
 #include "edenet_localization/geo/polyline.hpp"
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 enum class ScattererKind : uint8_t { kPoint, kSegment };
 
@@ -60,5 +59,4 @@ class ScattererIndex {
   std::vector<int> empty_;
 };
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -4,8 +4,7 @@
 
 #include <string>
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 struct SensorConfig {
   std::string name;
@@ -35,5 +34,4 @@ struct SensorConfig {
 /// "grounded" | "cmu"; false if unknown.
 bool sensorPreset(const std::string& name, SensorConfig* out);
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -19,8 +19,7 @@
 #include "edenet_localization/sim/conditions.hpp"
 #include "edenet_localization/sim/random_field.hpp"
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 constexpr double kC = 0.299792458;  ///< speed of light, m/ns
 constexpr int kMaxLayers = 6;
@@ -108,5 +107,4 @@ struct Column {
 /// The default road section of a world: asphalt, granular base, subgrade, natural soil.
 std::vector<SoilLayer> defaultRoadLayers();
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -13,8 +13,7 @@
 #include "edenet_localization/sim/wavelet.hpp"
 #include "edenet_localization/sim/world.hpp"
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 /// What to synthesise (tests switch parts off to isolate one echo).
 struct SynthParts {
@@ -83,5 +82,4 @@ class TraceSynth {
 /// where the ray crosses the surface.
 double refractedPath(double h, double d, double x, double n, double* x_surface);
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

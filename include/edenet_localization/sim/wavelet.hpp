@@ -6,8 +6,7 @@
 
 #include <vector>
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 class WaveletTable {
  public:
@@ -25,5 +24,4 @@ class WaveletTable {
   std::vector<float> table_;
 };
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -11,8 +11,7 @@
 #include "edenet_localization/sim/scatterers.hpp"
 #include "edenet_localization/sim/soil.hpp"
 
-namespace edenet {
-namespace sim {
+namespace edenet::sim {
 
 struct WorldConfig {
   uint64_t seed = 1;
@@ -64,5 +63,4 @@ class World {
 /// The route alone (exposed for tests): vertices every <= 2 m on curves.
 geo::Polyline generateRoute(const WorldConfig& config, int* zone, bool* north);
 
-}  // namespace sim
-}  // namespace edenet
+}  // namespace edenet::sim

@@ -1,4 +1,4 @@
-#include "sim_bag_writer.hpp"
+#include "edenet_localization/offline/sim_bag_writer.hpp"
 
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
@@ -14,10 +14,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "edenet_localization/ros/atomic_bag.hpp"
+#include "edenet_localization/offline/atomic_bag.hpp"
 #include "edenet_localization/ros/conversions.hpp"
 
-namespace edenet_tools {
+namespace edenet::offline {
+
+using node::toMsg;
 
 namespace {
 
@@ -85,7 +87,7 @@ class BagSink : public SimSink {
   void step(const edenet::sim::SimStep& s) override {
     const ros::Time stamp(s.stamp);
     bag_.write(t_.truth, stamp, msgs_.truth(s, stamp));
-    if (!s.dropped) bag_.write(t_.scan, stamp, *edenet_ros::toMsg(s.sweep, t_.gpr_frame));
+    if (!s.dropped) bag_.write(t_.scan, stamp, *edenet::node::toMsg(s.sweep, t_.gpr_frame));
     for (const auto& f : s.gps) bag_.write(t_.fix, ros::Time(f.stamp), msgs_.fix(f, ros::Time(f.stamp)));
     for (const auto& o : s.odom) bag_.write(t_.odom, ros::Time(o.stamp), msgs_.odom(o, ros::Time(o.stamp)));
   }
@@ -94,7 +96,7 @@ class BagSink : public SimSink {
  private:
   SimTopics t_;
   Messages msgs_;
-  edenet_ros::AtomicBag bag_;  // uncompressed, fixed chunks: the same run gives the same bytes
+  edenet::offline::AtomicBag bag_;  // uncompressed, fixed chunks: the same run gives the same bytes
 };
 
 class LiveSink : public SimSink {
@@ -121,7 +123,7 @@ class LiveSink : public SimSink {
     if (!ros::ok()) throw std::runtime_error("ROS shut down");
     truth_.publish(msgs_.truth(s, stamp));
     if (!s.dropped) {
-      edenet_localization::GprScanPtr scan = edenet_ros::toMsg(s.sweep, t_.gpr_frame);
+      edenet_localization::GprScanPtr scan = edenet::node::toMsg(s.sweep, t_.gpr_frame);
       scan->header.stamp = stamp;
       scan_.publish(scan);  // zero copy inside a nodelet manager: not touched again
     }
@@ -145,4 +147,4 @@ std::unique_ptr<SimSink> makeBagSink(const std::string& path, const SimTopics& t
 }
 std::unique_ptr<SimSink> makeLiveSink(const SimTopics& topics) { return std::make_unique<LiveSink>(topics); }
 
-}  // namespace edenet_tools
+}  // namespace edenet::offline

@@ -6,7 +6,7 @@
 #include "edenet_localization/sim/run.hpp"
 #include "edenet_localization/sim/world.hpp"
 
-namespace edenet_tools {
+namespace edenet::offline {
 
 struct SimArgs {
   edenet::sim::WorldConfig world;
@@ -23,4 +23,4 @@ bool parseSimArgs(int argc, char** argv, SimArgs* out, std::string* message);
 /// Every setting as "key: value" lines (written to /sim/info, yaml-readable).
 std::string describe(const SimArgs& args, int utm_zone, bool north, double speed_mps);
 
-}  // namespace edenet_tools
+}  // namespace edenet::offline

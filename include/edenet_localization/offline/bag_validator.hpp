@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "edenet_localization/ros/survey_bag.hpp"
+#include "edenet_localization/offline/survey_bag.hpp"
 
-namespace edenet_ros {
+namespace edenet::offline {
 
 struct ValidationOptions {
   double max_scan_gap_s = 0.5;  ///< a longer silence between sweeps is a time gap
@@ -50,4 +50,4 @@ struct BagReport {
 /// SurveyBagError only when the bag cannot be opened or read at all.
 BagReport validateBag(const std::string& path, const SurveyTopics& topics, const ValidationOptions& options);
 
-}  // namespace edenet_ros
+}  // namespace edenet::offline

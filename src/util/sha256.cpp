@@ -1,4 +1,4 @@
-#include "edenet_localization/core/sha256.hpp"
+#include "edenet_localization/util/sha256.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -12,9 +12,9 @@
 
 #include "edenet_localization/localize/localizer_config.hpp"
 #include "edenet_localization/core/scan_pipeline.hpp"
-#include "edenet_localization/ros/survey_bag.hpp"
+#include "edenet_localization/offline/survey_bag.hpp"
 
-namespace edenet_tools {
+namespace edenet::offline {
 
 /// --config YAML, --overlay YAML..., --set key=value, --scan-topic/--odom-topic/--pose-topic/--fix-topic T, --quiet.
 struct CommonArgs {
@@ -23,7 +23,7 @@ struct CommonArgs {
   /// what the cmu weights need beyond the defaults); --set still wins over them.
   std::vector<std::string> overlays;
   std::vector<std::pair<std::string, std::string>> sets;
-  edenet_ros::SurveyTopics topics;
+  edenet::offline::SurveyTopics topics;
   bool quiet = false;
 };
 constexpr char kCommonUsage[] =
@@ -50,16 +50,16 @@ struct SurveyRunStats {
 /// Pushes every sweep of `bag` into `pipeline` (with the travelled distance when it
 /// resamples by distance; throws when the bag has no odometry then) and calls `on_push`
 /// after each accepted push. A progress bar named `label` unless quiet.
-SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, edenet::ScanPipeline& pipeline, const std::string& label,
+SurveyRunStats pushSurvey(const edenet::offline::SurveyBag& bag, edenet::ScanPipeline& pipeline, const std::string& label,
                           bool quiet, const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push);
 
 /// The same loop for anything that pushes sweeps (e.g. the whole localizer): `push`
 /// gets each sweep with its travelled distance (NaN unless distance_mode).
-SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, bool distance_mode, const std::string& label, bool quiet,
+SurveyRunStats pushSurvey(const edenet::offline::SurveyBag& bag, bool distance_mode, const std::string& label, bool quiet,
                           const std::function<edenet::PushResult(const edenet::Sweep&, double)>& push,
                           const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push);
 
 /// A tool's main(): runs `body`, and on an exception prints "<tool>: <what>" and returns 1.
 int runTool(const char* tool, const std::function<int()>& body);
 
-}  // namespace edenet_tools
+}  // namespace edenet::offline

@@ -1,4 +1,4 @@
-#include "offline_tool.hpp"
+#include "edenet_localization/offline/tool_common.hpp"
 
 #include <ros/package.h>
 #include <ros/time.h>
@@ -7,9 +7,10 @@
 #include <stdexcept>
 
 #include "edenet_localization/core/flat_yaml.hpp"
-#include "edenet_localization/core/progress.hpp"
+#include "edenet_localization/util/progress.hpp"
+#include "edenet_localization/ros/param_reader.hpp"
 
-namespace edenet_tools {
+namespace edenet::offline {
 
 bool parseCommonFlag(const std::string& flag, const std::function<std::string()>& value, CommonArgs* a) {
   if (flag == "--config") {
@@ -62,12 +63,13 @@ edenet::LocalizerConfig loadConfig(const CommonArgs& args) {
   for (const std::string& overlay : args.overlays) yaml.overlay(edenet::FlatYaml::load(overlay));
   for (const auto& kv : args.sets) yaml.set(kv.first, kv.second);
   edenet::ParamReader params(yaml);
-  const edenet::LocalizerConfig config = edenet::readLocalizerConfig(params);
+  edenet::LocalizerConfig config = edenet::readLocalizerConfig(params);
   params.rejectUnknownKeys();
+  edenet::node::resolvePackageUrls(&config);
   return config;
 }
 
-SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, bool distance_mode, const std::string& label, bool quiet,
+SurveyRunStats pushSurvey(const edenet::offline::SurveyBag& bag, bool distance_mode, const std::string& label, bool quiet,
                           const std::function<edenet::PushResult(const edenet::Sweep&, double)>& push,
                           const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push) {
   if (distance_mode && !bag.hasOdometry()) {
@@ -98,7 +100,7 @@ SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, bool distance_mode, 
   return stats;
 }
 
-SurveyRunStats pushSurvey(const edenet_ros::SurveyBag& bag, edenet::ScanPipeline& pipeline, const std::string& label,
+SurveyRunStats pushSurvey(const edenet::offline::SurveyBag& bag, edenet::ScanPipeline& pipeline, const std::string& label,
                           bool quiet, const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push) {
   return pushSurvey(
       bag, pipeline.distanceMode(), label, quiet,
@@ -115,4 +117,4 @@ int runTool(const char* tool, const std::function<int()>& body) {
   }
 }
 
-}  // namespace edenet_tools
+}  // namespace edenet::offline

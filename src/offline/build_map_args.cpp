@@ -1,11 +1,11 @@
-#include "build_map_args.hpp"
+#include "edenet_localization/offline/build_map_args.hpp"
 
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 
-namespace edenet_tools {
+namespace edenet::offline {
 
 namespace {
 
@@ -90,10 +90,10 @@ BuildMapArgs parseBuildMapArgs(int argc, char** argv) {
     usage(e.what());
   }
   if (a.bags.empty()) usage("--bag is required");
-  if (!a.validate_only && (a.weights.empty() || a.out.empty())) usage("--weights and --out are required");
+  if (!a.validate_only && a.out.empty()) usage("--out is required");
   if (!(a.stride_m > 0)) usage("--stride-m must be > 0");
   if (!(a.max_fix_gap_s > 0)) usage("--max-fix-gap-s must be > 0");
   return a;
 }
 
-}  // namespace edenet_tools
+}  // namespace edenet::offline

@@ -9,7 +9,7 @@
 
 #include "edenet_localization/sim/run.hpp"
 
-namespace edenet_tools {
+namespace edenet::offline {
 
 /// Topic names and frames of the simulator's output (one source for bag and live).
 struct SimTopics {
@@ -34,4 +34,4 @@ std::unique_ptr<SimSink> makeBagSink(const std::string& path, const SimTopics& t
 /// Live publishers; each step is published when the wall clock reaches its time.
 std::unique_ptr<SimSink> makeLiveSink(const SimTopics& topics);
 
-}  // namespace edenet_tools
+}  // namespace edenet::offline

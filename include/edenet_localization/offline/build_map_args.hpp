@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "edenet_localization/map/descriptor_index.hpp"
-#include "offline_tool.hpp"
+#include "edenet_localization/offline/tool_common.hpp"
 
-namespace edenet_tools {
+namespace edenet::offline {
 
 struct BuildMapArgs {
   std::vector<std::string> bags;
@@ -25,7 +25,7 @@ struct BuildMapArgs {
 };
 
 constexpr char kBuildMapUsage[] =
-    "usage: build_map --bag BAG [--bag BAG | --bags \"B1 B2\"]... --weights W --out MAP.h5 [--extend OLD.h5] [--utm-zone 19N]\n"
+    "usage: build_map --bag BAG [--bag BAG | --bags \"B1 B2\"]... --out MAP.h5 [--weights W] [--extend OLD.h5] [--utm-zone 19N]\n"
     "         [--stride-m M] [--index-type linear|kdtree|kmeans] [--index-trees N] [--index-checks N]\n"
     "         [--index-branching N] [--index-iterations N] [--validate-only] [--max-scan-gap-s S]\n"
     "         [--max-fix-gap-s S]\n         ";
@@ -37,4 +37,4 @@ BuildMapArgs parseBuildMapArgs(int argc, char** argv);
 /// naming the flag, the value and what is allowed.
 edenet::IndexConfig indexConfig(const edenet::IndexConfig& base, const std::map<std::string, std::string>& flags);
 
-}  // namespace edenet_tools
+}  // namespace edenet::offline

@@ -1,4 +1,4 @@
-#include "edenet_localization/core/progress.hpp"
+#include "edenet_localization/util/progress.hpp"
 
 #include <unistd.h>
 

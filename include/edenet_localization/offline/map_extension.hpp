@@ -8,7 +8,7 @@
 
 #include "edenet_localization/map/descriptor_map.hpp"
 
-namespace edenet_tools {
+namespace edenet::offline {
 
 /// Why `existing` (`existing_dim`-dimensional) cannot take entries built with `build`
 /// (`dim`-dimensional); empty when it can. build.utm_zone 0 means "not fixed by the
@@ -19,4 +19,4 @@ std::string extensionMismatch(const edenet::MapMetadata& existing, int existing_
 /// The existing source line ("<sha256> <path>") with the checksum `sha256_hex`, or empty.
 std::string sourceWithChecksum(const edenet::MapMetadata& meta, const std::string& sha256_hex);
 
-}  // namespace edenet_tools
+}  // namespace edenet::offline

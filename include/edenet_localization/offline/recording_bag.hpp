@@ -6,7 +6,7 @@
 
 #include "edenet_localization/io/recording.hpp"
 
-namespace edenet_tools {
+namespace edenet::offline {
 
 /// Topics written by import_gpr (documented in docs/importers.md).
 constexpr char kScanTopic[] = "/gpr/scan";               // edenet_localization/GprScan
@@ -26,4 +26,4 @@ void writeRecordingBag(const std::string& path, const edenet::io::GprRecording& 
 /// sweep's becomes that sweep's position. Throws std::runtime_error when the bag has no scans.
 edenet::io::GprRecording readRecordingBag(const std::string& path);
 
-}  // namespace edenet_tools
+}  // namespace edenet::offline

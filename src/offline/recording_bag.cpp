@@ -1,4 +1,4 @@
-#include "bag_io.hpp"
+#include "edenet_localization/offline/recording_bag.hpp"
 
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
@@ -13,10 +13,13 @@
 #include <map>
 #include <stdexcept>
 
-#include "edenet_localization/ros/atomic_bag.hpp"
+#include "edenet_localization/offline/atomic_bag.hpp"
 #include "edenet_localization/ros/conversions.hpp"
 
-namespace edenet_tools {
+namespace edenet::offline {
+
+using node::fromMsg;
+using node::toMsg;
 
 using edenet::io::GprRecording;
 using edenet::io::PositionKind;
@@ -31,12 +34,12 @@ std::string infoText(const GprRecording& rec) {
   return text;
 }
 
-void writeAll(edenet_ros::AtomicBag& bag, const GprRecording& rec, const std::string& frame_id) {
+void writeAll(edenet::offline::AtomicBag& bag, const GprRecording& rec, const std::string& frame_id) {
   std_msgs::String info;
   info.data = infoText(rec);
   bag.write(kInfoTopic, ros::Time(rec.sweeps.front().stamp), info);
   for (size_t i = 0; i < rec.sweeps.size(); ++i) {
-    const auto msg = edenet_ros::toMsg(rec.sweeps[i], frame_id);
+    const auto msg = edenet::node::toMsg(rec.sweeps[i], frame_id);
     bag.write(kScanTopic, msg->header.stamp, *msg);
     if (rec.positions.empty() || !rec.positions[i].valid) continue;
     const TracePosition& p = rec.positions[i];
@@ -79,7 +82,7 @@ void writeAll(edenet_ros::AtomicBag& bag, const GprRecording& rec, const std::st
 
 void writeRecordingBag(const std::string& path, const GprRecording& rec, const std::string& frame_id) {
   if (rec.sweeps.empty()) throw std::runtime_error(path + ": no sweeps to write");
-  edenet_ros::AtomicBag bag(path);
+  edenet::offline::AtomicBag bag(path);
   writeAll(bag, rec, frame_id);
   bag.commit();
 }
@@ -93,7 +96,7 @@ GprRecording readRecordingBag(const std::string& path) {
   for (const rosbag::MessageInstance& m : view) {
     if (const auto scan = m.instantiate<edenet_localization::GprScan>()) {
       edenet::Sweep s;
-      edenet_ros::fromMsg(*scan, &s);
+      edenet::node::fromMsg(*scan, &s);
       rec.sweeps.push_back(std::move(s));
     } else if (const auto fix = m.instantiate<sensor_msgs::NavSatFix>()) {
       TracePosition p;
@@ -135,4 +138,4 @@ GprRecording readRecordingBag(const std::string& path) {
   return rec;
 }
 
-}  // namespace edenet_tools
+}  // namespace edenet::offline

@@ -15,9 +15,14 @@
 #include <string>
 #include <vector>
 
-#include "edenet_localization/core/sweep.hpp"
+#include <limits>
 
-namespace edenet_ros {
+#include "edenet_localization/core/pose_history.hpp"
+#include "edenet_localization/core/sweep.hpp"
+#include "edenet_localization/core/travelled_distance.hpp"
+#include "edenet_localization/geo/gps_fix.hpp"
+
+namespace edenet::offline {
 
 /// Topics of a survey bag; an empty name means "not used".
 struct SurveyTopics {
@@ -38,9 +43,11 @@ struct UtmZone {
   bool north = true;
 };
 
-/// A metric pose (UTM or local frame), ENU yaw.
-struct TimedPose {
-  double stamp = 0.0, x = 0.0, y = 0.0, yaw = 0.0;
+/// What forEachMessage() hands over, message by message; an empty function skips the topic.
+struct SurveyVisitor {
+  std::function<void(const edenet::Sweep&)> sweep;
+  std::function<void(const edenet::PlanarPose&)> odometry;
+  std::function<void(const edenet::geo::GpsFix&)> fix;
 };
 
 class SurveyBag {
@@ -52,8 +59,7 @@ class SurveyBag {
 
   const std::string& path() const { return path_; }
   size_t scanCount() const { return scan_count_; }
-  bool hasOdometry() const { return odom_.size() >= 2; }
-  bool hasPoses() const { return poses_.size() >= 2; }
+  bool hasOdometry() const { return odom_samples_ >= 2; }
   /// "utm" style frame of the poses: the pose topic's frame_id, or "utm_<zone><N|S>" from GPS.
   const std::string& poseFrame() const { return pose_frame_; }
   int utmZone() const { return utm_zone_; }             ///< 0 unless the poses came from GPS
@@ -66,21 +72,27 @@ class SurveyBag {
   bool distanceAt(double stamp, double* distance) const;
   /// Pose at `stamp`, interpolated; false outside or across a gap of more than
   /// `max_gap_s` between pose samples.
-  bool poseAt(double stamp, TimedPose* pose, double max_gap_s = 1.0) const;
+  bool poseAt(double stamp, edenet::PlanarPose* pose, double max_gap_s = 1.0) const {
+    return poses_.at(stamp, pose, max_gap_s);
+  }
 
   /// Streams every scan in time order; `fn` returns false to stop early.
   void forEachSweep(const std::function<bool(const edenet::Sweep&)>& fn) const;
+  /// Streams the scans, odometry and fixes in the bag's order (record time: the order
+  /// `rosbag play` publishes them in), as the node would receive them.
+  void forEachMessage(const SurveyVisitor& visit) const;
 
  private:
   std::string path_;
   SurveyTopics topics_;
   size_t scan_count_ = 0;
-  std::vector<double> odom_t_, odom_;  // stamp, cumulative distance
-  std::vector<TimedPose> poses_;
+  edenet::TravelledDistance odom_{std::numeric_limits<double>::infinity(), 0.0};  // all of it, no extrapolation
+  size_t odom_samples_ = 0;
+  edenet::PoseHistory poses_;
   std::string pose_frame_;
   int utm_zone_ = 0;
   bool utm_north_ = true;
   size_t fixes_skipped_ = 0, fixes_outside_zone_ = 0;
 };
 
-}  // namespace edenet_ros
+}  // namespace edenet::offline

@@ -1,8 +1,8 @@
-#include "map_extension.hpp"
+#include "edenet_localization/offline/map_extension.hpp"
 
 #include <sstream>
 
-namespace edenet_tools {
+namespace edenet::offline {
 
 namespace {
 std::string zoneText(int zone, bool north) { return std::to_string(zone) + (north ? "N" : "S"); }
@@ -40,4 +40,4 @@ std::string sourceWithChecksum(const edenet::MapMetadata& meta, const std::strin
   return "";
 }
 
-}  // namespace edenet_tools
+}  // namespace edenet::offline

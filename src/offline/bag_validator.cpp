@@ -1,4 +1,4 @@
-#include "edenet_localization/ros/bag_validator.hpp"
+#include "edenet_localization/offline/bag_validator.hpp"
 
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
@@ -13,8 +13,11 @@
 #include <sstream>
 
 #include "edenet_localization/GprScan.h"
+#include "edenet_localization/ros/conversions.hpp"
 
-namespace edenet_ros {
+namespace edenet::offline {
+
+using node::fromMsg;
 
 namespace {
 
@@ -76,10 +79,7 @@ class StampTrack {
   double last_ = 0.0, longest_ = 0.0;
 };
 
-bool usableFix(const sensor_msgs::NavSatFix& f) {  // the same test as SurveyBag's
-  return f.status.status >= sensor_msgs::NavSatStatus::STATUS_FIX && std::isfinite(f.latitude) &&
-         std::isfinite(f.longitude);
-}
+bool usableFix(const sensor_msgs::NavSatFix& f) { return edenet::geo::usable(fromMsg(f)); }  // as SurveyBag's
 
 // False when a topic carries another message type than the builder reads.
 bool checkTypes(const rosbag::Bag& bag, const SurveyTopics& topics, Findings* out, std::vector<std::string>* present) {
@@ -280,4 +280,4 @@ BagReport validateBag(const std::string& path, const SurveyTopics& topics, const
   return report;
 }
 
-}  // namespace edenet_ros
+}  // namespace edenet::offline

@@ -1,4 +1,4 @@
-#include "sim_args.hpp"
+#include "edenet_localization/offline/sim_args.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -6,7 +6,7 @@
 #include <map>
 #include <sstream>
 
-namespace edenet_tools {
+namespace edenet::offline {
 
 namespace {
 
@@ -101,4 +101,4 @@ std::string describe(const SimArgs& a, int zone, bool north, double speed_mps) {
   return o.str();
 }
 
-}  // namespace edenet_tools
+}  // namespace edenet::offline

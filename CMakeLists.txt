@@ -32,6 +32,10 @@ find_package(flann REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 
+# The Python package src/edenet_localization (setup.py). Before generate_messages: the devel
+# space's edenet_localization/__init__.py then relays to src/, beside the generated .msg module.
+catkin_python_setup()
+
 add_message_files(FILES GprScan.msg LocalizationCandidate.msg Localization.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -119,6 +123,16 @@ install(TARGETS localizer_node export_windows localize_bag RUNTIME DESTINATION $
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The Python tools, installed for rosrun edenet_localization <name>.py. The destination is
+# absolute so catkin writes no devel-space relay: make build's devel space lies inside the
+# package folder, where rosrun would find each script twice more (relay and source) and ask
+# which to run; in the devel space rosrun runs the source script itself.
+catkin_install_python(PROGRAMS
+  scripts/calibrate_confidence.py scripts/diagnostics_summary.py scripts/eval_retrieval.py
+  scripts/evaluate.py scripts/export_suite_windows.py scripts/generate_suite.py
+  scripts/localization_monitor.py scripts/perturb_bag.py scripts/plot_bscan.py scripts/readme_table.py
+  scripts/real_grids.py scripts/score_replay.py scripts/splice_bags.py scripts/train_edenet.py
+  DESTINATION ${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- Modules, one cmake file each (libraries, tools, their tests and benchmarks) ------
 find_package(benchmark QUIET)

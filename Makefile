@@ -9,7 +9,10 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 PY := /usr/bin/python3
-WEIGHTS ?= config/weights/edenet_grounded_v1.edenet
+# The Python tools import the package edenet_localization from the devel space.
+ENV = $(BUILD_DIR)/devel/env.sh
+# make bench's EDENet weights; empty: the default weights of config/localizer.yaml.
+WEIGHTS ?=
 
 .PHONY: deps build build-tests test demo bench clean
 
@@ -48,9 +51,9 @@ bench: build
 	  case $$b in */bench_edenet) continue;; esac; \
 	  echo "== $$b"; $(BUILD_DIR)/devel/env.sh $$b; done
 	@# EDENet: the C++ engine and PyTorch single-threaded on the committed default weights
-	@echo "== EDENet engine vs PyTorch ($(WEIGHTS))"
-	cd scripts && $(PY) -m edenet.bench_compare $(abspath $(BUILD_DIR))/devel/lib/edenet_localization/bench_edenet \
-	  --weights $(abspath $(WEIGHTS))
+	@echo "== EDENet engine vs PyTorch ($(or $(WEIGHTS),the default weights of config/localizer.yaml))"
+	$(ENV) $(PY) bench/bench_compare.py $(abspath $(BUILD_DIR))/devel/lib/edenet_localization/bench_edenet \
+	  $(if $(WEIGHTS),--weights $(abspath $(WEIGHTS)))
 
 clean:
 	rm -rf $(BUILD_DIR) $(DEVEL_DIR)
@@ -63,18 +66,18 @@ clean:
 .PHONY: eval
 eval: build
 	$(PY) scripts/generate_suite.py config/suites/grounded_v1.yaml --cache ~/.cache/edenet/suites --sets test
-	$(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --out docs/results/grounded_v1 \
-	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --set window_spacing_m=0.05 --utm-zone 19N \
+	$(ENV) $(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --out docs/results/grounded_v1 \
+	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --utm-zone 19N \
 	  --methods ncc,dec,edenet,edenet_conv,edenet_nodaa \
 	  --weights edenet_conv=config/weights/edenet_grounded_conv_v1.edenet \
 	  --weights edenet_nodaa=config/weights/edenet_grounded_nodaa_v1.edenet
 	$(PY) scripts/generate_suite.py config/suites/cmu_v1.yaml --cache ~/.cache/edenet/suites --sets test
-	$(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/cmu_v1 --out docs/results/cmu_v1 \
-	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --set window_spacing_m=0.05 --utm-zone 19N \
+	$(ENV) $(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/cmu_v1 --out docs/results/cmu_v1 \
+	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --utm-zone 19N \
 	  --methods ncc,dec,edenet --weights edenet=config/weights/edenet_cmu_v1.edenet \
 	  --overlay config/localizer_cmu.yaml
 	@echo "== README results table (paste into README.md, Evaluation; test_readme_results.py checks it)"
-	@$(PY) scripts/evaluation/readme_table.py
+	@$(ENV) $(PY) scripts/readme_table.py
 
 # make eval-nodelet: the online numbers of grounded_v1 world 101 from the real nodelet (the
 # shipped launch file on a private roscore, the bags played at their recorded rate: ~20 min)
@@ -82,8 +85,8 @@ eval: build
 .PHONY: eval-nodelet
 eval-nodelet: build
 	$(PY) scripts/generate_suite.py config/suites/grounded_v1.yaml --cache ~/.cache/edenet/suites --sets test
-	$(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --worlds 101 --out docs/results/grounded_v1_nodelet \
-	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --set window_spacing_m=0.05 --utm-zone 19N \
+	$(ENV) $(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --worlds 101 --out docs/results/grounded_v1_nodelet \
+	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --utm-zone 19N \
 	  --methods edenet --online nodelet
 
 # make sanitize: every gtest, rostest and Python test against an ASan + UBSan (+ LSan)
@@ -124,4 +127,4 @@ soak: build-tests
 # (results.json, table.md, one evaluate.py folder per site and method).
 .PHONY: eval-real
 eval-real: build
-	$(PY) scripts/evaluation/real_grids.py config/suites/real/real_grids_v1.yaml --out docs/results/real_grids_v1
+	$(ENV) $(PY) scripts/real_grids.py config/suites/real/real_grids_v1.yaml --out docs/results/real_grids_v1

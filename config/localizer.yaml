@@ -30,7 +30,8 @@ window_max_gap_s: 0.5        # longer silence between sweeps empties the window
 window_max_distance_jump_m: 2.0  # larger travelled-distance step empties the window
 
 # --- Model and map (the launch file sets both; checked against each other at start) ---
-weights: ""                  # EDENet weights file (launch arg `weights`, default the shipped one)
+weights: config/weights/edenet_grounded_v1.edenet  # EDENet weights file (launch arg `weights`);
+                             #   a relative path is relative to the package root
 map: ""                      # map file from build_map (launch arg `map`, required)
 
 # --- Map search (src/localize/localizer.cpp) -------------------------------------------

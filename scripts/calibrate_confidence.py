@@ -13,7 +13,10 @@ evaluation does not use.
 Usage: calibrate_confidence.py RUN.csv [RUN.csv ...] [--radius 2.0] [--bins 12]
 """
 import argparse
-import csv
+
+import numpy as np
+
+from edenet_localization import online_metrics
 
 
 def isotonic(values, weights):
@@ -49,17 +52,15 @@ def fit(raw, hit, bins):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("csv", nargs="+")
-    p.add_argument("--radius", type=float, default=2.0)
+    p.add_argument("--radius", type=float, default=online_metrics.CORRECT_M)
     p.add_argument("--bins", type=int, default=12)
     a = p.parse_args(argv)
     raw, hit = [], []
     for path in a.csv:
-        with open(path) as f:
-            for row in csv.DictReader(f):
-                if row["error_m"] in ("", "nan"):
-                    continue
-                raw.append(float(row["raw_confidence"]))
-                hit.append(1.0 if float(row["error_m"]) <= a.radius else 0.0)
+        cols = online_metrics.read_csv(path)
+        scored = np.isfinite(cols["error_m"]) & np.isfinite(cols["raw_confidence"])
+        raw += cols["raw_confidence"][scored].tolist()
+        hit += (cols["error_m"][scored] <= a.radius).astype(float).tolist()
     if len(raw) < 10 * a.bins:
         raise SystemExit("calibrate_confidence: %d scored outputs are too few for %d bins" % (len(raw), a.bins))
     centres, fitted, counts = fit(raw, hit, a.bins)

@@ -5,7 +5,8 @@
 #  2. build the map with the default weights (build_map);
 #  3. start a private roscore and the localizer nodelet from the shipped launch file;
 #  4. play the rainy query bag at its real rate, score the localizer's output against
-#     the bag's ground truth (scripts/localization_monitor.py) and summarise diagnostics.
+#     the bag's ground truth (scripts/localization_monitor.py, which also writes the
+#     outputs as a CSV that scripts/score_replay.py scores again) and summarise diagnostics.
 # Usage: scripts/demo.sh [build_dir]
 set -euo pipefail
 BUILD=$(cd "${1:-build}" && pwd)
@@ -16,7 +17,8 @@ export ROS_HOSTNAME=localhost ROS_HOME="$BUILD/ros_home"
 export ROS_MASTER_URI=http://localhost:11571   # private port: never disturbs a running master
 ENV="$BUILD/devel/env.sh"
 TOOLS="$BUILD/devel/lib/edenet_localization"
-WEIGHTS="$ROOT/config/weights/edenet_grounded_v1.edenet"
+# The weights of config/localizer.yaml (what the launch file runs too).
+WEIGHTS=$("$ENV" /usr/bin/python3 -c 'from edenet_localization.defaults import default_weights; print(default_weights())')
 
 echo "== simulating the demo suite (sunny mapping run + rainy query, 300 m of road)"
 "$ENV" /usr/bin/python3 "$ROOT/scripts/generate_suite.py" "$ROOT/config/suites/demo_v1.yaml" \
@@ -43,7 +45,8 @@ echo "== roslaunch edenet_localization localizer.launch map:=$MAP (nodelet in it
 "$ENV" roslaunch edenet_localization localizer.launch map:="$MAP" scan_topic:=/gpr/scan odom_topic:=/odom \
   >"$DEMO/localizer.log" 2>&1 &
 pids+=($!)
-"$ENV" /usr/bin/python3 "$ROOT/scripts/localization_monitor.py" --json "$DEMO/summary.json" >"$DEMO/score.txt" &
+"$ENV" /usr/bin/python3 "$ROOT/scripts/localization_monitor.py" --json "$DEMO/summary.json" --csv "$DEMO/outputs.csv" \
+  >"$DEMO/score.txt" &
 score=$!
 "$ENV" /usr/bin/python3 "$ROOT/scripts/diagnostics_summary.py" --timeout 600 >"$DEMO/diagnostics.txt" &
 diag=$!
@@ -53,7 +56,7 @@ echo "== rosbag play $RUNS/query_rainy.bag (rainy, lane offset 0.2 m, consumer G
 "$ENV" rosbag play --quiet --delay 2 "$RUNS/query_rainy.bag"  # --delay: subscribers connect first
 wait $score || { cat "$DEMO/score.txt"; echo "demo FAILED: no localization output (see $DEMO/localizer.log)" >&2; exit 1; }
 wait $diag || true
-echo "== localization against ground truth"
+echo "== localization against ground truth (the outputs: $DEMO/outputs.csv; scripts/score_replay.py scores such a file)"
 cat "$DEMO/score.txt"
 echo "== localizer diagnostics"
 cat "$DEMO/diagnostics.txt"

@@ -18,18 +18,11 @@ import sys
 import numpy as np
 import torch
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from edenet.training_data import WindowSet, run_name  # noqa: E402
-from edenet.weights_io import load_model  # noqa: E402
+from edenet_localization.edenet.training import KS, embed
+from edenet_localization.edenet.training_data import WindowSet, run_name
+from edenet_localization.edenet.weights_io import load_model
 
 RADII = (3.0, 1.0)
-KS = (1, 5, 10)
-
-
-@torch.no_grad()
-def embed(model, ws, idx, batch=64):
-    out = [model(torch.from_numpy(ws.batch(idx[s:s + batch]))).numpy() for s in range(0, len(idx), batch)]
-    return np.concatenate(out)
 
 
 def main():

@@ -11,15 +11,15 @@ import os
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from edenet_localization.defaults import localizer_config, package_root
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("suite_dir", help="<cache>/<suite> folder written by generate_suite.py")
     p.add_argument("--out", required=True)
-    p.add_argument("--build", default=os.path.join(ROOT, "build"))
-    p.add_argument("--config", default=os.path.join(ROOT, "config", "localizer.yaml"))
+    p.add_argument("--build", default=os.path.join(package_root(), "build"))
+    p.add_argument("--config", default=localizer_config())
     p.add_argument("--set", action="append", default=[], dest="sets_kv", help="key=value override")
     p.add_argument("--sets", default=None, help="comma-separated sets (train,test); default all")
     a = p.parse_args()

@@ -37,17 +37,14 @@ import time
 import numpy as np
 import torch
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from edenet.augment import augment  # noqa: E402
-from edenet.config import EdenetConfig  # noqa: E402
-from edenet.model import EDENet  # noqa: E402
-from edenet.training_data import (WindowSet, cross_run_neighbours,  # noqa: E402
-                                  preprocess_for_weights)
-from edenet.weights_io import load_model, write_weights  # noqa: E402
-from evaluation import data as eval_data  # noqa: E402
-
-
-KS = (1, 5, 10)
+from edenet_localization.defaults import localizer_config, package_root
+from edenet_localization.edenet.augment import augment
+from edenet_localization.edenet.config import EdenetConfig
+from edenet_localization.edenet.model import EDENet
+from edenet_localization.edenet.training import KS, collapse_warning, embed, recall, triplet_loss, with_chance
+from edenet_localization.edenet.training_data import WindowSet, cross_run_neighbours, preprocess_for_weights
+from edenet_localization.edenet.weights_io import load_model, write_weights
+from edenet_localization.evaluation import data as eval_data
 
 
 def parse(argv=None):
@@ -63,8 +60,8 @@ def parse(argv=None):
                    help="validation metric that picks the weights written, e.g. r@1_0.5m [r@1 at the first radius]")
     p.add_argument("--cache", default=os.path.expanduser("~/.cache/edenet/train_windows"),
                    help="where bags given as inputs are exported")
-    p.add_argument("--build", default=os.path.join(eval_data.ROOT, "build"))
-    p.add_argument("--config", default=os.path.join(eval_data.ROOT, "config", "localizer.yaml"))
+    p.add_argument("--build", default=os.path.join(package_root(), "build"))
+    p.add_argument("--config", default=localizer_config())
     p.add_argument("--overlay", action="append", default=[], metavar="YAML", help="partial config over --config")
     p.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE",
                    help="export_windows override for bags")
@@ -92,67 +89,6 @@ def parse(argv=None):
     if a.select not in {f"r@{k}_{r:g}m" for r in a.val_radii for k in KS}:
         p.error(f"--select {a.select}: one of r@1|5|10_<R>m with R in --val-radii")
     return a
-
-
-@torch.no_grad()
-def embed(model, ws, indices, batch=64):
-    model.eval()
-    out = []
-    for s in range(0, len(indices), batch):
-        out.append(model(torch.from_numpy(ws.batch(indices[s:s + batch]))).numpy())
-    model.train()
-    return np.concatenate(out) if out else np.zeros((0, model.cfg.descriptor_dim), np.float32)
-
-
-def chance_level(query_xy, map_xy, radius, allowed=None):
-    """The fraction of the (allowed) map windows within `radius` of each query, averaged:
-    recall@1 of a retrieval that picks a map window at random."""
-    d = np.hypot(*(map_xy[None, :, :] - query_xy[:, None, :]).transpose(2, 0, 1))
-    allowed = np.ones_like(d, bool) if allowed is None else allowed
-    return float((((d <= radius) & allowed).sum(1) / np.maximum(allowed.sum(1), 1)).mean())
-
-
-def recall(model, val, map_idx, query_idx, radii=(3.0, 1.0), ks=KS):
-    """recall@k of each query against the map (the retrieved entry within R of the truth;
-    a query's own run excluded from its map) and chance_r@1_<R>m beside each radius."""
-    m = embed(model, val, map_idx)
-    q = embed(model, val, query_idx)
-    d = ((q[:, None, :] - m[None, :, :]) ** 2).sum(-1)
-    allowed = val.run[map_idx][None, :] != val.run[query_idx][:, None]
-    d[~allowed] = np.inf
-    order = np.argsort(d, axis=1, kind="stable")[:, :max(ks)]
-    err = np.hypot(*(val.xy[map_idx][order] - val.xy[query_idx][:, None, :]).transpose(2, 0, 1))
-    out = {f"r@{k}_{r:g}m": float((err[:, :k] <= r).any(axis=1).mean()) for r in radii for k in ks}
-    for r in radii:
-        out[f"chance_r@1_{r:g}m"] = chance_level(val.xy[query_idx], val.xy[map_idx], r, allowed)
-    return out
-
-
-def triplet_loss(f, margin):
-    """f [B, 2 + N, d]: anchor, positive, N negatives per row; the mean over negatives of
-    max(0, margin + d(a, p) - d(a, n)). Every descriptor alike gives exactly `margin`."""
-    dp = (f[:, 0] - f[:, 1]).norm(dim=1, keepdim=True)
-    dn = (f[:, :1] - f[:, 2:]).norm(dim=2)
-    return torch.relu(margin + dp - dn).mean()
-
-
-def with_chance(scores, radii):
-    """'r@1_3m 0.412 (chance 0.031) r@5_3m ...': every recall beside its radius' chance level."""
-    return " ".join(f"r@{k}_{r:g}m {scores[f'r@{k}_{r:g}m']:.3f} (chance {scores[f'chance_r@1_{r:g}m']:.3f})"
-                    for r in radii for k in KS)
-
-
-def collapse_warning(loss, margin, scores, radii, tolerance=0.02):
-    """A warning text when the descriptors have collapsed (every window mapped alike: the
-    triplet loss stays at the margin, d(a, p) = d(a, n)) and recall@1 is no better than
-    chance at every radius; None otherwise."""
-    at_margin = abs(loss - margin) <= tolerance * margin
-    at_chance = all(scores[f"r@1_{r:g}m"] <= scores[f"chance_r@1_{r:g}m"] + 0.02 for r in radii)
-    if not (at_margin and at_chance):
-        return None
-    return (f"WARNING: collapse? loss {loss:.4f} is at the margin {margin:g} and validation recall@1 is at "
-            f"chance ({with_chance(scores, radii)}): every window gets the same descriptor; try a lower "
-            "--lr, other --init weights, or check that positives really overlap")
 
 
 def windows_files(a, paths):

@@ -8,7 +8,6 @@ import hashlib
 import os
 import socket
 import subprocess
-import sys
 
 import h5py
 import numpy as np
@@ -23,8 +22,7 @@ from edenet_localization.msg import GprScan
 from test_windows_export import ROOT, export, write_survey
 from tools import devel_tool
 
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from edenet.weights_io import load_model, write_weights  # noqa: E402
+from edenet_localization.edenet.weights_io import load_model, write_weights
 
 WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_v1.edenet")
 CONFIG = os.path.join(ROOT, "config", "localizer.yaml")

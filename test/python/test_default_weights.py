@@ -3,7 +3,6 @@ with the shipped configuration, trained, and run by the C++ engine (full and inc
 PyTorch's descriptors within 1e-4."""
 import os
 import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -13,9 +12,9 @@ import yaml
 from tools import devel_tool
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from edenet.fixtures import zscore_window  # noqa: E402
-from edenet.weights_io import PREPROCESS_KEYS, load_model  # noqa: E402
+from edenet_localization.defaults import PREPROCESS_KEYS
+from edenet_localization.edenet.weights_io import load_model
+from edenet_localization.edenet.windows import zscore_window
 
 # file -> input channels (grounded: the 11-channel array; cmu: one channel)
 COMMITTED = {"edenet_grounded_v1.edenet": 11, "edenet_cmu_v1.edenet": 1,

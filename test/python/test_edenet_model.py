@@ -4,18 +4,17 @@ incremental forward exact, the MAC count, and the weights file round trip / reje
 import math
 import os
 import struct
-import sys
 
 import numpy as np
 import pytest
 import torch
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "scripts"))
-from edenet.config import EdenetConfig  # noqa: E402
-from edenet.fixtures import randomize_weights  # noqa: E402
-from edenet.macs import count_macs  # noqa: E402
-from edenet.model import EDENet, gabor_kernels  # noqa: E402
-from edenet.weights_io import default_preprocess, load_model, read_weights, write_weights  # noqa: E402
+from edenet_localization.defaults import preprocess_defaults
+from edenet_localization.edenet.config import EdenetConfig
+from edenet_localization.edenet.macs import count_macs
+from edenet_localization.edenet.model import EDENet, gabor_kernels
+from edenet_localization.edenet.weights_io import load_model, read_weights, write_weights
+from fixtures import randomize_weights
 
 
 def model_for(seed=0, **kw):
@@ -136,7 +135,7 @@ def test_config_rejects_what_the_engine_cannot_run_exactly():
 def test_weights_file_round_trip(tmp_path):
     m = model_for(filter="gabor")
     path = str(tmp_path / "w.edenet")
-    fp = write_weights(path, m, default_preprocess(), meta={"note": "test"})
+    fp = write_weights(path, m, preprocess_defaults(), meta={"note": "test"})
     loaded, header = load_model(path)
     x = torch.randn(2, 11, 64, 100)
     with torch.no_grad():
@@ -151,7 +150,7 @@ def test_weights_file_round_trip(tmp_path):
 def test_weights_file_rejections(tmp_path):
     m = model_for(descriptor_dim=8)
     path = str(tmp_path / "w.edenet")
-    write_weights(path, m, default_preprocess())
+    write_weights(path, m, preprocess_defaults())
     good = open(path, "rb").read()
 
     def fails(data, pattern):
@@ -167,9 +166,9 @@ def test_weights_file_rejections(tmp_path):
     fails(bytes(flipped), "fingerprint mismatch")
     fails(good[:8] + struct.pack("<I", 2) + good[12:], "format version 2")
     fails(b"NOTEDENE" + good[8:], "bad magic")
-    pre = default_preprocess()
+    pre = preprocess_defaults()
     del pre["gain_max"]
     with pytest.raises(ValueError, match="missing keys \\['gain_max'\\]"):
         write_weights(path, m, pre)
     with pytest.raises(ValueError, match="depth bins"):
-        write_weights(path, m, default_preprocess(depth_bins=32))
+        write_weights(path, m, preprocess_defaults(depth_bins=32))

@@ -3,17 +3,17 @@ descriptors of whole windows, each bank's LGF and DAA outputs, and the increment
 (streaming) forward against PyTorch on the z-scored windows."""
 import os
 import subprocess
-import sys
 
 import numpy as np
 import pytest
 import torch
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "scripts"))
-from edenet.config import EdenetConfig  # noqa: E402
-from edenet.fixtures import randomize_weights, zscore_window  # noqa: E402
-from edenet.model import EDENet  # noqa: E402
-from edenet.weights_io import default_preprocess, write_weights  # noqa: E402
+from edenet_localization.defaults import preprocess_defaults
+from edenet_localization.edenet.config import EdenetConfig
+from edenet_localization.edenet.model import EDENet
+from edenet_localization.edenet.weights_io import write_weights
+from edenet_localization.edenet.windows import zscore_window
+from fixtures import randomize_weights
 
 TOL = 1e-4
 VARIANTS = {
@@ -61,7 +61,7 @@ def test_full_forward_and_intermediates_match(variant, tmp_path):
     model = make_model(variant)
     cfg = model.cfg
     wpath = str(tmp_path / "w.edenet")
-    write_weights(wpath, model, default_preprocess(cfg.depth_bins))
+    write_weights(wpath, model, preprocess_defaults(cfg.depth_bins))
     rng = np.random.default_rng(3)
     windows = rng.standard_normal((3, cfg.channels, cfg.depth_bins, cfg.length)).astype(np.float32)
     windows[1] += np.sin(np.arange(cfg.length) * 0.2).astype(np.float32)  # some structure
@@ -88,7 +88,7 @@ def test_incremental_stream_matches_reference_on_zscored_windows(variant, tmp_pa
     model = make_model(variant, seed=11)
     cfg = model.cfg
     wpath = str(tmp_path / "w.edenet")
-    write_weights(wpath, model, default_preprocess(cfg.depth_bins))
+    write_weights(wpath, model, preprocess_defaults(cfg.depth_bins))
     rng = np.random.default_rng(5)
     steps = cfg.length + 9
     cols = (2.5 + 1.5 * rng.standard_normal((steps, cfg.channels, cfg.depth_bins))).astype(np.float32)
@@ -104,7 +104,7 @@ def test_incremental_stream_matches_reference_on_zscored_windows(variant, tmp_pa
 def test_engine_refuses_corrupted_file(tmp_path):
     model = make_model("gabor_daa")
     wpath = tmp_path / "w.edenet"
-    write_weights(str(wpath), model, default_preprocess())
+    write_weights(str(wpath), model, preprocess_defaults())
     data = bytearray(wpath.read_bytes())
     data[len(data) // 2] ^= 0x10
     wpath.write_bytes(bytes(data))

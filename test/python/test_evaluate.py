@@ -12,8 +12,7 @@ import numpy as np
 from tools import devel_tool
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from evaluation.perturb import POSE, SCAN, messages, perturb_scans, rewrite  # noqa: E402
+from edenet_localization.evaluation.perturb import POSE, SCAN, messages, perturb_scans, rewrite
 
 
 def simulate(out, world, start=50):

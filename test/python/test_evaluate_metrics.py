@@ -1,16 +1,13 @@
-"""The evaluation harness's metrics on inputs with known answers (scripts/evaluation)."""
+"""The evaluation harness's metrics on inputs with known answers (edenet_localization.evaluation)."""
 import csv
-import os
-import sys
 
 import numpy as np
 import pytest
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from evaluation import metrics, report  # noqa: E402
-from evaluation.methods import Similarity, retrieve  # noqa: E402
-from evaluation.methods.dec import dec_descriptor  # noqa: E402
+from edenet_localization import online_metrics
+from edenet_localization.evaluation import metrics, report
+from edenet_localization.evaluation.methods import Similarity, retrieve
+from edenet_localization.evaluation.methods.dec import dec_descriptor
 
 
 def test_recall_at_radius_and_rank():
@@ -65,7 +62,7 @@ def test_dec_descriptor_is_unit_and_gain_invariant():
     assert dec_descriptor(w2)[:, :50].mean() > dec_descriptor(w)[:, :50].mean()
 
 
-HEADER = list(metrics.ONLINE_COLUMNS)
+HEADER = list(online_metrics.COLUMNS)
 
 
 def write_rows(path, rows):
@@ -89,8 +86,8 @@ def test_online_metrics_known_answers(tmp_path):
         rows.append([t, "TRACKING", e, 0.0, conf, 1.0, i, 0.1, 0.0, 0.0, e, 2.0 + i])
     path = str(tmp_path / "out.csv")
     write_rows(path, rows)
-    m = metrics.online_metrics(metrics.read_online_csv(path), confidence_threshold=0.5, false_fix_m=5.0,
-                               correct_m=3.0, bins=2)
+    m = online_metrics.summarize(online_metrics.read_csv(path), confident=0.5, false_fix_m=5.0,
+                                 correct_m=3.0, bins=2)
     assert m["outputs"] == 10 and m["fraction_localized"] == 0.8
     assert m["time_to_first_fix_s"] == 2.0
     assert m["error_p50_m"] == pytest.approx(4.5) and m["error_p99_m"] == pytest.approx(np.percentile(range(1, 9), 99))
@@ -107,7 +104,7 @@ def test_online_metrics_known_answers(tmp_path):
 def test_online_metrics_never_localized(tmp_path):
     path = str(tmp_path / "out.csv")
     write_rows(path, [[1.0 + i, "lost", "nan", "nan", 0.0, "nan", -1, "nan", 0, 0, "nan", 1.0] for i in range(3)])
-    m = metrics.online_metrics(metrics.read_online_csv(path))
+    m = online_metrics.summarize(online_metrics.read_csv(path))
     assert m["fraction_localized"] == 0.0 and m["time_to_first_fix_s"] is None
     assert m["confident_false_fixes"] == 0 and np.isnan(m["error_p50_m"])
     assert m["status_counts"] == {"LOST": 3}  # status is read case-insensitively
@@ -118,7 +115,7 @@ def test_online_csv_missing_column_is_named(tmp_path):
     with open(path, "w") as f:
         f.write("stamp,status\n1,TRACKING\n")
     with pytest.raises(ValueError, match="missing columns"):
-        metrics.read_online_csv(path)
+        online_metrics.read_csv(path)
 
 
 def test_table_layout():
@@ -144,9 +141,8 @@ def test_leave_own_run_out_searches_only_the_other_runs_and_pools_them():
     """Three identical 'lines' 1 m apart: with its own run in the map every query finds
     itself (0 m); left out, the nearest allowed window is a neighbour line 1 m away, so
     recall@1 is 0 at R = 0.5 m and 1 at R = 1 m; the pooled column holds all queries."""
-    import evaluate
-    from evaluation import report
-    from evaluation.methods import retrieve
+    from edenet_localization.evaluation import harness, report
+    from edenet_localization.evaluation.methods import retrieve
 
     class Lines:
         xy = np.stack([np.tile(np.arange(10.0), 3), np.repeat([0.0, 1.0, 2.0], 10)], axis=1)
@@ -171,7 +167,7 @@ def test_leave_own_run_out_searches_only_the_other_runs_and_pools_them():
     err = metrics.retrieval_errors(ws.xy[q], ws.xy, top)
     r = metrics.recall_at(err, (0.5, 1.0), (1,))
     assert r == {"r@1_0.5m": 0.0, "r@1_1m": 1.0}
-    files, map_runs, q_runs = evaluate.run_files(["a.h5", "b.h5"], ["b.h5", "c.h5"])
+    files, map_runs, q_runs = harness.run_files(["a.h5", "b.h5"], ["b.h5", "c.h5"])
     assert files == ["a.h5", "b.h5", "c.h5"] and map_runs == [0, 1] and q_runs == [1, 2]
     rows = [{"method": "ncc", "condition": c, "queries": n, "r@1_1m": v}
             for c, n, v in (("site a", 10, 1.0), ("site a cross-day", 30, 0.0))]
@@ -181,7 +177,7 @@ def test_leave_own_run_out_searches_only_the_other_runs_and_pools_them():
 
 
 def test_polarity_blind_ncc_finds_an_inverted_copy_that_ncc_ranks_last():
-    from evaluation.methods import make
+    from edenet_localization.evaluation.methods import make
     rng = np.random.default_rng(1)
     m = rng.standard_normal((5, 32)).astype(np.float32)
     m /= np.linalg.norm(m, axis=1, keepdims=True)

@@ -2,12 +2,15 @@
 sunny revisit of a mapped road localizes within a metre nearly all the time; a map made
 with other weights, or no map at all, is refused by name and writes nothing."""
 import csv
+import json
 import os
 import statistics
 import subprocess
+import sys
 
 import pytest
 
+from edenet_localization import online_metrics
 from tools import devel_tool
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -50,6 +53,24 @@ def test_a_sunny_revisit_localizes_within_a_metre(survey):
     assert max(float(r["error_m"]) for r in rows[len(rows) // 2:]) < 3.0  # converged, stays
     assert all(0.0 <= float(r["confidence"]) <= 1.0 for r in rows)
     assert "tracking" in r.stdout  # the summary line
+
+
+def test_the_csv_is_the_online_metrics_schema_and_scores(survey):
+    """localize_bag writes exactly online_metrics.COLUMNS; score_replay.py (the one place the
+    online numbers are computed) reads that file and finds the sunny revisit tracked."""
+    out = survey / "schema.csv"
+    r = run("localize_bag", "--map", str(survey / "map.h5"), "--weights", WEIGHTS, "--bag", str(survey / "query.bag"),
+            "--out", str(out), "--quiet")
+    assert r.returncode == 0, r.stderr
+    with open(out) as f:
+        assert next(csv.reader(f)) == list(online_metrics.COLUMNS)
+    summary = survey / "summary.json"
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "score_replay.py"), str(out),
+                        "--json", str(summary)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    s = json.load(open(summary))
+    assert s["outputs"] > 1000 and s["fraction_localized"] >= 0.9 and s["error_p50_m"] < 1.0, r.stdout
+    assert "error while tracking" in r.stdout
 
 
 def test_a_map_from_other_weights_or_no_map_is_refused_and_writes_nothing(survey):

@@ -2,15 +2,13 @@
 flagogna geometry (odd lines walked back) and the GPR-O adjacent-line protocol through the
 package's NCC. Skipped with a message when the recordings are absent; a failure under CI=true."""
 import os
-import sys
 
 import numpy as np
 import pytest
 import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from evaluation import real_grids  # noqa: E402
+from edenet_localization.evaluation import real_grids
 
 SUITE = os.path.join(ROOT, "config", "suites", "real", "real_grids_v1.yaml")
 REAL = os.path.join(ROOT, "..", "shared", "data", "real")

@@ -13,8 +13,8 @@ import torch
 from test_windows_export import ROOT, export, write_survey
 from tools import devel_tool
 
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from edenet.weights_io import load_model  # noqa: E402
+from edenet_localization.edenet import training
+from edenet_localization.edenet.weights_io import load_model
 
 
 def survey_windows(tmp_path, world_name, names):
@@ -50,7 +50,7 @@ def test_training_writes_weights_the_engine_runs(tmp_path):
     model, header = load_model(weights)
     assert header["preprocess"]["depth_bins"] == 64 and header["meta"]["window_spacing_m"] == 0.05
     model.eval()
-    from edenet.windows import WindowFile
+    from edenet_localization.edenet.windows import WindowFile
     wf = WindowFile(files[1])
     x = np.stack([wf.window(int(e)) for e in wf.valid_ends()[:3]]).astype("<f4")
     x.tofile(str(tmp_path / "in.bin"))
@@ -65,9 +65,6 @@ def test_training_writes_weights_the_engine_runs(tmp_path):
 
 # --- validation radius, chance level, collapse warning, --init -------------------------
 
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-import train_edenet  # noqa: E402
-
 
 def test_chance_level_on_a_known_layout():
     # Map windows at x = 0..9 m; queries at 0 and 5; R = 1.5 m: 2 of 10 and 3 of 10 map
@@ -75,10 +72,10 @@ def test_chance_level_on_a_known_layout():
     # run (map windows 0-4) left out: 0 of 5 and 3 of 10 -> 0.15.
     map_xy = np.stack([np.arange(10.0), np.zeros(10)], axis=1)
     query_xy = np.array([[0.0, 0.0], [5.0, 0.0]])
-    assert abs(train_edenet.chance_level(query_xy, map_xy, 1.5) - 0.25) < 1e-12
+    assert abs(training.chance_level(query_xy, map_xy, 1.5) - 0.25) < 1e-12
     allowed = np.ones((2, 10), bool)
     allowed[0, :5] = False
-    assert abs(train_edenet.chance_level(query_xy, map_xy, 1.5, allowed) - 0.15) < 1e-12
+    assert abs(training.chance_level(query_xy, map_xy, 1.5, allowed) - 0.15) < 1e-12
 
 
 class _Layout:
@@ -114,33 +111,34 @@ class _Position(torch.nn.Module):
 def test_collapse_warning_fires_on_a_constant_descriptor_model():
     layout, margin = _Layout(), 0.3
     idx = np.arange(60)
-    scores = train_edenet.recall(_Constant(), layout, idx, idx, radii=(0.5,))
+    scores = training.recall(_Constant(), layout, idx, idx, radii=(0.5,))
     # all distances tie: the first map window of the other line is retrieved for every query
     assert scores["chance_r@1_0.5m"] == pytest.approx(1 / 30)  # only the same x is within 0.5 m
     assert scores["r@1_0.5m"] <= scores["chance_r@1_0.5m"] + 0.02
-    loss = float(train_edenet.triplet_loss(_Constant()(torch.zeros(4 * 6, 1)).view(4, 6, -1), margin))
+    loss = float(training.triplet_loss(_Constant()(torch.zeros(4 * 6, 1)).view(4, 6, -1), margin))
     assert loss == pytest.approx(margin)
-    warning = train_edenet.collapse_warning(loss, margin, scores, (0.5,))
+    warning = training.collapse_warning(loss, margin, scores, (0.5,))
     assert warning and "collapse" in warning and "chance" in warning
-    good = train_edenet.recall(_Position(), layout, idx, idx, radii=(0.5,))
+    good = training.recall(_Position(), layout, idx, idx, radii=(0.5,))
     assert good["r@1_0.5m"] == 1.0  # the other line's window at the same x
-    assert train_edenet.collapse_warning(0.05, margin, good, (0.5,)) is None
-    assert train_edenet.collapse_warning(loss, margin, good, (0.5,)) is None  # recall far above chance
+    assert training.collapse_warning(0.05, margin, good, (0.5,)) is None
+    assert training.collapse_warning(loss, margin, good, (0.5,)) is None  # recall far above chance
 
 
 def test_init_reproduces_the_loaded_weights_descriptors_at_step_0(tmp_path):
-    from edenet.config import EdenetConfig
-    from edenet.fixtures import randomize_weights
-    from edenet.model import EDENet
-    from edenet.weights_io import default_preprocess, write_weights
+    from edenet_localization.edenet.config import EdenetConfig
+    from fixtures import randomize_weights
+    from edenet_localization.edenet.model import EDENet
+    from edenet_localization.defaults import preprocess_defaults
+    from edenet_localization.edenet.weights_io import write_weights
     files = survey_windows(tmp_path, "world_3", ("a", "b"))
-    from edenet.windows import WindowFile
+    from edenet_localization.edenet.windows import WindowFile
     wf = WindowFile(files[1])
     c, d = wf.columns.shape[1:]
     init = randomize_weights(EDENet(EdenetConfig(channels=c, depth_bins=d, length=wf.length,
                                                  kernel_sizes=[9, 5], directions=8)), seed=5)
     init_path = str(tmp_path / "init.edenet")
-    write_weights(init_path, init, default_preprocess(d), {"window_spacing_m": 0.05})
+    write_weights(init_path, init, preprocess_defaults(d), {"window_spacing_m": 0.05})
     weights = str(tmp_path / "tuned.edenet")
     r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "train_edenet.py"),
                         "--train", *files, "--val-map", files[0], "--val-query", files[1], "--out", weights,

@@ -1,9 +1,8 @@
-"""export_windows (the C++ scan core) and scripts/edenet/windows.py (the training side)
+"""export_windows (the C++ scan core) and edenet_localization.edenet.windows (the training side)
 produce the same windows; distance resampling and segments behave as specified."""
 import math
 import os
 import subprocess
-import sys
 
 import numpy as np
 import rosbag
@@ -16,8 +15,7 @@ from edenet_localization.msg import GprScan
 from tools import devel_tool
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(ROOT, "scripts"))
-from edenet.windows import WindowFile  # noqa: E402
+from edenet_localization.edenet.windows import WindowFile
 
 
 M_PER_DEG_LAT_42 = 111061.0  # metres per degree of latitude at 42 deg (WGS84 meridian arc)

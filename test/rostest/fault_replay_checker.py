@@ -10,22 +10,17 @@ localizer_input_checker) and one second of silence (a gap). Then asserts that ea
 by name on /diagnostics and that the localizer tracks within tolerance again by the end.
 """
 import copy
-import math
-import os
-import sys
 import threading
 import unittest
 
-import rospkg
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import Odometry
 
+from edenet_localization.monitor import Monitor, report
 from edenet_localization.msg import GprScan
-
-sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("edenet_localization"), "scripts"))
-from localization_monitor import Monitor, report  # noqa: E402
+from edenet_localization.online_metrics import TRACKING
 
 START = 700  # sweeps relayed cleanly before the first fault (the window is full, tracking)
 
@@ -108,7 +103,7 @@ class FaultReplay(unittest.TestCase):
         self.assertEqual(inp.get("odometry rejected non_finite"), "2", inp)
         self.assertEqual(inp.get("odometry rejected absurd_position"), "1", inp)
         self.assertEqual(win.get("resets time_gap"), "1", win)  # the silence
-        self.assertEqual(s["final_status"], "tracking", report(s))
+        self.assertEqual(s["final_status"], TRACKING, report(s))
         self.assertLessEqual(s["final_error_m"], rospy.get_param("~max_final_error_m", 3.0), report(s))
 
 

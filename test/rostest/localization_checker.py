@@ -1,17 +1,15 @@
 #!/usr/bin/python3
 """rostest checker: replays happen beside it (rosbag play in the .test file); it scores
 the localizer's output against the bag's ground truth with the same Monitor the demo
-uses, and asserts the tolerances given as private parameters."""
-import os
-import sys
+uses (its numbers: edenet_localization.online_metrics), and asserts the tolerances given as
+private parameters."""
 import unittest
 
-import rospkg
 import rospy
 import rostest
 
-sys.path.insert(0, os.path.join(rospkg.RosPack().get_path("edenet_localization"), "scripts"))
-from localization_monitor import Monitor, report  # noqa: E402
+from edenet_localization.monitor import Monitor, report
+from edenet_localization.online_metrics import CONFIDENT, TRACKING
 
 
 class LocalizationChecker(unittest.TestCase):
@@ -19,15 +17,15 @@ class LocalizationChecker(unittest.TestCase):
         p = lambda name, default: rospy.get_param("~" + name, default)  # noqa: E731
         m = Monitor(p("truth_topic", "/ground_truth/pose"), p("output_topic", "localization"))
         m.wait(idle=p("idle_s", 4.0), timeout=p("timeout_s", 150.0))
-        s = m.summary(confident=p("confident", 0.5))
+        s = m.summary(confident=p("confident", CONFIDENT))
         rospy.loginfo("localization_checker:\n%s", report(s))
         self.assertGreater(s["outputs"], p("min_outputs", 100), report(s))
-        self.assertLessEqual(s["error_tracking_p50_m"], p("max_median_error_m", 2.0), report(s))
-        self.assertGreaterEqual(s["tracking_fraction"], p("min_tracking_fraction", 0.5), report(s))
+        self.assertLessEqual(s["error_p50_m"], p("max_median_error_m", 2.0), report(s))
+        self.assertGreaterEqual(s["fraction_localized"], p("min_tracking_fraction", 0.5), report(s))
         self.assertLessEqual(s["final_error_m"], p("max_final_error_m", 3.0), report(s))
         self.assertGreaterEqual(s["output_rate_hz"], p("min_output_rate_hz", 0.0), report(s))
-        self.assertEqual(s["final_status"], "tracking", report(s))
-        self.assertGreaterEqual(s["within_2m_when_confident"], p("min_within_2m_when_confident", 0.8), report(s))
+        self.assertEqual(s["final_status"], TRACKING, report(s))
+        self.assertGreaterEqual(s["correct_when_confident"], p("min_within_2m_when_confident", 0.8), report(s))
         # REP-105: map -> odom on tf, consistent with the pose output and the odometry.
         self.assertGreater(s["tf_transforms"], 100, report(s))
         self.assertLessEqual(s["tf_error_p50_m"], p("max_median_error_m", 2.0) + 0.5, report(s))

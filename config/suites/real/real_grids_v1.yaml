@@ -1,5 +1,5 @@
 # Real survey grids as a place-recognition benchmark (make eval-real; runner
-# scripts/evaluation/real_grids.py; protocol and results in docs/evaluation.md, "Real grids").
+# scripts/real_grids.py; protocol and results in docs/evaluation.md, "Real grids").
 #
 # Adjacent-line revisit: parallel lines 0.2-0.25 m apart see almost the same ground, so a
 # window of line k must be found in line k +- 1 at the same along-line position. Per site

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """One table: C++ engine (bench_edenet) vs PyTorch single-threaded, on the same weights.
 
-Usage (from scripts/): /usr/bin/python3 -m edenet.bench_compare BENCH_EDENET [--weights FILE]
-Without --weights a random default model is written to a temporary file first.
+Usage (make bench runs it in the devel space):
+  bench/bench_compare.py BENCH_EDENET [--weights FILE | --random]
+Without --weights: the default weights of config/localizer.yaml; --random writes a random
+model of the default architecture to a temporary file and times that.
 """
 import argparse
 import os
@@ -13,10 +15,11 @@ import time
 
 import torch
 
-from .config import EdenetConfig
-from .macs import count_macs
-from .model import EDENet
-from .weights_io import default_preprocess, load_model, write_weights
+from edenet_localization.defaults import default_weights, preprocess_defaults
+from edenet_localization.edenet.config import EdenetConfig
+from edenet_localization.edenet.macs import count_macs
+from edenet_localization.edenet.model import EDENet
+from edenet_localization.edenet.weights_io import load_model, write_weights
 
 
 def torch_forward_ms(model: EDENet, reps: int = 200) -> float:
@@ -51,14 +54,16 @@ def core_peak_gmacs():
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("bench", help="path to bench_edenet")
-    ap.add_argument("--weights")
+    which = ap.add_mutually_exclusive_group()
+    which.add_argument("--weights", help="weights file [the default of config/localizer.yaml]")
+    which.add_argument("--random", action="store_true", help="a random model of the default architecture")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
-        path = args.weights
-        if not path:
+        path = args.weights or default_weights()
+        if args.random:
             torch.manual_seed(0)
             path = os.path.join(tmp, "random.edenet")
-            write_weights(path, EDENet(EdenetConfig()), default_preprocess())
+            write_weights(path, EDENet(EdenetConfig()), preprocess_defaults())
         model, _ = load_model(path)
         model.eval()
         out = subprocess.run([args.bench, "--benchmark_min_time=0.5"], capture_output=True, text=True,

@@ -1,8 +1,8 @@
 """The online numbers from the real nodelet (evaluate.py --online nodelet): a private
 roscore, the shipped localizer.launch (the nodelet in its own manager), `rosbag play` of
 the query bag at its recorded rate (or a multiple), and scripts/localization_monitor.py
-writing one row per output in localize_bag's CSV format, so metrics.online_metrics scores
-both paths alike. What differs from localize_bag is what a vehicle adds: ROS transport,
+writing one row per output in localize_bag's CSV format, so online_metrics scores both
+paths alike. What differs from localize_bag is what a vehicle adds: ROS transport,
 the nodelet's input queue, and the wall clock (latency_ms is end to end here)."""
 import os
 import shutil
@@ -16,7 +16,7 @@ import xmlrpc.client
 import rosbag
 import yaml
 
-from .data import ROOT
+from edenet_localization.defaults import package_root
 
 
 # The nodelet's subscriptions belong to its manager's node (localizer.launch: gpr_manager).
@@ -98,13 +98,13 @@ def localize(build, map_file, weights, bag, out_csv, config, sets, overlays=(), 
         start("roscore", ["roscore", "-p", str(port)])
         master = xmlrpc.client.ServerProxy(env["ROS_MASTER_URI"])
         _wait_for(lambda: master.getSystemState("/evaluate")[0] == 1, "roscore", 30, procs)
-        launch = ["roslaunch", os.path.join(ROOT, "launch", "localizer.launch"), f"map:={os.path.abspath(map_file)}",
+        launch = ["roslaunch", os.path.join(package_root(), "launch", "localizer.launch"), f"map:={os.path.abspath(map_file)}",
                   f"weights:={os.path.abspath(weights)}", f"config:={os.path.abspath(config)}",
                   "scan_topic:=/gpr/scan", "odom_topic:=/odom"]
         if overlays or sets:
             launch.append("overlay:=" + merged_overlay(overlays, sets, os.path.join(work, "overlay.yaml")))
         localizer = start("localizer", launch)
-        monitor = start("monitor", ["/usr/bin/python3", os.path.join(ROOT, "scripts", "localization_monitor.py"),
+        monitor = start("monitor", ["/usr/bin/python3", os.path.join(package_root(), "scripts", "localization_monitor.py"),
                                     "--csv", os.path.abspath(out_csv), "--idle", "5",
                                     "--timeout", str(duration / rate + 120)])
         # The bag starts only once the localizer (map loaded) and the monitor (anonymous) listen.

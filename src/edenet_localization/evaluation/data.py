@@ -9,7 +9,6 @@ import subprocess
 import h5py
 import yaml
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 TOOLS = os.path.join("devel", "lib", "edenet_localization")
 
 # Table columns, the paper's layout: map run sunny at the lane centre.

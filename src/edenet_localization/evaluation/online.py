@@ -1,6 +1,6 @@
 """The online numbers: build_map makes the map file from the map bags, localize_bag (the
 localizer core the nodelet runs, driven from a bag) writes one CSV row per output, and
-metrics.online_metrics scores it."""
+edenet_localization.online_metrics scores it."""
 import os
 
 from .data import run_tool, tool

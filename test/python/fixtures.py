@@ -1,10 +1,8 @@
-"""Helpers shared by the EDENet tests: non-trivial random weights, and the window
-z-score exactly as the C++ RollingWindow::copyTo computes it."""
+"""Helper shared by the EDENet tests: non-trivial random weights."""
 import numpy as np
 import torch
 
-from .model import EDENet
-from .windows import zscore_window  # noqa: F401 (the one implementation, re-exported for tests)
+from edenet_localization.edenet.model import EDENet
 
 
 @torch.no_grad()

@@ -1,21 +1,20 @@
-#!/usr/bin/python3
 """The README's results table, made from the committed results files and nothing else:
 rows = methods, columns = the grounded suite's conditions then the cmu suite's, cells
 recall@1/5/10 at 3 m (multi-lane from the map route's footpoint, as in table.md), then
 chance and the online filter's row. `make eval` prints it after the runs;
 test/python/test_readme_results.py holds the README equal to it.
 
-  scripts/evaluation/readme_table.py [docs/results/grounded_v1/results.json docs/results/cmu_v1/results.json]
+  scripts/readme_table.py [docs/results/grounded_v1/results.json docs/results/cmu_v1/results.json]
 """
 import json
 import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from evaluation.data import CONDITIONS, ROOT  # noqa: E402
-from evaluation.report import KS, LABELS, cell, key  # noqa: E402
+from edenet_localization.defaults import package_root
 
-DEFAULT = [os.path.join(ROOT, "docs", "results", s, "results.json") for s in ("grounded_v1", "cmu_v1")]
+from .data import CONDITIONS
+from .report import KS, LABELS, cell, key
+
+DEFAULT = [os.path.join(package_root(), "docs", "results", s, "results.json") for s in ("grounded_v1", "cmu_v1")]
 RADIUS = 3.0
 
 
@@ -54,5 +53,6 @@ def build(paths=DEFAULT):
     return "\n".join(lines)
 
 
-if __name__ == "__main__":
-    print(build(sys.argv[1:] or DEFAULT))
+def main(argv):
+    print(build(argv or DEFAULT))
+    return 0

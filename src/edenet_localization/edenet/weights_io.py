@@ -18,34 +18,15 @@ from typing import Dict, Tuple
 
 import numpy as np
 import torch
-import yaml
 
+from edenet_localization.defaults import PREPROCESS_KEYS
 from .config import EdenetConfig
 from .model import EDENet
 
 MAGIC = b"EDENETWT"
 VERSION = 1
-# The preprocessing keys of config/localizer.yaml (PreprocessConfig); all are required so a
-# model never runs behind preprocessing it was not trained with.
-PREPROCESS_KEYS = ("remove_dc", "dewow_window_ns", "time_zero_mode", "time_zero_ns",
-                   "first_break_threshold", "first_break_offset_ns", "crop_start_ns",
-                   "crop_end_ns", "depth_bins", "gain_linear_per_ns", "gain_exp_db_per_ns",
-                   "gain_max", "background_window", "normalization")
 # Added after format version 1 files were first written; absent = the step did not exist.
 LATER_KEYS = {"background_window": 0}
-SHIPPED_CONFIG = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))),
-                              "config", "localizer.yaml")
-
-
-def default_preprocess(depth_bins: int = None, config: str = SHIPPED_CONFIG) -> dict:
-    """The preprocessing keys of the shipped config/localizer.yaml (read from it: it is the
-    one source of these values), depth_bins optionally replaced (for tests and examples)."""
-    with open(config) as f:
-        shipped = yaml.safe_load(f)
-    pre = {k: shipped[k] for k in PREPROCESS_KEYS}
-    if depth_bins is not None:
-        pre["depth_bins"] = depth_bins
-    return pre
 
 
 def _check_preprocess(pre: dict, cfg: EdenetConfig) -> dict:

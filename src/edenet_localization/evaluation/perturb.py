@@ -1,13 +1,11 @@
-#!/usr/bin/python3
 """A perturbed copy of a survey bag, for known-answer checks: Gaussian noise on every
 trace (relative to the first trace's standard deviation), a time shift of the samples,
 and dropping the first traces (the query then starts later along the same line).
 Every other message is copied unchanged, so the ground truth stays the bag's own.
 
-  scripts/evaluation/perturb.py IN.bag OUT.bag [--noise 0.05] [--sample-shift 3] [--drop 50] [--seed 0]
+  scripts/perturb_bag.py IN.bag OUT.bag [--noise 0.05] [--sample-shift 3] [--drop 50] [--seed 0]
 """
 import argparse
-import sys
 
 import numpy as np
 import rosbag
@@ -50,7 +48,7 @@ def perturb_scans(rng, sigma, sample_shift=0, drop=0):
     return f
 
 
-def main():
+def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("inp")
     p.add_argument("out")
@@ -58,13 +56,10 @@ def main():
     p.add_argument("--sample-shift", type=int, default=0, help="delay every trace by N samples")
     p.add_argument("--drop", type=int, default=0, help="drop the first N traces")
     p.add_argument("--seed", type=int, default=0)
-    a = p.parse_args()
+    a = p.parse_args(argv)
     scale = float(np.std(messages(a.inp, SCAN)[0].data))
     rewrite(a.inp, a.out, SCAN, perturb_scans(np.random.default_rng(a.seed), a.noise * scale, a.sample_shift, a.drop))
     print(f"{a.out}: noise sigma {a.noise * scale:.4g} ({a.noise} x first-trace std), "
           f"shift {a.sample_shift} samples, first {a.drop} traces dropped")
     return 0
 
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,14 +1,10 @@
 """EDENet (and its ablations: they differ only in the weights file) through the PyTorch
 reference model on the same windows; descriptors are L2-normalised by the model."""
-import os
-import sys
-
 import numpy as np
 import torch
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
-from eval_retrieval import embed  # noqa: E402
-from edenet.weights_io import load_model  # noqa: E402
+from edenet_localization.edenet.training import embed
+from edenet_localization.edenet.weights_io import load_model
 
 
 class EDENetMethod:

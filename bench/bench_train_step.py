@@ -1,18 +1,19 @@
 #!/usr/bin/python3
 """Times one EDENet training step (forward + backward + Adam) for a batch of windows.
 
-Usage: /usr/bin/python3 -m edenet.bench_train_step [--batch 16] [--threads 2] [--steps 10]
-[--filter gabor|conv] [--weights FILE]   (run from scripts/). Also prints the single-thread inference time per window.
+Usage (in the devel space: build/devel/env.sh bench/bench_train_step.py ...):
+  bench/bench_train_step.py [--batch 16] [--threads 2] [--steps 10] [--filter gabor|conv] [--weights FILE]
+Also prints the single-thread inference time per window.
 """
 import argparse
 import time
 
 import torch
 
-from .config import EdenetConfig
-from .macs import count_macs
-from .model import EDENet
-from .weights_io import load_model
+from edenet_localization.edenet.config import EdenetConfig
+from edenet_localization.edenet.macs import count_macs
+from edenet_localization.edenet.model import EDENet
+from edenet_localization.edenet.weights_io import load_model
 
 
 def main():

@@ -1,11 +1,10 @@
-#!/usr/bin/python3
 """The real-grid benchmark (config/suites/real/real_grids_v1.yaml; make eval-real): imports each
 site's lines with the suite's one import command per site, runs evaluate.py on the
 adjacent-line revisit protocol for every method row, the plain reference NCC
 (shared/tools/reference_ncc.py) beside it, and writes results.json + table.md.
 
-  scripts/evaluation/real_grids.py config/suites/real/real_grids_v1.yaml --out docs/results/real_grids_v1
-  scripts/evaluation/real_grids.py SUITE --subset train --out /tmp/train_scan \\
+  scripts/real_grids.py config/suites/real/real_grids_v1.yaml --out docs/results/real_grids_v1
+  scripts/real_grids.py SUITE --subset train --out /tmp/train_scan \\
       --methods ncc --set crop_end_ns=100      # choosing settings: train lines only
 
 --subset train runs the same protocol on the train lines (the only lines settings may be
@@ -21,11 +20,11 @@ import time
 
 import yaml
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.dirname(HERE))
-from evaluation import data, report  # noqa: E402
+from edenet_localization.defaults import package_root
 
-ROOT = data.ROOT
+from . import data, harness, report
+
+ROOT = package_root()
 REFERENCE = os.path.join(ROOT, "..", "shared", "tools", "reference_ncc.py")
 
 
@@ -175,7 +174,6 @@ def _reference(name, lines, radius):
 
 def main(argv=None):
     a = parse(argv)
-    import evaluate  # scripts/evaluate.py
     with open(a.suite) as f:
         suite = yaml.safe_load(f)
     data_dir = os.path.join(ROOT, suite["data"])
@@ -186,7 +184,7 @@ def main(argv=None):
     sites = [s for s in suite["sites"] if not a.sites or s in a.sites.split(",")]
     rows = [m for m in suite["methods"] if not a.methods or m["label"] in a.methods.split(",")]
     results = {"suite": f"{suite['suite']} v{suite['version']}", "subset": a.subset, "radii_m": radii,
-               "command": " ".join(["scripts/evaluation/real_grids.py"] + (argv or sys.argv[1:])),
+               "command": " ".join(["scripts/real_grids.py"] + (argv or sys.argv[1:])),
                "sites": {}, "skipped": []}
     t0 = time.time()
     for name in sites:
@@ -242,7 +240,7 @@ def main(argv=None):
             argv_e += ["--out", out, "--cache", os.path.join(a.cache, a.subset, "windows", label),
                        "--title", f"{site['title']}, {a.subset} lines {lines[0]}-{lines[-1]}"]
             print(f"[{time.time() - t0:5.0f} s] {variant}", file=sys.stderr, flush=True)
-            evaluate.main(argv_e)
+            harness.main(argv_e)
             res = json.load(open(os.path.join(out, "results.json")))
             pooled = res["pooled"][kind]
             entry["methods"][label] = {
@@ -305,6 +303,3 @@ def table(results):
     lines.append("Windows and settings per row: results.json (sites.<site>.methods.<row>).")
     return "\n".join(lines) + "\n"
 
-
-if __name__ == "__main__":
-    sys.exit(main())

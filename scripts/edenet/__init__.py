@@ -1,1 +1,0 @@
-"""EDENet reference model (PyTorch), its MAC count and its weights file (see docs/edenet.md)."""

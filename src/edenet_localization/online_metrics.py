@@ -1,0 +1,183 @@
+"""The online metrics of a localizer replay and the CSV they are computed from: one row per
+localizer output, as localize_bag writes it offline and scripts/localization_monitor.py
+writes it from the running nodelet. Every consumer scores through here (evaluate.py, the
+monitor and the rostest checkers, scripts/score_replay.py, make demo), so a number means
+the same wherever it is printed.
+
+Definitions:
+- confident: confidence >= the threshold (the comparison the filter's TRACKING rule makes);
+- correct: within correct_m of the truth (2 m: what the calibrated confidence claims);
+- confident false fix: a confident output with a position more than false_fix_m off;
+- errors "while tracking" are over the outputs with status TRACKING and a truth;
+- a kidnap: the truth jumps by more than JUMP_M between consecutive scored outputs; the
+  filter doubts once an output after it is not TRACKING, not confident or correct again,
+  and has relocalized at the first correct TRACKING output (metres driven after the jump).
+"""
+import csv
+import math
+import os
+
+import numpy as np
+
+# The CSV's columns, in the order localize_bag writes them (test_localize_bag.py holds the two
+# equal); the printf formats are localize_bag's, so both writers produce the same text.
+COLUMNS = ("stamp", "status", "easting", "northing", "confidence", "stddev_m", "map_entry",
+           "descriptor_distance", "truth_easting", "truth_northing", "error_m", "latency_ms",
+           "raw_confidence")
+FORMATS = {"stamp": "%.6f", "status": "%s", "easting": "%.3f", "northing": "%.3f", "confidence": "%.4f",
+           "stddev_m": "%.3f", "map_entry": "%d", "descriptor_distance": "%.4f", "truth_easting": "%.3f",
+           "truth_northing": "%.3f", "error_m": "%.3f", "latency_ms": "%.4f", "raw_confidence": "%.4f"}
+TRACKING = "TRACKING"  # statuses are compared upper-case (localize_bag writes them lower-case)
+CONFIDENT = 0.5
+FALSE_FIX_M = 5.0
+CORRECT_M = 2.0
+JUMP_M = 20.0
+
+
+def write_csv(path, rows):
+    """Rows (dicts with the COLUMNS; None or NaN = no value) written to a temporary file and
+    renamed: a reader never sees half a file."""
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(COLUMNS)
+        for r in rows:
+            w.writerow([_format(c, r.get(c)) for c in COLUMNS])
+    os.replace(tmp, path)
+
+
+def _format(column, value):
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return ""
+    return FORMATS[column] % value
+
+
+def read_csv(path):
+    """A localize_bag / monitor CSV as columns (see columns())."""
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
+        if missing:
+            raise ValueError(f"{path}: missing columns {missing}")
+        return columns(list(reader))
+
+
+def columns(rows):
+    """Rows (dicts of strings or numbers) as a dict of columns: status an upper-case str
+    array, every other column float64 with NaN where a row has no value."""
+    cols = {"status": np.array([str(r["status"]).strip().upper() for r in rows], dtype=str)}
+    for c in COLUMNS:
+        if c != "status":
+            cols[c] = np.array([_number(r.get(c)) for r in rows], dtype=np.float64)
+    return cols
+
+
+def _number(v):
+    try:
+        return float(v)
+    except (TypeError, ValueError):  # None, "" or text: no value
+        return float("nan")
+
+
+def percentile(x, q):
+    x = np.asarray(x, dtype=np.float64)
+    return float(np.percentile(x, q)) if len(x) else float("nan")
+
+
+def summarize(cols, confident=CONFIDENT, false_fix_m=FALSE_FIX_M, correct_m=CORRECT_M, bins=10):
+    """Every online metric of one replay's columns (a dict; None where undefined, NaN for a
+    percentile of nothing)."""
+    n = len(cols["stamp"])
+    status, err, conf = cols["status"], cols["error_m"], cols["confidence"]
+    tracking = status == TRACKING
+    scored = np.isfinite(err) & np.isfinite(conf)
+    is_confident = scored & (conf >= confident)
+    false_fix = is_confident & (err > false_fix_m)
+    first = np.flatnonzero(tracking)
+    lat = cols["latency_ms"][np.isfinite(cols["latency_ms"])]
+    out = {
+        "outputs": int(n),
+        "status_counts": {s: int((status == s).sum()) for s in sorted(set(status.tolist()))},
+        "fraction_localized": float(tracking.mean()) if n else 0.0,
+        "error_p50_m": percentile(err[tracking & scored], 50), "error_p95_m": percentile(err[tracking & scored], 95),
+        "error_p99_m": percentile(err[tracking & scored], 99),
+        "error_all_p50_m": percentile(err[scored], 50), "error_all_p95_m": percentile(err[scored], 95),
+        "final_status": str(status[-1]) if n else "NONE",
+        "final_error_m": float(err[scored][-1]) if scored.any() else float("nan"),
+        "time_to_first_fix_s": float(cols["stamp"][first[0]] - cols["stamp"][0]) if len(first) else None,
+        "confidence_threshold": confident, "false_fix_m": false_fix_m,
+        "confident_false_fixes": int(false_fix.sum()),
+        "confident_false_fix_rate": float(false_fix.sum() / n) if n else 0.0,
+        "calibration_correct_m": correct_m,
+        "correct_when_confident": float((err[is_confident] <= correct_m).mean()) if is_confident.any() else None,
+        "latency_p50_ms": percentile(lat, 50), "latency_p99_ms": percentile(lat, 99),
+    }
+    out.update(calibration(conf[scored], err[scored] <= correct_m, bins))
+    out.update(kidnap(cols, confident, correct_m))
+    return out
+
+
+def calibration(conf, correct, bins=10):
+    """Per confidence bin (equal widths over [0, 1]) the fraction correct beside the mean
+    confidence, and the expected calibration error (their count-weighted gap)."""
+    edges = np.linspace(0.0, 1.0, bins + 1)
+    table, ece = [], 0.0
+    for b in range(bins):
+        sel = (conf >= edges[b]) & ((conf < edges[b + 1]) if b < bins - 1 else (conf <= edges[b + 1]))
+        if not sel.any():
+            continue
+        acc, mc = float(correct[sel].mean()), float(conf[sel].mean())
+        table.append({"bin": [float(edges[b]), float(edges[b + 1])], "count": int(sel.sum()),
+                      "mean_confidence": mc, "fraction_within_m": acc})
+        ece += sel.sum() / len(conf) * abs(acc - mc)
+    return {"calibration": table, "expected_calibration_error": float(ece) if len(conf) else None}
+
+
+def kidnap(cols, confident=CONFIDENT, correct_m=CORRECT_M):
+    """Where the truth jumps (a spliced bag): metres driven after the jump until the filter
+    doubted its old place, and until it tracked the new one (NaN: never)."""
+    tx, ty = cols["truth_easting"], cols["truth_northing"]
+    known = np.flatnonzero(np.isfinite(tx) & np.isfinite(ty))
+    hops = np.hypot(np.diff(tx[known]), np.diff(ty[known]))
+    jumps = np.flatnonzero(hops > JUMP_M)
+    if not len(jumps):
+        return {"kidnap": False}
+    before, landed = known[jumps[0]], known[jumps[0] + 1]  # the last output before, the first after
+    err, conf, tracking = cols["error_m"], cols["confidence"], cols["status"] == TRACKING
+    correct = np.isfinite(err) & (err <= correct_m)
+    after = np.arange(len(err)) > before
+    doubt = np.flatnonzero(after & (~tracking | (conf < confident) | correct))
+    fixed = np.flatnonzero(after & tracking & correct)
+    driven_known = np.concatenate([[0.0], np.cumsum(hops[jumps[0] + 1:])])  # along the truth from `landed`
+
+    def driven(rows):
+        if not len(rows):
+            return float("nan")
+        k = np.searchsorted(known[jumps[0] + 1:], rows[0], side="right") - 1  # last truth at or before
+        return float(driven_known[max(k, 0)])
+    return {"kidnap": True, "kidnap_stamp": float(cols["stamp"][landed]),
+            "kidnap_doubt_after_m": driven(doubt), "kidnap_relocalized_after_m": driven(fixed)}
+
+
+def report(s):
+    """The summary as a few lines of text."""
+    def m(v, fmt="%.2f", scale=1.0):
+        return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt % (scale * v)
+    lines = ["outputs: %d, TRACKING %.1f%% %s; time to first fix %s s" % (
+                 s["outputs"], 100 * s["fraction_localized"], s["status_counts"], m(s["time_to_first_fix_s"], "%.1f")),
+             "error while tracking: p50 %s m, p95 %s m, p99 %s m (all outputs with a truth: p50 %s / p95 %s m)" % (
+                 m(s["error_p50_m"]), m(s["error_p95_m"]), m(s["error_p99_m"]), m(s["error_all_p50_m"]),
+                 m(s["error_all_p95_m"])),
+             "final: %s, %s m off" % (s["final_status"], m(s["final_error_m"])),
+             "confident (>= %.2f): false fixes (> %g m) %d (rate %.3f); within %g m %s%%; "
+             "expected calibration error %s" % (
+                 s["confidence_threshold"], s["false_fix_m"], s["confident_false_fixes"],
+                 s["confident_false_fix_rate"], s["calibration_correct_m"],
+                 m(s["correct_when_confident"], "%.1f", 100.0),
+                 m(s["expected_calibration_error"])),
+             "latency per output: p50 %s ms, p99 %s ms" % (m(s["latency_p50_ms"], "%.3f"),
+                                                         m(s["latency_p99_ms"], "%.3f"))]
+    if s.get("kidnap"):
+        lines.append("kidnap: doubted after %s m, re-localized after %s m" % (
+            m(s["kidnap_doubt_after_m"], "%.1f"), m(s["kidnap_relocalized_after_m"], "%.1f")))
+    return "\n".join(lines)

@@ -1,0 +1,84 @@
+"""edenet_localization.online_metrics on rows with known answers: the confidence threshold
+counts as confident (the filter's TRACKING rule, >=), a kidnap's doubt and recovery
+distances, the CSV written and read back, and scripts/score_replay.py on such a file.
+(The known answers of the evaluation's use: test_evaluate_metrics.py; localize_bag's header
+against the schema: test_localize_bag.py.)"""
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from edenet_localization import online_metrics
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def row(t, status, x, truth_x, conf, truth_y=0.0):
+    return {"stamp": t, "status": status, "easting": x, "northing": 0.0, "confidence": conf, "stddev_m": 0.5,
+            "map_entry": 7, "descriptor_distance": 0.2, "truth_easting": truth_x, "truth_northing": truth_y,
+            "error_m": None if truth_x is None else abs(x - truth_x), "latency_ms": 1.0, "raw_confidence": None}
+
+
+def test_the_threshold_itself_is_confident():
+    # errors 6 m at confidence 0.5 (= the threshold), 6 m at 0.49, 1 m at 0.5 and 3 m at 0.9
+    rows = [row(0, "tracking", 6.0, 0.0, 0.5), row(1, "relocalizing", 6.0, 0.0, 0.49),
+            row(2, "tracking", 1.0, 0.0, 0.5), row(3, "tracking", 3.0, 0.0, 0.9)]
+    s = online_metrics.summarize(online_metrics.columns(rows), confident=0.5)
+    assert s["confident_false_fixes"] == 1 and s["confident_false_fix_rate"] == 0.25
+    assert s["correct_when_confident"] == pytest.approx(1 / 3)  # of 6, 1, 3 m only 1 m is within 2 m
+    assert s["fraction_localized"] == 0.75 and s["final_status"] == online_metrics.TRACKING
+    assert s["final_error_m"] == 3.0
+    assert s["error_p50_m"] == pytest.approx(3.0) and s["error_all_p50_m"] == pytest.approx(4.5)
+    assert not s["kidnap"]
+    none = online_metrics.summarize(online_metrics.columns(rows), confident=0.95)
+    assert none["confident_false_fixes"] == 0 and none["correct_when_confident"] is None
+
+
+def test_kidnap_doubt_and_recovery_are_metres_driven_after_the_jump():
+    # 1 m per output along x; at t = 10 the truth jumps 60 m ahead while the estimate stays
+    # on the old place (confident, 60 m off); the filter doubts at t = 13 (3 m driven after
+    # the jump) and is right again from t = 16 (6 m).
+    rows = [row(t, "tracking", float(t), float(t), 0.9) for t in range(10)]
+    rows.append(row(9.5, "tracking", 9.5, None, 0.9))  # at the splice itself: no truth
+    for t in range(10, 25):
+        truth = 60.0 + t
+        x = float(t) if t < 16 else truth
+        rows.append(row(t, "tracking" if t != 13 else "relocalizing", x, truth, 0.9))
+    rows.sort(key=lambda r: r["stamp"])
+    s = online_metrics.summarize(online_metrics.columns(rows))
+    assert s["kidnap"] and s["kidnap_stamp"] == 10.0
+    assert s["kidnap_doubt_after_m"] == 3.0 and s["kidnap_relocalized_after_m"] == 6.0
+    assert "kidnap: doubted after 3.0 m, re-localized after 6.0 m" in online_metrics.report(s)
+
+
+def test_csv_round_trip_keeps_the_columns_and_blanks(tmp_path):
+    rows = [row(1.25, "tracking", 3.0, 2.5, 0.75), row(2.5, "lost", 0.0, None, 0.0)]
+    path = str(tmp_path / "out.csv")
+    online_metrics.write_csv(path, rows)
+    with open(path) as f:
+        header, first = f.readline().strip(), f.readline().strip()
+    assert header == ",".join(online_metrics.COLUMNS)
+    assert first == "1.250000,tracking,3.000,0.000,0.7500,0.500,7,0.2000,2.500,0.000,0.500,1.0000,"
+    cols = online_metrics.read_csv(path)
+    assert list(cols["status"]) == ["TRACKING", "LOST"]
+    assert cols["error_m"][0] == 0.5 and math.isnan(cols["error_m"][1]) and math.isnan(cols["raw_confidence"][0])
+
+
+def test_score_replay_prints_and_writes_the_summary(tmp_path):
+    rows = [row(t, "tracking", t + 0.5, float(t), 0.8) for t in range(20)]
+    path, out = str(tmp_path / "replay.csv"), str(tmp_path / "summary.json")
+    online_metrics.write_csv(path, rows)
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "score_replay.py"), path, "--json", out],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "TRACKING 100.0%" in r.stdout and "p50 0.50 m" in r.stdout
+    s = json.load(open(out))
+    assert s["outputs"] == 20 and s["correct_when_confident"] == 1.0 and s["confidence_threshold"] == 0.5
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "score_replay.py"), str(tmp_path / "no.csv")],
+                       capture_output=True, text=True)
+    assert r.returncode == 1 and "no.csv" in r.stderr
+    assert np.isnan(online_metrics.percentile([], 50))

@@ -141,7 +141,9 @@ class Monitor:
 
     def summary(self, confident=online_metrics.CONFIDENT):
         """online_metrics' summary of the outputs, plus the live graph's numbers."""
-        s = online_metrics.summarize(online_metrics.columns(self.rows()), confident)
+        stamps, poses = self.truth_track()
+        track = (stamps, [p[1] for p in poses], [p[2] for p in poses])
+        s = online_metrics.summarize(online_metrics.columns(self.rows()), confident, truth=track)
         walls = sorted(o[-1] for o in self.outputs)
         s["truth_poses"] = len(self.truth)
         s["output_rate_hz"] = (len(walls) - 1) / (walls[-1] - walls[0]) if len(walls) > 1 and walls[-1] > walls[0] \

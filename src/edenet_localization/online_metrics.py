@@ -9,9 +9,11 @@ Definitions:
 - correct: within correct_m of the truth (2 m: what the calibrated confidence claims);
 - confident false fix: a confident output with a position more than false_fix_m off;
 - errors "while tracking" are over the outputs with status TRACKING and a truth;
-- a kidnap: the truth jumps by more than JUMP_M between consecutive scored outputs; the
-  filter doubts once an output after it is not TRACKING, not confident or correct again,
-  and has relocalized at the first correct TRACKING output (metres driven after the jump).
+- a kidnap: the truth jumps by more than JUMP_M between consecutive poses; the filter
+  doubts at the first output after it that is not TRACKING, not confident or correct again,
+  and has relocalized at the first correct TRACKING output (metres driven after the jump,
+  along the truth: the ground-truth track where the caller has it, as the live monitor does,
+  else the truth columns of the outputs, which miss travel while no output came).
 """
 import csv
 import math
@@ -84,9 +86,9 @@ def percentile(x, q):
     return float(np.percentile(x, q)) if len(x) else float("nan")
 
 
-def summarize(cols, confident=CONFIDENT, false_fix_m=FALSE_FIX_M, correct_m=CORRECT_M, bins=10):
+def summarize(cols, confident=CONFIDENT, false_fix_m=FALSE_FIX_M, correct_m=CORRECT_M, bins=10, truth=None):
     """Every online metric of one replay's columns (a dict; None where undefined, NaN for a
-    percentile of nothing)."""
+    percentile of nothing); `truth`: see kidnap()."""
     n = len(cols["stamp"])
     status, err, conf = cols["status"], cols["error_m"], cols["confidence"]
     tracking = status == TRACKING
@@ -113,7 +115,7 @@ def summarize(cols, confident=CONFIDENT, false_fix_m=FALSE_FIX_M, correct_m=CORR
         "latency_p50_ms": percentile(lat, 50), "latency_p99_ms": percentile(lat, 99),
     }
     out.update(calibration(conf[scored], err[scored] <= correct_m, bins))
-    out.update(kidnap(cols, confident, correct_m))
+    out.update(kidnap(cols, confident, correct_m, truth))
     return out
 
 
@@ -133,29 +135,33 @@ def calibration(conf, correct, bins=10):
     return {"calibration": table, "expected_calibration_error": float(ece) if len(conf) else None}
 
 
-def kidnap(cols, confident=CONFIDENT, correct_m=CORRECT_M):
+def kidnap(cols, confident=CONFIDENT, correct_m=CORRECT_M, truth=None):
     """Where the truth jumps (a spliced bag): metres driven after the jump until the filter
-    doubted its old place, and until it tracked the new one (NaN: never)."""
-    tx, ty = cols["truth_easting"], cols["truth_northing"]
-    known = np.flatnonzero(np.isfinite(tx) & np.isfinite(ty))
-    hops = np.hypot(np.diff(tx[known]), np.diff(ty[known]))
+    doubted its old place, and until it tracked the new one (NaN: never). `truth`: the
+    ground-truth track (stamps, eastings, northings) in time order; default the outputs'
+    truth columns."""
+    if truth is None:
+        known = np.isfinite(cols["truth_easting"]) & np.isfinite(cols["truth_northing"])
+        truth = (cols["stamp"][known], cols["truth_easting"][known], cols["truth_northing"][known])
+    ts, xs, ys = (np.asarray(a, dtype=np.float64) for a in truth)
+    hops = np.hypot(np.diff(xs), np.diff(ys))
     jumps = np.flatnonzero(hops > JUMP_M)
     if not len(jumps):
         return {"kidnap": False}
-    before, landed = known[jumps[0]], known[jumps[0] + 1]  # the last output before, the first after
+    landed = jumps[0] + 1  # the first truth after the jump
+    travelled = np.concatenate([[0.0], np.cumsum(hops[landed:])])  # along the truth from `landed`
     err, conf, tracking = cols["error_m"], cols["confidence"], cols["status"] == TRACKING
     correct = np.isfinite(err) & (err <= correct_m)
-    after = np.arange(len(err)) > before
+    after = cols["stamp"] > ts[landed - 1]
     doubt = np.flatnonzero(after & (~tracking | (conf < confident) | correct))
     fixed = np.flatnonzero(after & tracking & correct)
-    driven_known = np.concatenate([[0.0], np.cumsum(hops[jumps[0] + 1:])])  # along the truth from `landed`
 
     def driven(rows):
         if not len(rows):
             return float("nan")
-        k = np.searchsorted(known[jumps[0] + 1:], rows[0], side="right") - 1  # last truth at or before
-        return float(driven_known[max(k, 0)])
-    return {"kidnap": True, "kidnap_stamp": float(cols["stamp"][landed]),
+        k = np.searchsorted(ts[landed:], cols["stamp"][rows[0]], side="right") - 1  # last truth at or before
+        return float(travelled[max(k, 0)])
+    return {"kidnap": True, "kidnap_stamp": float(ts[landed]),
             "kidnap_doubt_after_m": driven(doubt), "kidnap_relocalized_after_m": driven(fixed)}
 
 

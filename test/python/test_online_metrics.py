@@ -82,3 +82,18 @@ def test_score_replay_prints_and_writes_the_summary(tmp_path):
                        capture_output=True, text=True)
     assert r.returncode == 1 and "no.csv" in r.stderr
     assert np.isnan(online_metrics.percentile([], 50))
+
+
+def test_a_ground_truth_track_counts_the_travel_without_outputs():
+    # The truth every 0.5 s at 1 m/s jumps 60 m ahead at t = 10; no output comes until t = 13
+    # (a window filling again), and that one is right: 3 m driven after the jump, which only
+    # the track shows (the outputs' own truth columns start again at t = 13).
+    ts = np.arange(0.0, 20.0, 0.5)
+    track = (ts, np.where(ts < 10, ts, ts + 60.0), np.zeros_like(ts))
+    rows = [row(t, "tracking", float(t), float(t), 0.9) for t in range(10)]
+    rows += [row(t, "tracking", 60.0 + t, 60.0 + t, 0.9) for t in range(13, 20)]
+    cols = online_metrics.columns(rows)
+    live = online_metrics.kidnap(cols, truth=track)
+    assert live["kidnap_stamp"] == 10.0
+    assert live["kidnap_doubt_after_m"] == 3.0 and live["kidnap_relocalized_after_m"] == 3.0
+    assert online_metrics.kidnap(cols)["kidnap_doubt_after_m"] == 0.0

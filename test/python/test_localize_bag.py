@@ -4,14 +4,15 @@ with other weights, or no map at all, is refused by name and writes nothing."""
 import csv
 import json
 import os
-import statistics
 import re
+import statistics
 import subprocess
 import sys
 
 import pytest
 
 from edenet_localization import online_metrics
+from edenet_localization.evaluation import nodelet_replay
 from tools import devel_tool
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -115,8 +116,6 @@ def test_the_running_nodelet_and_localize_bag_give_the_same_outputs(survey):
     manager, on a private master) and read by localize_bag: both feed the localizer through
     the same input adapter (odometry -> distance, sweeps that wait for the odometry
     covering them), so every output is the same, row for row."""
-    sys.path.insert(0, os.path.join(ROOT, "scripts"))
-    from evaluation import nodelet_replay
     config = os.path.join(ROOT, "config", "localizer.yaml")
     node_csv, bag_csv = survey / "node.csv", survey / "bag.csv"
     nodelet_replay.localize(os.path.join(ROOT, "build"), str(survey / "map.h5"), WEIGHTS, str(survey / "query.bag"),

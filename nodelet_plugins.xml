@@ -3,8 +3,9 @@
          type="edenet_localization::LocalizerNodelet"
          base_class_type="nodelet::Nodelet">
     <description>
-      GPR localizer: validates and preprocesses GprScan sweeps into the rolling window
-      (EDENet retrieval and the pose filter follow in later releases; see README).
+      GPR localizer: validates and preprocesses GprScan sweeps into a rolling window,
+      computes its EDENet descriptor, searches the prior map and runs the place filter;
+      publishes Localization, the pose, a NavSatFix, tf and /diagnostics (docs/localizer.md).
     </description>
   </class>
 </library>

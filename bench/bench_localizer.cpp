@@ -1,4 +1,4 @@
-// The online localizer's per-sweep cost (issue 6, point 9): preprocess + incremental
+// The online localizer's per-sweep cost (target p99 <= 2 ms with a 1M-entry map): preprocess + incremental
 // EDENet + map search + filter, on one core, for every sweep of a real query bag
 // (simulator, rainy, 126 Hz) — first against its real 576-entry map, then against the
 // same map padded to 1M entries with synthetic distractor runs (random walks on the

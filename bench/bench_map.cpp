@@ -1,4 +1,4 @@
-// Map scale (issue 5, point 8), plain timings because each phase runs once:
+// Map scale (1M entries: build, write, load, k-NN, recall), plain timings because each phase runs once:
 //  1. a 1M-entry map of 256-dim descriptors, synthetic but shaped like a real map: a
 //     random walk on the unit sphere along a route (neighbouring places look alike, far
 //     ones do not: 0.5 m strides over 5 m windows overlap by 90 %), mapped in 4 runs with

@@ -1,6 +1,6 @@
 // Simulator speed: sweeps per second on one core and the real-time factor (sweeps/s over
 // the sensor's sweep rate) for each preset and condition, full physics and noise, no bag
-// writing. Target (issue 3): grounded >= 20x real time = 2520 sweeps/s of 11 x 369.
+// writing. Target: grounded >= 20x real time = 2520 sweeps/s of 11 x 369.
 #include <benchmark/benchmark.h>
 
 #include <memory>

@@ -1,4 +1,4 @@
-# Map builder (issue 5): build_map (validation pass, UTM zone handling, extension of a
+# Map builder: build_map (validation pass, UTM zone handling, extension of a
 # map, index settings), its tests and the map-scale benchmark. Included by CMakeLists.txt
 # after the modules: the descriptors come from the EDENet engine (cmake/edenet.cmake).
 if(NOT TARGET edenet_model)
@@ -14,7 +14,7 @@ add_executable(build_map src/tools/build_map.cpp)
 target_link_libraries(build_map edenet_map_builder edenet_model)
 install(TARGETS build_map RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-# Scale (issue 5 point 8): 1M synthetic entries (index build, write, load, k-NN, recall)
+# Map scale: 1M synthetic entries (index build, write, load, k-NN, recall)
 # and the real pipeline on a simulator bag. Plain timings: the phases run once each.
 if(TARGET gpr_simulate)
   add_executable(bench_map EXCLUDE_FROM_ALL bench/bench_map.cpp)

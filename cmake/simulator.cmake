@@ -1,4 +1,4 @@
-# GPR survey simulator (issue 3): ROS-free libraries, the gpr_simulate tool, tests and a
+# GPR survey simulator: ROS-free libraries, the gpr_simulate tool, tests and a
 # benchmark. Included by CMakeLists.txt after edenet_core / edenet_ros and catkin_package().
 
 # ---- ROS-free: the simulator (edenet_geo is in CMakeLists.txt: the bag readers use it too)

@@ -58,8 +58,8 @@ filter_cluster_radius_m: 3.0       # particles this close form one place
 filter_confidence_radius_m: 2.0    # raw confidence = posterior mass this close to the estimate
 # Raw -> calibrated confidence (the probability of being within 2 m), "raw:calibrated"
 # knots fitted by scripts/calibrate_confidence.py on replays of simulator worlds 5 and 7
-# (rainy, snowy, lane offset, multi-lane queries against a sunny map; README,
-# "Localizer"). The default weights make the raw value over-confident. '' = raw.
+# (rainy, snowy, lane offset, multi-lane queries against a sunny map; docs/localizer.md,
+# "Decisions the paper does not make"). The default weights make the raw value over-confident. '' = raw.
 filter_confidence_calibration: "0.021:0.012 0.048:0.154 0.084:0.176 0.143:0.314 0.259:0.427 0.431:0.587 0.594:0.616 0.702:0.623 0.783:0.661 0.837:0.689 0.876:0.770 0.910:0.822"
 filter_tracking_confidence: 0.6    # status TRACKING at or above this (calibrated) confidence
 filter_lost_confidence: 0.3        # status LOST below (RELOCALIZING in between)

@@ -1,4 +1,4 @@
-# Benchmark suite "grounded_v1": GROUNDED-style 11 x 369 array at 126 Hz (issue 3).
+# Benchmark suite "grounded_v1": GROUNDED-style 11 x 369 array at 126 Hz.
 # Versioned: numbers in the README name the suite they came from; change a value ->
 # bump the version (new file), never edit a published suite.
 # Generate:  scripts/generate_suite.py config/suites/grounded_v1.yaml --cache ~/.cache/edenet/suites

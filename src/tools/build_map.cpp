@@ -1,4 +1,4 @@
-// build_map: mapping-run bags -> a descriptor map file (issue 5).
+// build_map: mapping-run bags -> a descriptor map file.
 //
 // Every bag is validated first (one pass over its topics; a fatal problem in any bag
 // stops the build before anything is computed). Each bag is then read directly (no

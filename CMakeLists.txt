@@ -93,7 +93,8 @@ add_library(edenet_localize
   src/localize/map_track.cpp
   src/localize/place_filter.cpp
   src/localize/localizer.cpp
-  src/localize/localizer_input.cpp)
+  src/localize/localizer_input.cpp
+  src/localize/compatibility.cpp)
 target_link_libraries(edenet_localize edenet_map edenet_model edenet_geo)
 
 # ---- ROS wrapper library -------------------------------------------------------------
@@ -114,6 +115,9 @@ add_library(edenet_offline
   src/offline/bag_validator.cpp
   src/offline/atomic_bag.cpp
   src/offline/bag_replay.cpp
+  src/offline/map_build.cpp
+  src/offline/window_export.cpp
+  src/offline/gpr_import.cpp
   src/offline/recording_bag.cpp
   src/offline/map_extension.cpp
   src/offline/build_map_args.cpp

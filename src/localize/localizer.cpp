@@ -4,17 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "edenet_localization/localize/compatibility.hpp"
 #include "edenet_localization/map/map_file.hpp"
 
 namespace edenet {
 namespace {
-
-std::string number(double v) {
-  std::string s = std::to_string(v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
 
 // The map's index with the search-time parameters of the configuration.
 IndexConfig searchIndexConfig(const DescriptorMap& map, const SearchConfig& search) {
@@ -34,14 +28,6 @@ std::shared_ptr<const DescriptorIndex> makeIndex(const DescriptorMap& map, const
   return std::make_shared<const DescriptorIndex>(map.descriptorData(), map.size(), map.dim, c, map.index_blob);
 }
 
-EngineRequest engineRequest(const LocalizerConfig& config, const WeightsFile& weights) {
-  EngineRequest r;
-  r.channels = weights.arch.channels;
-  r.depth_bins = config.preprocess.depth_bins;
-  r.length = config.window.length;
-  r.preprocess = &config.preprocess;  // refused, naming the key, if training used other preprocessing
-  return r;
-}
 
 }  // namespace
 
@@ -50,21 +36,14 @@ LocalizerModel loadLocalizerModel(const LocalizerConfig& config) {
   if (config.map.empty()) throw std::runtime_error("parameter map is empty: name a map file built by build_map");
   LocalizerModel m;
   m.weights = readWeightsFile(config.weights);
-  checkTrainedSpacing(m.weights, config.window.spacing_m);
+  engineRequest(config, m.weights);  // the weights fit the configuration (window spacing)
+  const MapMetadata settings = mapSettings(config, m.weights);
   MapExpectations expect;
-  expect.weights_fingerprint = toHex(m.weights.fingerprint);
-  expect.preprocessing = config.preprocess.canonical();
-  expect.dim = m.weights.arch.descriptor_dim;
+  expect.settings_check = [&](const MapMetadata& meta, int dim) {
+    return mapMismatch(meta, dim, settings, m.weights.arch.descriptor_dim, "the localizer");
+  };
   expect.load_index = true;
   m.map = readMapFile(config.map, expect);
-  if (m.map.meta.window_length != config.window.length) {
-    throw std::runtime_error(config.map + ": built with window_length " + std::to_string(m.map.meta.window_length) +
-                             ", the localizer uses " + std::to_string(config.window.length));
-  }
-  if (std::fabs(m.map.meta.window_spacing_m - config.window.spacing_m) > 1e-9) {
-    throw std::runtime_error(config.map + ": built with window_spacing_m " + number(m.map.meta.window_spacing_m) +
-                             ", the localizer uses " + number(config.window.spacing_m));
-  }
   if (m.map.size() == 0) throw std::runtime_error(config.map + ": the map has no entries");
   return m;
 }

@@ -181,15 +181,9 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
     r.fail(e.what());
   }
   if (meta.utm_zone < 1 || meta.utm_zone > 60) r.fail("utm_zone " + std::to_string(meta.utm_zone) + " is not in 1..60");
-  if (!expect.weights_fingerprint.empty() && expect.weights_fingerprint != meta.weights_fingerprint) {
-    r.fail("built with weights " + meta.weights_fingerprint + ", but the engine runs weights " +
-           expect.weights_fingerprint + " (rebuild the map with these weights)");
-  }
-  if (!expect.preprocessing.empty() && expect.preprocessing != meta.preprocessing) {
-    r.fail("built with preprocessing '" + meta.preprocessing + "', but the engine uses '" + expect.preprocessing + "'");
-  }
-  if (expect.dim && expect.dim != m.dim) {
-    r.fail("descriptors have dimension " + std::to_string(m.dim) + ", the engine produces " + std::to_string(expect.dim));
+  if (expect.settings_check) {
+    const std::string why = expect.settings_check(meta, m.dim);
+    if (!why.empty()) r.fail(why);
   }
   const bool load = expect.load_index && meta.index.type != "linear" && !m.index_blob.empty() && n > 0 &&
                     meta.index.validate().empty();

@@ -10,21 +10,15 @@
 // Usage: rosrun edenet_localization export_windows --bag run.bag --out run_windows.h5
 //          [--references 8] [--config config/localizer.yaml] [--set key=value]...
 //          [--scan-topic T] [--odom-topic T] [--pose-topic T] [--fix-topic T] [--quiet]
-#include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <map>
 #include <string>
-#include <vector>
 
-#include "edenet_localization/map/h5_file.hpp"
-#include "edenet_localization/offline/tool_common.hpp"
+#include "edenet_localization/offline/window_export.hpp"
 
 namespace {
 
 using namespace edenet::offline;
-
-constexpr int kWindowsFormatVersion = 1;
 
 struct Args {
   std::string bag, out;
@@ -51,99 +45,12 @@ Args parse(int argc, char** argv) {
   return a;
 }
 
-// The columns as the window received them, plus labels.
-struct Columns {
-  std::vector<float> data;
-  std::vector<double> stamp, distance, easting, northing;
-  std::vector<float> heading;
-  std::vector<int32_t> segment;
-  std::vector<int32_t> reference_end;
-  std::vector<float> reference_windows;
-};
-
-int run(const Args& args) {
-  const edenet::LocalizerConfig config = loadConfig(args.common);
-  const edenet::offline::SurveyBag bag(args.bag, args.common.topics);
-  edenet::ScanPipeline pipeline(config.preprocess, config.window);
-  Columns out;
-  int segment = 0, channels = 0;
-  size_t accepted = 0, unposed = 0;
-  const size_t reference_every = args.references > 0 ? std::max<size_t>(1, bag.scanCount() / (args.references + 1)) : 0;
-  size_t next_reference = reference_every;
-  const int L = config.window.length, bins = config.preprocess.depth_bins;
-
-  const SurveyRunStats stats = pushSurvey(bag, pipeline, "export_windows", args.common.quiet,
-                                          [&](const edenet::Sweep& sweep, const edenet::PushResult& r) {
-    ++accepted;
-    if (r.reset != edenet::ResetReason::kNone) ++segment;
-    if (channels && channels != sweep.channels) {
-      throw std::runtime_error("channel count changed from " + std::to_string(channels) + " to " +
-                               std::to_string(sweep.channels) + " within " + args.bag + ": export one array per file");
-    }
-    channels = sweep.channels;
-    const edenet::RollingWindow& w = pipeline.window();
-    for (int k = r.columns_added; k > 0; --k) {
-      const int i = w.size() - k;
-      const float* col = w.column(i);
-      out.data.insert(out.data.end(), col, col + channels * bins);
-      out.stamp.push_back(w.stamp(i));
-      out.distance.push_back(w.distance(i));
-      out.segment.push_back(segment);
-      edenet::PlanarPose pose;
-      const bool posed = bag.poseAt(w.stamp(i), &pose);
-      unposed += !posed;
-      out.easting.push_back(posed ? pose.x : NAN);
-      out.northing.push_back(posed ? pose.y : NAN);
-      out.heading.push_back(posed ? static_cast<float>(pose.yaw) : NAN);
-    }
-    // Reference windows at the first new column after every reference_every sweeps.
-    if (reference_every && accepted >= next_reference && pipeline.ready() && r.columns_added > 0 &&
-        static_cast<int>(out.reference_end.size()) < args.references) {
-      next_reference = accepted + reference_every;
-      out.reference_end.push_back(static_cast<int32_t>(out.stamp.size() - 1));
-      const size_t at = out.reference_windows.size();
-      out.reference_windows.resize(at + static_cast<size_t>(channels) * bins * L);
-      pipeline.copyWindow(out.reference_windows.data() + at);
-    }
-  });
-  if (out.stamp.empty()) throw std::runtime_error("no sweep of " + args.bag + " passed validation");
-
-  edenet::H5Writer file(args.out);
-  const hsize_t m = out.stamp.size(), R = out.reference_end.size();
-  file.dataset("columns", out.data, {m, static_cast<hsize_t>(channels), static_cast<hsize_t>(bins)});
-  file.dataset("stamp", out.stamp, {m});
-  file.dataset("distance", out.distance, {m});
-  file.dataset("segment", out.segment, {m});
-  file.dataset("easting", out.easting, {m});
-  file.dataset("northing", out.northing, {m});
-  file.dataset("heading", out.heading, {m});
-  file.dataset("reference_end", out.reference_end, {R});
-  file.dataset("reference_windows", out.reference_windows,
-               {R, static_cast<hsize_t>(channels), static_cast<hsize_t>(bins), static_cast<hsize_t>(L)});
-  file.attr("format", "edenet_windows");
-  file.attr("version", kWindowsFormatVersion);
-  file.attr("preprocessing", config.preprocess.canonical());
-  file.attr("normalization", edenet::normalizationName(config.preprocess.normalization));
-  file.attr("window_length", L);
-  file.attr("window_spacing_m", config.window.spacing_m);
-  file.attr("window_sweep_stride", config.window.sweep_stride);
-  file.attr("source_bag", args.bag);
-  file.attr("pose_frame", bag.poseFrame());
-  file.attr("sweeps", static_cast<double>(stats.sweeps));
-  file.attr("rejected_sweeps", static_cast<double>(stats.rejected));
-  file.attr("window_resets", static_cast<double>(stats.resets));
-  file.commit();
-  std::printf("export_windows: %zu sweeps -> %zu columns (%zu rejected, %zu resets, %zu without pose), "
-              "%zu reference windows -> %s\n",
-              stats.sweeps, out.stamp.size(), stats.rejected, stats.resets, unposed, out.reference_end.size(),
-              args.out.c_str());
-  for (const auto& kv : stats.why) std::printf("  %s: %zu\n", kv.first.c_str(), kv.second);
-  return 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   const Args args = parse(argc, argv);
-  return runTool("export_windows", [&] { return run(args); });
+  return runTool("export_windows", [&] {
+    exportWindows(loadConfig(args.common), args.bag, args.common.topics, args.out, args.references, args.common.quiet);
+    return 0;
+  });
 }

@@ -1,26 +1,18 @@
 // import_gpr: a vendor GPR file (DZT, DT1, RD3/RD7, ImpulseRadar, CMU-GPR CSV, GROUNDED
 // .npy) -> a bag of GprScan (+ NavSatFix / PoseStamped / Odometry); or a whole grid folder
 // of parallel lines -> one bag per line in one local frame. Usage: import_gpr --help.
-#include <unistd.h>
-
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <stdexcept>
 #include <string>
 
-#include "edenet_localization/util/atomic_file.hpp"
-#include "edenet_localization/offline/recording_bag.hpp"
-#include "edenet_localization/io/grid.hpp"
-#include "edenet_localization/io/import_error.hpp"
 #include "edenet_localization/io/importer.hpp"
+#include "edenet_localization/offline/gpr_import.hpp"
 
 namespace {
 namespace io = edenet::io;
+using edenet::offline::importFile;
+using edenet::offline::importGrid;
 
 const char kUsage[] =
     "usage: import_gpr [--format NAME] --out FILE.bag [options] INPUT\n"
@@ -57,12 +49,6 @@ const char kUsage[] =
     "  --line-spacing M       line k starts k x M to the left of line 0 (the line geometry above)\n"
     "  --reversed-lines SET   lines recorded the other way, e.g. 1-19/2,10,12 (A-B every S-th: A-B/S)\n";
 
-struct Args {
-  io::ImportOptions opt;
-  io::GridOptions grid_opt;
-  std::string format, out, input, grid, frame_id = "gpr_array";
-  bool odometry_from_positions = false;
-};
 
 double number(const std::string& flag, const std::string& text) {
   char* end = nullptr;
@@ -71,8 +57,8 @@ double number(const std::string& flag, const std::string& text) {
   return v;
 }
 
-Args parse(int argc, char** argv) {
-  Args a;
+edenet::offline::ImportRequest parse(int argc, char** argv) {
+  edenet::offline::ImportRequest a;
   io::ImportOptions& opt = a.opt;
   bool origin = false, azimuth = false;
   for (int i = 1; i < argc; ++i) {
@@ -132,69 +118,12 @@ Args parse(int argc, char** argv) {
   return a;
 }
 
-void summary(const std::string& out, const io::GprRecording& rec) {
-  const edenet::Sweep& s0 = rec.sweeps.front();
-  std::printf("%s: %zu traces x %d channel(s) x %d samples, %.6g ns/sample, %.3f..%.3f s; %zu of %zu positions (%s, %s)"
-              "; %zu odometry samples\n",
-              out.c_str(), rec.sweeps.size(), s0.channels, s0.samples, s0.sample_interval_ns, s0.stamp,
-              rec.sweeps.back().stamp, rec.validPositions(), rec.positions.size(),
-              io::positionKindName(rec.position_kind), rec.crs.empty() ? "-" : rec.crs.c_str(), rec.odometry.size());
-}
-
-io::GprRecording importLine(const Args& a, io::Format format, const std::string& path, const io::ImportOptions& opt) {
-  io::GprRecording rec = io::importRecording(format, path, opt);
-  if (a.odometry_from_positions) io::odometryFromPositions(&rec, path);
-  return rec;
-}
-
-// Every line is read and checked first; then the bags go into a temporary folder beside
-// DIR that is renamed at the end, so a bad line leaves nothing at DIR.
-void importGrid(const Args& a) {
-  namespace fs = std::filesystem;
-  if (fs::exists(a.out)) throw std::runtime_error(a.out + ": exists already (--grid writes a new folder)");
-  const io::Format format = a.format.empty() ? io::detectGridFormat(a.grid) : io::parseFormat(a.format);
-  const std::vector<io::GridLine> lines = io::listGridLines(a.grid, format, a.opt.channel);
-  std::vector<io::GprRecording> recs;
-  std::vector<bool> reversed;
-  for (const io::GridLine& line : lines) {
-    const io::ImportOptions o = io::lineOptions(a.opt, a.grid_opt, line, a.grid);
-    recs.push_back(importLine(a, format, line.path, o));
-    reversed.push_back(o.reversed);
-  }
-  // A set written for the whole survey may name lines a partial folder lacks: said, not fatal.
-  size_t absent = 0;
-  for (int k : a.grid_opt.reversed)
-    absent += std::none_of(lines.begin(), lines.end(), [k](const io::GridLine& l) { return l.index == k; });
-  if (absent) std::fprintf(stderr, "import_gpr: --reversed-lines: %zu of the lines named are not in %s\n", absent, a.grid.c_str());
-  edenet::AtomicPath folder(a.out, edenet::AtomicPath::Kind::kDirectory);
-  const std::string& tmp = folder.temporary();
-  {
-    std::ofstream csv(tmp + "/lines.csv");
-    csv.precision(12);  // projected coordinates need their centimetres
-    csv << "line,file,bag,traces,reversed,first_x,first_y,last_x,last_y\n";
-    for (size_t l = 0; l < lines.size(); ++l) {
-      const io::GprRecording& rec = recs[l];
-      const std::string bag = lines[l].stem + ".bag";
-      edenet::offline::writeRecordingBag(tmp + "/" + bag, rec, a.frame_id);
-      const auto first = rec.positions.empty() ? io::TracePosition{} : rec.positions.front();
-      const auto last = rec.positions.empty() ? io::TracePosition{} : rec.positions.back();
-      csv << lines[l].index << "," << lines[l].path << "," << bag << "," << rec.sweeps.size() << ","
-          << (reversed[l] ? 1 : 0) << "," << first.x << "," << first.y
-          << "," << last.x << "," << last.y << "\n";
-      summary(a.out + "/" + bag, rec);
-    }
-    csv.close();
-    if (!csv) throw std::runtime_error(tmp + "/lines.csv: write failed");
-  }
-  folder.commit();
-  std::printf("%s: %zu lines (k = %d..%d)\n", a.out.c_str(), lines.size(), lines.front().index, lines.back().index);
-}
 }  // namespace
 
 int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
     if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return std::cout << kUsage, 0;
-  Args a;
+  edenet::offline::ImportRequest a;
   try {
     a = parse(argc, argv);
   } catch (const std::invalid_argument& e) {
@@ -206,10 +135,7 @@ int main(int argc, char** argv) {
       importGrid(a);
       return 0;
     }
-    const io::Format f = a.format.empty() ? io::detectFormat(a.input) : io::parseFormat(a.format);
-    const io::GprRecording rec = importLine(a, f, a.input, a.opt);
-    edenet::offline::writeRecordingBag(a.out, rec, a.frame_id);
-    summary(a.out, rec);
+    importFile(a);
     return 0;
   } catch (const std::exception& e) {  // ImportError names file, field, fault
     std::cerr << "import_gpr: " << e.what() << " (nothing written to " << a.out << ")\n";

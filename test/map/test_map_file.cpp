@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
@@ -102,7 +103,7 @@ TEST(MapFile, RoundTripIsExactAndLoadsItsIndex) {
   const DescriptorMap map = makeMap(3000, 32, 1, true);
   const std::string path = tempPath("roundtrip");
   edenet::writeMapFile(path, map);
-  const DescriptorMap back = edenet::readMapFile(path, {map.meta.weights_fingerprint, map.meta.preprocessing, 32});
+  const DescriptorMap back = edenet::readMapFile(path);
   expectSame(map, back);
   // The stored index loads over the loaded descriptors and finds an entry itself.
   edenet::DescriptorIndex index(back.descriptorData(), back.size(), back.dim, back.meta.index, back.index_blob);
@@ -113,18 +114,24 @@ TEST(MapFile, RoundTripIsExactAndLoadsItsIndex) {
   std::remove(path.c_str());
 }
 
-TEST(MapFile, RefusesMismatchedWeightsPreprocessingAndDimension) {
+// The caller's settings check (edenet::mapMismatch for the localizer) sees the file's
+// settings and descriptor size, and its answer refuses the map naming the file.
+TEST(MapFile, RefusesAMapTheSettingsCheckRejects) {
   const DescriptorMap map = makeMap(50, 8, 2, false);
   const std::string path = tempPath("mismatch");
   edenet::writeMapFile(path, map);
-  std::string e = errorOf(path, {"weights-99", "", 0});
-  EXPECT_NE(e.find("weights-2"), std::string::npos) << e;
-  EXPECT_NE(e.find("weights-99"), std::string::npos) << e;
-  e = errorOf(path, {"", "remove_dc=0", 0});
-  EXPECT_NE(e.find("preprocessing"), std::string::npos) << e;
-  e = errorOf(path, {"", "", 16});
-  EXPECT_NE(e.find("dimension 8"), std::string::npos) << e;
-  EXPECT_EQ(errorOf(path, {"weights-2", map.meta.preprocessing, 8}), "");
+  MapExpectations expect;
+  std::string seen;
+  expect.settings_check = [&](const edenet::MapMetadata& meta, int dim) {
+    seen = meta.weights_fingerprint + " " + meta.preprocessing + " " + std::to_string(dim);
+    return meta.weights_fingerprint == "weights-99" ? "" : "built with weights " + meta.weights_fingerprint;
+  };
+  const std::string e = errorOf(path, expect);
+  EXPECT_EQ(seen, "weights-2 " + map.meta.preprocessing + " 8");
+  EXPECT_NE(e.find("built with weights weights-2"), std::string::npos) << e;
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  expect.settings_check = [](const edenet::MapMetadata&, int) { return std::string(); };
+  EXPECT_EQ(errorOf(path, expect), "");
   std::remove(path.c_str());
 }
 
@@ -183,11 +190,15 @@ TEST(MapFile, KilledWriterNeverLeavesAHalfWrittenTarget) {
     usleep(std::uniform_int_distribution<int>(0, 300000)(rng));
     kill(child, SIGKILL);
     waitpid(child, nullptr, 0);
-    const std::string tmp = path + ".tmp." + std::to_string(child);
-    if (access(tmp.c_str(), F_OK) == 0) {  // killed mid-write: its temporary is left behind
-      ++interrupted;
-      std::remove(tmp.c_str());
+    // Killed mid-write: its temporary (<path>.tmp-XXXXXX, beside the target) is left behind.
+    const std::filesystem::path target(path);
+    bool left = false;
+    for (const auto& entry : std::filesystem::directory_iterator(target.parent_path())) {
+      if (entry.path().filename().string().rfind(target.filename().string() + ".tmp-", 0) != 0) continue;
+      left = true;
+      std::filesystem::remove(entry.path());
     }
+    interrupted += left;
     const DescriptorMap now = edenet::readMapFile(path);  // must verify, whatever happened
     (now.size() == old_map.size() ? saw_old : saw_new) += 1;
     EXPECT_TRUE(now.size() == old_map.size() || now.size() == new_map.size());

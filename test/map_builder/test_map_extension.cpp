@@ -5,10 +5,11 @@
 #include <stdexcept>
 
 #include "edenet_localization/offline/build_map_args.hpp"
+#include "edenet_localization/localize/compatibility.hpp"
 #include "edenet_localization/offline/map_extension.hpp"
 
 using edenet::MapMetadata;
-using edenet::offline::extensionMismatch;
+using edenet::mapMismatch;
 
 namespace {
 
@@ -37,34 +38,34 @@ std::string indexError(const std::map<std::string, std::string>& flags) {
 
 TEST(MapExtension, SameSettingsExtend) {
   MapMetadata build = metadata();
-  EXPECT_EQ(extensionMismatch(metadata(), 256, build, 256), "");
+  EXPECT_EQ(mapMismatch(metadata(), 256, build, 256, "this build"), "");
   build.utm_zone = 0;  // the build does not fix a zone: the map's is taken
-  EXPECT_EQ(extensionMismatch(metadata(), 256, build, 256), "");
+  EXPECT_EQ(mapMismatch(metadata(), 256, build, 256, "this build"), "");
 }
 
 TEST(MapExtension, EachMismatchIsNamedWithBothValues) {
   MapMetadata b = metadata();
   b.weights_fingerprint = "bb22";
-  EXPECT_EQ(extensionMismatch(metadata(), 256, b, 256),
-            "weights fingerprint: the map was built with aa11, these weights are bb22");
+  EXPECT_EQ(mapMismatch(metadata(), 256, b, 256, "this build"),
+            "weights fingerprint: the map was built with weights aa11, these weights are bb22 (rebuild the map with these weights)");
   b = metadata();
   b.preprocessing = "remove_dc=0;depth_bins=64";
-  EXPECT_EQ(extensionMismatch(metadata(), 256, b, 256),
+  EXPECT_EQ(mapMismatch(metadata(), 256, b, 256, "this build"),
             "preprocessing: the map has 'remove_dc=1;depth_bins=64', this build 'remove_dc=0;depth_bins=64'");
   b = metadata();
   b.window_length = 50;
-  EXPECT_EQ(extensionMismatch(metadata(), 256, b, 256), "window_length: the map has 100, this build 50");
+  EXPECT_EQ(mapMismatch(metadata(), 256, b, 256, "this build"), "window_length: the map has 100, this build 50");
   b = metadata();
   b.window_spacing_m = 0.1;
-  EXPECT_EQ(extensionMismatch(metadata(), 256, b, 256), "window_spacing_m: the map has 0.05, this build 0.1");
-  EXPECT_EQ(extensionMismatch(metadata(), 128, metadata(), 256),
+  EXPECT_EQ(mapMismatch(metadata(), 256, b, 256, "this build"), "window_spacing_m: the map has 0.05, this build 0.1");
+  EXPECT_EQ(mapMismatch(metadata(), 128, metadata(), 256, "this build"),
             "descriptor dimension: the map has 128, the engine produces 256");
   b = metadata();
   b.utm_zone = 18;
-  EXPECT_EQ(extensionMismatch(metadata(), 256, b, 256), "UTM zone: the map is in zone 19N, --utm-zone says 18N");
+  EXPECT_EQ(mapMismatch(metadata(), 256, b, 256, "this build"), "UTM zone: the map is in zone 19N, --utm-zone says 18N");
   b.utm_zone = 19;
   b.northern = false;
-  EXPECT_EQ(extensionMismatch(metadata(), 256, b, 256), "UTM zone: the map is in zone 19N, --utm-zone says 19S");
+  EXPECT_EQ(mapMismatch(metadata(), 256, b, 256, "this build"), "UTM zone: the map is in zone 19N, --utm-zone says 19S");
 }
 
 TEST(MapExtension, SourceIsFoundByWholeChecksumOnly) {

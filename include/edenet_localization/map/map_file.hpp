@@ -9,6 +9,7 @@
 #pragma once
 
 #include <stdexcept>
+#include <functional>
 #include <string>
 
 #include "edenet_localization/map/descriptor_map.hpp"
@@ -31,9 +32,9 @@ void writeMapFile(const std::string& path, const DescriptorMap& map);
 
 /// What the reader insists on; empty strings / zero accept anything.
 struct MapExpectations {
-  std::string weights_fingerprint;
-  std::string preprocessing;
-  int dim = 0;
+  /// Why the map's settings (and descriptor dimension) do not fit the caller, empty when
+  /// they do (edenet::mapMismatch); run once the metadata is read, before the index loads.
+  std::function<std::string(const MapMetadata& meta, int dim)> settings_check;
   /// Also load the stored search index into DescriptorMap::index (a FLANN index only),
   /// once the file's seal has been checked.
   bool load_index = false;

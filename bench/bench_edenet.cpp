@@ -14,12 +14,12 @@
 #include <vector>
 
 #include "edenet_localization/model/edenet.hpp"
-#include "weights_fixture.hpp"
+#include "edenet_localization/model/random_weights.hpp"
 
 namespace {
 
 edenet::EdenetArch defaultArch() {
-  edenet::EdenetArch a = edenet::test::smallArch("gabor", true, 2);
+  edenet::EdenetArch a = edenet::random_weights::smallArch("gabor", true, 2);
   a.descriptor_dim = 256;  // = scripts/edenet/config.py defaults
   return a;
 }
@@ -27,7 +27,7 @@ edenet::EdenetArch defaultArch() {
 edenet::WeightsFile benchWeights() {
   const char* path = std::getenv("EDENET_BENCH_WEIGHTS");
   if (path && *path) return edenet::readWeightsFile(path);
-  return edenet::parseWeightsFile("random default", edenet::test::randomWeightsBytes(defaultArch(), 1));
+  return edenet::parseWeightsFile("random default", edenet::random_weights::randomWeightsBytes(defaultArch(), 1));
 }
 
 struct Setup {

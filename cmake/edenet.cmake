@@ -19,7 +19,6 @@ install(TARGETS edenet_forward RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINAT
 
 if(benchmark_FOUND)
   add_executable(bench_edenet EXCLUDE_FROM_ALL bench/bench_edenet.cpp)
-  target_include_directories(bench_edenet PRIVATE test/model)  # the random-weights fixture
   target_link_libraries(bench_edenet edenet_model benchmark::benchmark)
   add_dependencies(benchmarks bench_edenet)
 endif()

@@ -6,7 +6,9 @@
 #  3. start a private roscore and the localizer nodelet from the shipped launch file;
 #  4. play the rainy query bag at its real rate, score the localizer's output against
 #     the bag's ground truth (scripts/localization_monitor.py, which also writes the
-#     outputs as a CSV that scripts/score_replay.py scores again) and summarise diagnostics.
+#     outputs as a CSV that scripts/score_replay.py scores again and draws: the estimated
+#     trajectory against the truth coloured by error, and the error over time, as a PNG)
+#     and summarise diagnostics.
 # Usage: scripts/demo.sh [build_dir]
 set -euo pipefail
 BUILD=$(cd "${1:-build}" && pwd)
@@ -40,6 +42,8 @@ for _ in $(seq 100); do
   sleep 0.2
 done
 "$ENV" rosparam get /rosdistro >/dev/null 2>&1 || { echo "roscore did not come up (see $DEMO/roscore.log)" >&2; exit 1; }
+# ROS time follows the bag (rosbag play --clock), as a replay into a running stack should.
+"$ENV" rosparam set use_sim_time true
 
 echo "== roslaunch edenet_localization localizer.launch map:=$MAP (nodelet in its own manager)"
 "$ENV" roslaunch edenet_localization localizer.launch map:="$MAP" scan_topic:=/gpr/scan odom_topic:=/odom \
@@ -53,10 +57,11 @@ diag=$!
 sleep 3
 
 echo "== rosbag play $RUNS/query_rainy.bag (rainy, lane offset 0.2 m, consumer GPS unused)"
-"$ENV" rosbag play --quiet --delay 2 "$RUNS/query_rainy.bag"  # --delay: subscribers connect first
+"$ENV" rosbag play --quiet --clock --delay 2 "$RUNS/query_rainy.bag"  # --delay: subscribers connect first
 wait $score || { cat "$DEMO/score.txt"; echo "demo FAILED: no localization output (see $DEMO/localizer.log)" >&2; exit 1; }
 wait $diag || true
 echo "== localization against ground truth (the outputs: $DEMO/outputs.csv; scripts/score_replay.py scores such a file)"
 cat "$DEMO/score.txt"
+"$ENV" /usr/bin/python3 "$ROOT/scripts/score_replay.py" "$DEMO/outputs.csv" --png "$DEMO/trajectory.png" | tail -1
 echo "== localizer diagnostics"
 cat "$DEMO/diagnostics.txt"

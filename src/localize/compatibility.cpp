@@ -33,7 +33,7 @@ std::string mapMismatch(const MapMetadata& map, int map_dim, const MapMetadata& 
   std::ostringstream s;
   s.precision(10);  // enough to tell settings apart, short enough to read
   if (map.weights_fingerprint != expected.weights_fingerprint) {
-    s << "weights fingerprint: the map was built with weights " << map.weights_fingerprint << ", these weights are "
+    s << "weights fingerprint: the map was built with " << map.weights_fingerprint << ", these weights are "
       << expected.weights_fingerprint << " (rebuild the map with these weights)";
   } else if (map.preprocessing != expected.preprocessing) {
     s << "preprocessing: the map has '" << map.preprocessing << "', " << user << " '" << expected.preprocessing << "'";

@@ -8,6 +8,11 @@
 namespace edenet::node {
 namespace {
 
+// A sweep stamped this far from the node's clock is not a late sweep but a clock setup
+// problem (a bag played without use_sim_time, an array with an unset clock): outputs and
+// tf then carry stamps no tf consumer can use.
+constexpr double kStampFarFromNowS = 10.0;
+
 std::unique_ptr<edenet::Localizer> makeLocalizer(const edenet::LocalizerConfig& params, std::string* weights_id) {
   edenet::LocalizerModel model = edenet::loadLocalizerModel(params);
   *weights_id = edenet::toHex(model.weights.fingerprint);
@@ -193,7 +198,8 @@ void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& st
   }
   const double silence = received > 0 ? now - last_receipt_wall_ : INFINITY;
   status.add("seconds since last sweep", silence);
-  if (received > 0) status.add("last sweep age (s)", ros::Time::now().toSec() - last_stamp_);
+  const double stamp_age = ros::Time::now().toSec() - last_stamp_;
+  if (received > 0) status.add("last sweep age (s)", stamp_age);
   {
     std::lock_guard<std::mutex> lock(messages_mutex_);
     if (!last_reject_message_.empty()) status.add("last rejection", last_reject_message_);
@@ -225,6 +231,10 @@ void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& st
   } else if (recent_rejected > 0) {
     status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%lu sweeps rejected",
                     static_cast<unsigned long>(recent_rejected));
+  } else if (accepted_ > 0 && std::fabs(stamp_age) > kStampFarFromNowS) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "sweep stamps are %.0f s from %s%s", stamp_age,
+                    ros::Time::isSimTime() ? "the simulated clock" : "now",
+                    ros::Time::isSimTime() ? "" : " (a bag replay? set use_sim_time and play it with --clock)");
   } else if (params_.gps_prior.enabled && fix_age > params_.gps_prior.max_age_s) {
     status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "no usable GPS fix for %.1f s (the prior is off)",
                     fix_age);

@@ -2,6 +2,7 @@
 // of mistake is named with its file, line or key.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "edenet_localization/core/flat_yaml.hpp"
@@ -161,4 +162,25 @@ TEST(FlatYaml, ShippedCmuOverlayAppliesToTheShippedConfig) {
   ParamReader p(y);
   edenet::readLocalizerConfig(p);
   p.rejectUnknownKeys();
+}
+
+// Every shipped file in config/ is either the full configuration or an overlay of it, and
+// each overlay applied over it gives a valid configuration (no stale or misspelt key).
+TEST(FlatYaml, EveryShippedOverlayAppliesToTheShippedConfig) {
+  const std::string dir = std::string(EDENET_SOURCE_DIR) + "/config";
+  int overlays = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml" || entry.path().filename() == "localizer.yaml") continue;
+    FlatYaml y = FlatYaml::load(dir + "/localizer.yaml");
+    const FlatYaml overlay = FlatYaml::load(entry.path().string());
+    for (const std::string& key : overlay.keys()) EXPECT_TRUE(y.has(key)) << entry.path() << ": " << key;
+    y.overlay(overlay);
+    ParamReader p(y);
+    EXPECT_NO_THROW({
+      edenet::readLocalizerConfig(p);
+      p.rejectUnknownKeys();
+    }) << entry.path();
+    ++overlays;
+  }
+  EXPECT_GE(overlays, 2);  // localizer_cmu.yaml, localizer_real.yaml
 }

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "../io/format_writers.hpp"
-#include "../model/weights_fixture.hpp"
+#include "edenet_localization/model/random_weights.hpp"
 #include "edenet_localization/map/descriptor_index.hpp"
 #include "edenet_localization/map/map_file.hpp"
 
@@ -96,11 +96,11 @@ int main(int argc, char** argv) {
   edenet::test::TempDir tmp;
 
   const edenet::EdenetArch arch = [] {
-    edenet::EdenetArch a = edenet::test::smallArch();
+    edenet::EdenetArch a = edenet::random_weights::smallArch();
     a.descriptor_dim = 8;
     return a;
   }();
-  const auto w = edenet::test::randomWeightsBytes(arch, 1);
+  const auto w = edenet::random_weights::randomWeightsBytes(arch, 1);
   put("weights", "small", std::string(w.begin(), w.end()));
 
   put("map", "kdtree", mapSeed("kdtree", tmp.file("kdtree.h5")));

@@ -47,7 +47,7 @@ TEST(MapExtension, EachMismatchIsNamedWithBothValues) {
   MapMetadata b = metadata();
   b.weights_fingerprint = "bb22";
   EXPECT_EQ(mapMismatch(metadata(), 256, b, 256, "this build"),
-            "weights fingerprint: the map was built with weights aa11, these weights are bb22 (rebuild the map with these weights)");
+            "weights fingerprint: the map was built with aa11, these weights are bb22 (rebuild the map with these weights)");
   b = metadata();
   b.preprocessing = "remove_dc=0;depth_bins=64";
   EXPECT_EQ(mapMismatch(metadata(), 256, b, 256, "this build"),

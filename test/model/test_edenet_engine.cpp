@@ -8,7 +8,7 @@
 
 #include "edenet_localization/core/rolling_window.hpp"
 #include "edenet_localization/model/edenet.hpp"
-#include "weights_fixture.hpp"
+#include "edenet_localization/model/random_weights.hpp"
 
 namespace {
 
@@ -37,7 +37,7 @@ double maxAbsDiff(const std::vector<float>& x, const std::vector<float>& y) {
 }
 
 void expectIncrementalEqualsFull(const edenet::EdenetArch& a, edenet::Normalization norm, int pushes) {
-  const auto bytes = edenet::test::encodeWeights(a, edenet::test::randomTensors(a, 11), 1,
+  const auto bytes = edenet::random_weights::encodeWeights(a, edenet::random_weights::randomTensors(a, 11), 1,
                                                 edenet::normalizationName(norm));
   const auto w = edenet::parseWeightsFile("fixture", bytes);
   edenet::EdenetEngine incremental(w, requestFor(a)), full(w, requestFor(a));
@@ -70,31 +70,31 @@ void expectIncrementalEqualsFull(const edenet::EdenetArch& a, edenet::Normalizat
 }  // namespace
 
 TEST(EdenetEngine, IncrementalEqualsFullGabor) {
-  expectIncrementalEqualsFull(edenet::test::smallArch("gabor", true, 2), edenet::Normalization::kZScore, 130);
+  expectIncrementalEqualsFull(edenet::random_weights::smallArch("gabor", true, 2), edenet::Normalization::kZScore, 130);
 }
 
 TEST(EdenetEngine, IncrementalEqualsFullPlainConv) {
   // Free kernels are not zero-DC: the z-score offset term is non-zero and must be exact.
-  expectIncrementalEqualsFull(edenet::test::smallArch("conv", true, 2), edenet::Normalization::kZScore, 127);
+  expectIncrementalEqualsFull(edenet::random_weights::smallArch("conv", true, 2), edenet::Normalization::kZScore, 127);
 }
 
 TEST(EdenetEngine, IncrementalEqualsFullNoDaaNoPoolingNoNormalisation) {
-  auto a = edenet::test::smallArch("gabor", false, 1);
+  auto a = edenet::random_weights::smallArch("gabor", false, 1);
   a.pool_depth = 1;
   a.si_kernel1 = 3;
   expectIncrementalEqualsFull(a, edenet::Normalization::kNone, 106);
 }
 
 TEST(EdenetEngine, IncrementalEqualsFullTimePoolingFour) {
-  auto a = edenet::test::smallArch("conv", true, 4);
+  auto a = edenet::random_weights::smallArch("conv", true, 4);
   a.kernel_sizes = {7, 3};
   a.daa_squeeze = "mean";
   expectIncrementalEqualsFull(a, edenet::Normalization::kZScore, 113);
 }
 
 TEST(EdenetEngine, ResetStartsOver) {
-  const auto a = edenet::test::smallArch();
-  const auto w = edenet::parseWeightsFile("fixture", edenet::test::randomWeightsBytes(a, 12));
+  const auto a = edenet::random_weights::smallArch();
+  const auto w = edenet::parseWeightsFile("fixture", edenet::random_weights::randomWeightsBytes(a, 12));
   edenet::EdenetEngine e(w, requestFor(a));
   std::mt19937 rng(1);
   std::vector<std::vector<float>> cols;
@@ -110,8 +110,8 @@ TEST(EdenetEngine, ResetStartsOver) {
 
 TEST(EdenetEngine, ZScoreMakesDescriptorInvariantToOffsetAndGain) {
   // Known answer: with z-score normalisation, a * x + b (a > 0) gives the same window.
-  const auto a = edenet::test::smallArch("conv");
-  const auto w = edenet::parseWeightsFile("fixture", edenet::test::randomWeightsBytes(a, 13));
+  const auto a = edenet::random_weights::smallArch("conv");
+  const auto w = edenet::parseWeightsFile("fixture", edenet::random_weights::randomWeightsBytes(a, 13));
   edenet::EdenetEngine e1(w, requestFor(a)), e2(w, requestFor(a));
   std::mt19937 rng(2);
   std::vector<float> d1(a.descriptor_dim), d2(a.descriptor_dim);
@@ -126,7 +126,7 @@ TEST(EdenetEngine, ZScoreMakesDescriptorInvariantToOffsetAndGain) {
 
 TEST(EdenetMacs, DefaultArchitectureMatchesThePythonCount) {
   // scripts/edenet/macs.py count_macs(EdenetConfig()) (also asserted in test_edenet_model.py).
-  auto a = edenet::test::smallArch();
+  auto a = edenet::random_weights::smallArch();
   a.descriptor_dim = 256;
   const edenet::EdenetMacs m = edenet::countMacs(a);
   EXPECT_EQ(m.window, 7993472);

@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "edenet_localization/model/edenet.hpp"
-#include "weights_fixture.hpp"
+#include "edenet_localization/model/random_weights.hpp"
 
 namespace {
 
@@ -16,7 +16,7 @@ const char* kName = "fixture.edenet";
 
 // A small aggregation layer keeps the file (and the per-case SHA-256) small: ~90 kB.
 edenet::EdenetArch fileArch() {
-  edenet::EdenetArch a = edenet::test::smallArch();
+  edenet::EdenetArch a = edenet::random_weights::smallArch();
   a.descriptor_dim = 8;
   return a;
 }
@@ -36,8 +36,8 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 
 TEST(WeightsFile, ValidFileParses) {
   const auto a = fileArch();
-  const auto tensors = edenet::test::randomTensors(a, 1);
-  const auto bytes = edenet::test::encodeWeights(a, tensors);
+  const auto tensors = edenet::random_weights::randomTensors(a, 1);
+  const auto bytes = edenet::random_weights::encodeWeights(a, tensors);
   const edenet::WeightsFile w = edenet::parseWeightsFile(kName, bytes);
   EXPECT_EQ(w.version, 1u);
   EXPECT_EQ(w.arch.kernel_sizes, a.kernel_sizes);
@@ -51,7 +51,7 @@ TEST(WeightsFile, ValidFileParses) {
 }
 
 TEST(WeightsFile, TruncatedAnywhereIsRefused) {
-  const auto bytes = edenet::test::randomWeightsBytes(fileArch(), 2);
+  const auto bytes = edenet::random_weights::randomWeightsBytes(fileArch(), 2);
   int checked = 0;
   for (std::size_t len = 0; len < bytes.size(); len += (len < 4096 ? 1 : 997)) {
     const std::string e = errorOf(std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + len));
@@ -64,7 +64,7 @@ TEST(WeightsFile, TruncatedAnywhereIsRefused) {
 }
 
 TEST(WeightsFile, FlippedByteAnywhereIsRefused) {
-  const auto bytes = edenet::test::randomWeightsBytes(fileArch(), 3);
+  const auto bytes = edenet::random_weights::randomWeightsBytes(fileArch(), 3);
   const std::size_t header_end = 16 + (bytes[12] | (bytes[13] << 8) | (bytes[14] << 16) | (bytes[15] << 24));
   for (std::size_t pos = 0; pos < bytes.size(); pos += (pos < header_end ? 1 : 331)) {
     for (std::uint8_t mask : {0x01, 0x80}) {
@@ -81,27 +81,27 @@ TEST(WeightsFile, FlippedByteAnywhereIsRefused) {
 }
 
 TEST(WeightsFile, TrailingBytesAreRefused) {
-  auto bytes = edenet::test::randomWeightsBytes(fileArch(), 4);
+  auto bytes = edenet::random_weights::randomWeightsBytes(fileArch(), 4);
   bytes.push_back(0);
   EXPECT_TRUE(contains(errorOf(bytes), "trailing")) << errorOf(bytes);
 }
 
 TEST(WeightsFile, WrongVersionIsRefused) {
   const auto a = fileArch();
-  const std::string e = errorOf(edenet::test::encodeWeights(a, edenet::test::randomTensors(a, 5), 2));
+  const std::string e = errorOf(edenet::random_weights::encodeWeights(a, edenet::random_weights::randomTensors(a, 5), 2));
   EXPECT_TRUE(contains(e, "format version 2") && contains(e, "supports 1")) << e;
 }
 
 TEST(WeightsFile, TensorShapeDisagreeingWithArchIsRefused) {
   const auto a = fileArch();
-  auto tensors = edenet::test::randomTensors(a, 6);
+  auto tensors = edenet::random_weights::randomTensors(a, 6);
   for (auto& [name, t] : tensors) {
     if (name == "bank0.mix") {
       t.shape = {16, 5};
       t.data.resize(80);
     }
   }
-  const std::string e = errorOf(edenet::test::encodeWeights(a, tensors));
+  const std::string e = errorOf(edenet::random_weights::encodeWeights(a, tensors));
   EXPECT_TRUE(contains(e, "'bank0.mix' has shape [ 16 5 ]") && contains(e, "[ 16 4 ]")) << e;
 }
 
@@ -109,21 +109,21 @@ TEST(WeightsFile, TensorShapeDisagreeingWithArchIsRefused) {
 // training) were accepted and gave degenerate descriptors (~1e-36): refused by name.
 TEST(WeightsFile, AbsurdWeightValuesAreRefused) {
   const auto a = fileArch();
-  auto largest = [](edenet::test::NamedTensors& t) {
+  auto largest = [](edenet::random_weights::NamedTensors& t) {
     return std::max_element(t.begin(), t.end(), [](const auto& x, const auto& y) {
       return x.second.data.size() < y.second.data.size();
     });
   };
   for (const float absurd : {3e38f, -3e38f, 2e4f}) {
-    auto tensors = edenet::test::randomTensors(a, 7);
+    auto tensors = edenet::random_weights::randomTensors(a, 7);
     const auto t = largest(tensors);
     t->second.data[3] = absurd;
-    const std::string e = errorOf(edenet::test::encodeWeights(a, tensors));
+    const std::string e = errorOf(edenet::random_weights::encodeWeights(a, tensors));
     EXPECT_TRUE(contains(e, "tensor '" + t->first + "'") && contains(e, "outside +-")) << absurd << ": " << e;
   }
-  auto tensors = edenet::test::randomTensors(a, 7);
+  auto tensors = edenet::random_weights::randomTensors(a, 7);
   largest(tensors)->second.data[3] = 9e3f;  // large but possible
-  EXPECT_EQ(errorOf(edenet::test::encodeWeights(a, tensors)), "");
+  EXPECT_EQ(errorOf(edenet::random_weights::encodeWeights(a, tensors)), "");
 }
 
 TEST(WeightsFile, MissingFileIsNamed) {
@@ -136,7 +136,7 @@ TEST(WeightsFile, MissingFileIsNamed) {
 }
 
 TEST(WeightsFile, ReadFromDiskEqualsParse) {
-  const auto bytes = edenet::test::randomWeightsBytes(fileArch(), 7);
+  const auto bytes = edenet::random_weights::randomWeightsBytes(fileArch(), 7);
   const std::string path = ::testing::TempDir() + "edenet_fixture.bin";
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   EXPECT_EQ(edenet::readWeightsFile(path).fingerprint, edenet::parseWeightsFile(kName, bytes).fingerprint);
@@ -144,7 +144,7 @@ TEST(WeightsFile, ReadFromDiskEqualsParse) {
 }
 
 TEST(EngineRequest, MismatchesAreRefusedByName) {
-  const auto w = edenet::parseWeightsFile(kName, edenet::test::randomWeightsBytes(fileArch(), 8));
+  const auto w = edenet::parseWeightsFile(kName, edenet::random_weights::randomWeightsBytes(fileArch(), 8));
   auto refusal = [&](edenet::EngineRequest r) -> std::string {
     try {
       edenet::EdenetEngine engine(w, r);

@@ -67,12 +67,16 @@ def test_the_csv_is_the_online_metrics_schema_and_scores(survey):
     with open(out) as f:
         assert next(csv.reader(f)) == list(online_metrics.COLUMNS)
     summary = survey / "summary.json"
+    figure = survey / "replay.png"
     r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "score_replay.py"), str(out),
-                        "--json", str(summary)], capture_output=True, text=True)
+                        "--json", str(summary), "--png", str(figure)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     s = json.load(open(summary))
     assert s["outputs"] > 1000 and s["fraction_localized"] >= 0.9 and s["error_p50_m"] < 1.0, r.stdout
     assert "error while tracking" in r.stdout
+    with open(figure, "rb") as f:  # the demo's picture: a PNG, two panels' worth of pixels
+        head = f.read(24)
+    assert head[:8] == b"\x89PNG\r\n\x1a\n" and int.from_bytes(head[16:20], "big") > 800, head
 
 
 def test_a_map_from_other_weights_or_no_map_is_refused_and_writes_nothing(survey):
@@ -80,7 +84,7 @@ def test_a_map_from_other_weights_or_no_map_is_refused_and_writes_nothing(survey
     r = run("localize_bag", "--map", str(survey / "map.h5"), "--weights", OTHER_WEIGHTS,
             "--bag", str(survey / "query.bag"), "--out", str(out), "--quiet")
     assert r.returncode == 1
-    assert "built with weights" in r.stderr and "rebuild the map" in r.stderr, r.stderr
+    assert "the map was built with" in r.stderr and "rebuild the map" in r.stderr, r.stderr
     r = run("localize_bag", "--weights", WEIGHTS, "--bag", str(survey / "query.bag"), "--out", str(out), "--quiet")
     assert r.returncode == 1 and "parameter map is empty" in r.stderr, r.stderr
     r = run("localize_bag", "--map", str(survey / "map.h5"), "--bag", str(survey / "query.bag"), "--out", str(out),
@@ -123,13 +127,14 @@ def test_the_running_nodelet_and_localize_bag_give_the_same_outputs(survey):
     r = run("localize_bag", "--map", str(survey / "map.h5"), "--bag", str(survey / "query.bag"), "--out", str(bag_csv),
             "--quiet")
     assert r.returncode == 0, r.stderr
-    # The stamp to the microsecond (the node's passes through ros::Time's nanoseconds and
-    # may print one microsecond off); every other column as printed.
+    # Every column as printed but the stamp, which matches to 2 microseconds (the node's
+    # passes through ros::Time's nanoseconds and may print one microsecond off).
     same = ("status", "easting", "northing", "confidence", "stddev_m", "map_entry")
-    node = [(round(float(row["stamp"]), 5),) + tuple(row[k] for k in same) for row in csv.DictReader(open(node_csv))]
-    bag = [(round(float(row["stamp"]), 5),) + tuple(row[k] for k in same) for row in csv.DictReader(open(bag_csv))]
-    assert len(bag) > 1000
-    assert node == bag, next(((i, a, b) for i, (a, b) in enumerate(zip(node, bag)) if a != b), (len(node), len(bag)))
+    node = list(csv.DictReader(open(node_csv)))
+    bag = list(csv.DictReader(open(bag_csv)))
+    assert len(bag) > 1000 and len(node) == len(bag), (len(node), len(bag))
+    for i, (a, b) in enumerate(zip(node, bag)):
+        assert abs(float(a["stamp"]) - float(b["stamp"])) <= 2e-6 and all(a[k] == b[k] for k in same), (i, a, b)
 
 
 def test_the_gps_prior_works_offline(survey):

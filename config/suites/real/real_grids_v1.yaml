@@ -38,8 +38,7 @@ sites:
     line_spacing_m: 0.2      # line k at y = 0.2 (k - 1)
     train: [1, 24]
     test: [25, 40]
-    import: null
-    needs: the ImpulseRadar .iprh/.iprb reader of import_gpr (not merged yet)
+    import: import_gpr --out {out} {input} --positions {positions} --odometry-from-positions --trace-rate 10
     map_stride_m: 0.037
     sets: [window_spacing_m=0.02, window_length=100]
   flagogna:
@@ -79,7 +78,7 @@ methods:
   - {label: ncc_abs, config: real}
   - {label: dec, config: real}
   - {label: edenet_cmu, weights: config/weights/edenet_cmu_v1.edenet, config: shipped}
-  # EDENet trained on the train lines of the sites (docs/edenet.md, "Real grids"; the
-  # training writes train_runs/, not part of the repository); skipped while absent.
-  - {label: edenet_real, weights: train_runs/edenet_real_v1.edenet, config: real,
+  # EDENet trained on the train lines of the sites (docs/edenet.md, "Real grids"; kept with
+  # its checkpoint in training/, not shipped); skipped while absent.
+  - {label: edenet_real, weights: training/edenet_real_v1/edenet_real_v1.edenet, config: real,
      sets: [window_spacing_m=0.05, window_length=100]}

@@ -116,3 +116,38 @@ def confidence_vs_error(path, series, xlabel="confidence", title="online output:
     cal.set_title("calibration")
     cal.legend(fontsize=7)
     _save(fig, path)
+
+
+def replay(path, cols, title, clip_m=10.0):
+    """One replay (online_metrics columns): the estimates over the true track, coloured by
+    their error (clipped at clip_m), and the error over time with the filter's status."""
+    t = cols["stamp"] - cols["stamp"][0]
+    truth = np.stack([cols["truth_easting"], cols["truth_northing"]], axis=1)
+    est = np.stack([cols["easting"], cols["northing"]], axis=1)
+    err = cols["error_m"]
+    known = np.isfinite(truth).all(axis=1)
+    origin = truth[known].min(axis=0) if known.any() else est.min(axis=0)
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(12.5, 4.8), gridspec_kw={"width_ratios": [1.1, 1]})
+    ax.plot(*(truth[known] - origin).T, "-", color="0.55", lw=1.2, label="truth")
+    order = np.argsort(-np.nan_to_num(err, nan=clip_m))
+    sc = ax.scatter(*(est[order] - origin).T, c=np.minimum(np.nan_to_num(err[order], nan=clip_m), clip_m), s=6,
+                    cmap="viridis_r", vmin=0, vmax=clip_m, label="estimate")
+    fig.colorbar(sc, ax=ax, label=f"error (m, clipped at {clip_m:g})")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("easting - min (m)")
+    ax.set_ylabel("northing - min (m)")
+    ax.legend(fontsize=8, loc="best")
+    ax.set_title("estimated trajectory against the truth")
+    colours = {"TRACKING": "tab:green", "RELOCALIZING": "tab:orange", "LOST": "tab:red", "INITIALIZING": "0.5"}
+    for status, colour in colours.items():
+        sel = cols["status"] == status
+        if sel.any():
+            bx.scatter(t[sel], err[sel], s=3, color=colour, label=status.lower())
+    bx.set_yscale("symlog", linthresh=1.0)
+    bx.set_xlabel("time since the first output (s)")
+    bx.set_ylabel("error (m)")
+    bx.grid(alpha=0.3)
+    bx.legend(fontsize=8, markerscale=3)
+    bx.set_title("error over time, by status")
+    fig.suptitle(title)
+    _save(fig, path)

@@ -1,5 +1,6 @@
-// Test fixture: random-weight EDENet files in format version 1, written independently
-// of the Python writer (so the C++ tests also pin the format as docs/edenet.md states it).
+// Random-weight EDENet files of any architecture in format version 1, for the tests, the
+// engine benchmark and the fuzz seeds. Written independently of the Python writer, so the
+// C++ tests also pin the format as docs/edenet.md states it.
 #pragma once
 
 #include <cmath>
@@ -14,7 +15,7 @@
 #include "edenet_localization/util/sha256.hpp"
 #include "edenet_localization/model/weights_file.hpp"
 
-namespace edenet::test {
+namespace edenet::random_weights {
 
 inline edenet::EdenetArch smallArch(const std::string& filter = "gabor", bool daa = true, int pool_time = 2) {
   edenet::EdenetArch a;
@@ -114,4 +115,4 @@ inline std::vector<std::uint8_t> randomWeightsBytes(const edenet::EdenetArch& a,
   return encodeWeights(a, randomTensors(a, seed));
 }
 
-}  // namespace edenet::test
+}  // namespace edenet::random_weights

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Watches the localizer's /diagnostics during a replay and prints what it saw.
 
-Ends when the input has gone silent after data arrived (the bag finished), or after
---timeout seconds. Exit status 1 when no sweep was ever accepted.
+Ends when the input has gone silent after data arrived (the bag finished: the localizer
+reports the silence, or, on a bag's clock (use_sim_time), its diagnostics stop with the
+clock), or after --timeout seconds. Exit status 1 when no sweep was ever accepted.
 Usage: diagnostics_summary.py [--node localizer] [--timeout 300]
 """
 import argparse
@@ -22,8 +23,10 @@ class Watcher:
         self.latest = {}
         self.rates = []
         self.full_since = None
+        self.last_wall = None  # wall time of the last diagnostics message
 
     def callback(self, msg):
+        self.last_wall = time.time()
         for status in msg.status:
             if not status.name.startswith(self.node + ": "):
                 continue
@@ -36,10 +39,11 @@ class Watcher:
     def value(self, status_name, key, default="n/a"):
         return self.latest.get(status_name, (None, {}))[1].get(key, default)
 
-    def silent_after_data(self):
+    def silent_after_data(self, quiet_s=3.0):
         entry = self.latest.get("GPR input")
-        return (entry is not None and float(entry[1].get("received", 0)) > 0
-                and entry[0].level == DiagnosticStatus.ERROR)
+        if entry is None or float(entry[1].get("received", 0)) <= 0:
+            return False
+        return entry[0].level == DiagnosticStatus.ERROR or time.time() - self.last_wall > quiet_s
 
 
 def main():

@@ -36,11 +36,17 @@ sites:
     file: jhunziker_GPR_SEAL/beach/beach_{line:04d}_0.iprh
     step_m: 0.018325
     line_spacing_m: 0.2      # line k at y = 0.2 (k - 1)
+    first_line: 1
     train: [1, 24]
     test: [25, 40]
-    import: import_gpr --out {out} {input} --positions {positions} --odometry-from-positions --trace-rate 10
+    # Wheel-triggered: the file's own distance is the odometry.
+    import: import_gpr --out {out} {input} --positions {positions} --trace-rate 10
     map_stride_m: 0.037
-    sets: [window_spacing_m=0.02, window_length=100]
+    # Chosen on the train lines (NCC R@1 at 0.5 m): 3 m windows (1 / 2 / 3 m: 0.45 / 0.59 /
+    # 0.71 with the overlay); this 300 MHz antenna wants the shipped depth gain back (cap 3x
+    # -> 100x: 0.71 -> 0.84), a 3 m mean-trace removal (0.87) and the crop at 60 ns of its
+    # 110 ns (0.88); dewow off 0.70, gain off 0.55, background 6 m 0.75.
+    sets: [window_spacing_m=0.02, window_length=150, gain_max=100, background_window=150, crop_end_ns=60]
   flagogna:
     title: RGPR flagogna (pulseEKKO 100 MHz, 0.25 m lines, 0.25 m step, 3 days)
     file: emanuelhuber_RGPR_develop/flagogna_raw/XLINE{line:03d}.DT1
@@ -73,7 +79,7 @@ methods:
   - {label: ncc, config: real}
   # the same NCC with the reference's windows (2 m GPR-O, 5 m flagogna), to set beside it
   - {label: ncc_refwin, method: ncc, config: real,
-     site_sets: {gpr-o: [window_length=40], flagogna: [window_length=20], gpr-seal: []}}
+     site_sets: {gpr-o: [window_length=40], flagogna: [window_length=20], gpr-seal: [window_length=100]}}
   # |r|: cross-day neighbours on flagogna are polarity-inverted (docs/evaluation.md)
   - {label: ncc_abs, config: real}
   - {label: dec, config: real}

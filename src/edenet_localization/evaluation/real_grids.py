@@ -125,8 +125,15 @@ def reversed_copy(path, folder):
 
 
 def trace_count(path):
-    """Traces of a DT1: file size / (128 + 2 samples), samples from the first trace header."""
+    """Traces of a line file: an ImpulseRadar .iprh says them (LAST TRACE); a DT1 is file
+    size / (128 + 2 samples), samples from the first trace header."""
     import numpy as np
+    if path.endswith(".iprh"):
+        with open(path, errors="replace") as f:
+            for line in f:
+                if line.startswith("LAST TRACE:"):
+                    return int(line.split(":", 1)[1])
+        raise ValueError(f"{path}: no LAST TRACE in the header")
     with open(path, "rb") as f:
         head = np.frombuffer(f.read(128), np.float32)
     return os.path.getsize(path) // (128 + 2 * int(head[2]))

@@ -23,12 +23,12 @@ endif()
 
 set(CATKIN_DEPS
   roscpp roslib nodelet pluginlib rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
-  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_eigen tf2_geometry_msgs
+  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs
   message_generation)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(flann REQUIRED)
+find_package(Boost REQUIRED COMPONENTS program_options)  # the tools' command lines
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 
@@ -41,10 +41,16 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES edenet_util edenet_core edenet_geo edenet_map edenet_model edenet_localize edenet_ros edenet_offline
+  LIBRARIES edenet_util edenet_core edenet_geo edenet_map edenet_model edenet_io edenet_sim edenet_localize edenet_ros
+            edenet_offline
   CATKIN_DEPENDS roscpp nodelet rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
                  diagnostic_msgs diagnostic_updater tf2 tf2_ros message_runtime
   DEPENDS EIGEN3)
+
+# Installed binaries find the package's libraries beside them (lib/) or one folder up (the
+# tools in lib/edenet_localization/) without LD_LIBRARY_PATH, wherever the install space
+# is put (DESTDIR staging, a copied tree).
+set(CMAKE_INSTALL_RPATH "$ORIGIN:$ORIGIN/..")
 
 # ---- ROS-free utilities: SHA-256, atomic outputs, progress bar ------------------------
 add_library(edenet_util
@@ -110,6 +116,7 @@ add_dependencies(edenet_ros ${PROJECT_NAME}_generate_messages_cpp)
 # ---- Offline layer: what the tools share (bags in and out, configuration, replay, map
 # building); each file in src/tools is a main() over it -------------------------------
 add_library(edenet_offline
+  src/offline/tool_options.cpp
   src/offline/tool_common.cpp
   src/offline/survey_bag.cpp
   src/offline/bag_validator.cpp
@@ -123,7 +130,7 @@ add_library(edenet_offline
   src/offline/build_map_args.cpp
   src/offline/sim_args.cpp
   src/offline/sim_bag_writer.cpp)
-target_link_libraries(edenet_offline edenet_ros edenet_io edenet_sim edenet_map edenet_model)
+target_link_libraries(edenet_offline edenet_ros edenet_io edenet_sim edenet_map edenet_model Boost::program_options)
 add_executable(export_windows src/tools/export_windows.cpp)
 target_link_libraries(export_windows edenet_offline)
 add_executable(localize_bag src/tools/localize_bag.cpp)  # the online localizer, replayed offline

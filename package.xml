@@ -15,8 +15,10 @@
   <build_depend>message_generation</build_depend>
   <exec_depend>message_runtime</exec_depend>
 
+  <!-- rosdep keys of rosdistro's base.yaml / python.yaml (test/python/test_package_deps.py
+       holds each one used and each use declared). -->
   <depend>roscpp</depend>
-  <depend>roslib</depend>
+  <depend>roslib</depend>  <!-- ros/package.h: the package's folder at run time -->
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>rosbag</depend>
@@ -28,19 +30,24 @@
   <depend>diagnostic_updater</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
-  <depend>tf2_eigen</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>eigen</depend>
-  <depend>libopencv-dev</depend>
-  <depend>flann</depend>
-  <depend>geographiclib</depend>
-  <depend>hdf5</depend>
+  <depend>boost</depend>  <!-- program_options: the tools' command lines -->
+  <depend>libflann-dev</depend>
+  <depend>libgeographic-dev</depend>
+  <depend>libhdf5-dev</depend>
 
-  <exec_depend>tf2_msgs</exec_depend>  <!-- Python: the localization monitor reads /tf -->
+  <!-- The Python package and tools, and the launch files. PyTorch (training, the parity
+       tests) has no rosdep key: install it from the distribution (Debian: python3-torch,
+       which scripts/install_deps.sh does) or with pip. -->
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>  <!-- the localization monitor reads /tf -->
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-h5py</exec_depend>
-  <exec_depend>python3-torch</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>

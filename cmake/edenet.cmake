@@ -11,7 +11,7 @@ add_library(edenet_model
 target_link_libraries(edenet_model edenet_core)
 
 add_executable(edenet_forward src/tools/edenet_forward.cpp)
-target_link_libraries(edenet_forward edenet_model)
+target_link_libraries(edenet_forward edenet_offline)  # the model, and the tools' one command-line helper
 
 install(TARGETS edenet_model ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
                              LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

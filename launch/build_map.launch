@@ -17,7 +17,7 @@
   <arg name="extra" default=""/>      <!-- more build_map flags: -(-)set k=v, -(-)index-type, ... -->
   <node pkg="edenet_localization" type="build_map" name="build_map" output="screen" required="true"
         args="--bags '$(arg bags)' --out '$(arg out)' --weights '$(arg weights)' --config '$(arg config)'
-              --stride-m $(arg stride) --utm-zone '$(arg utm_zone)' --scan-topic '$(arg scan_topic)'
+              --stride $(arg stride) --utm-zone '$(arg utm_zone)' --scan-topic '$(arg scan_topic)'
               --fix-topic '$(arg fix_topic)' --odom-topic '$(arg odom_topic)' --pose-topic '$(arg pose_topic)'
               $(arg extra)"/>
 </launch>

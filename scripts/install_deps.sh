@@ -12,7 +12,7 @@ PACKAGES=(
   build-essential cmake catkin
   # ROS 1 C++ and message packages
   libroscpp-dev libroslib-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
-  libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev librosbag-dev
+  libtf2-ros-dev libtf2-geometry-msgs-dev librosbag-dev
   ros-message-generation ros-message-runtime
   ros-std-msgs ros-geometry-msgs ros-sensor-msgs ros-nav-msgs ros-diagnostic-msgs
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev
@@ -21,9 +21,9 @@ PACKAGES=(
   python3-roslaunch python3-rostest librostest-dev rosbash python3-rosbag
   python3-rospy python3-rostopic python3-rosnode python3-rosmsg python3-rosparam
   python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-diagnostic-msgs
-  python3-tf2-msgs
+  python3-tf2-msgs python3-rospkg
   # core libraries
-  libopencv-dev libeigen3-dev libflann-dev libgeographiclib-dev libhdf5-dev
+  libeigen3-dev libflann-dev libgeographiclib-dev libhdf5-dev libboost-program-options-dev
   # tests and benchmarks; clang and its runtimes for make fuzz (libFuzzer)
   libgtest-dev libbenchmark-dev python3-pytest clang libclang-rt-14-dev
   # Python: training, analysis, plots

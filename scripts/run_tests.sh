@@ -11,6 +11,7 @@ mkdir -p "$RESULTS/edenet_localization" "$BUILD/ros_home"
 export ROS_HOSTNAME=localhost          # rostest fails when the hostname does not resolve
 export ROS_HOME="$BUILD/ros_home"
 export PYTHONDONTWRITEBYTECODE=1
+export EDENET_BUILD_DIR="$BUILD"        # test_install_space.py installs this build
 # ROS tools with a "#!/usr/bin/env python3" line (rostest's hztest) need the Debian
 # interpreter, not a python3 earlier on PATH (e.g. pyenv's) that sees no ROS packages.
 export PATH="/usr/bin:$PATH"

@@ -1,18 +1,12 @@
 #include "edenet_localization/offline/build_map_args.hpp"
 
-#include <cstdlib>
-#include <iostream>
-#include <sstream>
 #include <stdexcept>
+
+#include "edenet_localization/offline/tool_options.hpp"
 
 namespace edenet::offline {
 
 namespace {
-
-[[noreturn]] void usage(const std::string& error) {
-  std::cerr << "build_map: " << error << "\n" << kBuildMapUsage << kCommonUsage << "\n";
-  std::exit(2);
-}
 
 double number(const std::string& flag, const std::string& text) {
   size_t used = 0;
@@ -30,12 +24,6 @@ int integer(const std::string& flag, const std::string& text) {
   const double v = number(flag, text);
   if (v != static_cast<int>(v)) throw std::invalid_argument(flag + " '" + text + "': not an integer");
   return static_cast<int>(v);
-}
-
-// --bags "a.bag b.bag": the one string a launch-file argument can carry.
-void splitInto(const std::string& list, std::vector<std::string>* out) {
-  std::istringstream in(list);
-  for (std::string item; in >> item;) out->push_back(item);
 }
 
 }  // namespace
@@ -63,36 +51,52 @@ edenet::IndexConfig indexConfig(const edenet::IndexConfig& base, const std::map<
 
 BuildMapArgs parseBuildMapArgs(int argc, char** argv) {
   BuildMapArgs a;
+  ToolOptions options("build_map", "--bag BAG [--bag BAG]... --out MAP.h5 [options]",
+                      "mapping-run bags -> a descriptor map file (validated first, written atomically)");
+  // The --index-* values stay text here: indexConfig() checks them, naming the flag.
+  auto index = [&a](const char* field) {
+    return po::value<std::string>()->value_name("N")->notifier(
+        [&a, field](const std::string& v) { a.index_flags[field] = v; });
+  };
+  const edenet::IndexConfig index_default;
+  options.add()
+      ("bag", po::value(&a.bags)->value_name("BAG"), "a mapping-run bag (repeatable: one run each)");
+  options.spaceSeparated("bags", "bag", "\"B1 B2\"");
+  options.add()
+      ("out", po::value(&a.out)->value_name("MAP.h5"), "the map file to write (required unless --validate-only)")
+      ("extend", po::value(&a.extend)->value_name("OLD.h5"), "append the bags as new runs to this map, keeping its entries")
+      ("utm-zone", po::value(&a.utm_zone)->value_name("ZONE"),
+       "the map's UTM zone, e.g. 19N (needed for poses from the pose topic; default: the first GPS bag's)")
+      ("stride", withDefault(&a.stride_m, "M"), "metres of travel between map entries");
+  options.alias("stride-m", "stride", "M");
+  options.addWeights(&a.common);
+  options.add()
+      ("validate-only", po::bool_switch(&a.validate_only), "print each bag's validation report and exit (0: no fatal problem)")
+      ("max-scan-gap-s", po::value(&a.max_scan_gap_s)->value_name("S"),
+       "validation: a longer gap between sweeps is reported (default: the config's window_max_gap_s)")
+      ("max-fix-gap-s", withDefault(&a.max_fix_gap_s, "S"), "validation: a longer time without a usable GPS fix is reported")
+      ("index-type", po::value<std::string>()->value_name("TYPE")->notifier(
+           [&a](const std::string& v) { a.index_flags["type"] = v; }),
+       ("descriptor index: linear | kdtree | kmeans (default " + index_default.type +
+        "; with --extend every --index-* default is the map's own)").c_str())
+      ("index-trees", index("trees"), ("kdtree: randomised trees (default " + std::to_string(index_default.trees) + ")").c_str())
+      ("index-checks", index("checks"),
+       ("leaves visited per query (default " + std::to_string(index_default.checks) + ")").c_str())
+      ("index-branching", index("branching"),
+       ("kmeans: branching factor (default " + std::to_string(index_default.branching) + ")").c_str())
+      ("index-iterations", index("iterations"),
+       ("kmeans: clustering iterations (default " + std::to_string(index_default.iterations) + ")").c_str());
+  options.addCommon(&a.common);
+  options.parse(argc, argv);
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string flag = argv[i];
-      if (flag.find(":=") != std::string::npos) continue;  // ROS remapping (roslaunch adds __name:=)
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) usage(flag + " needs a value");
-        return argv[++i];
-      };
-      if (parseCommonFlag(flag, value, &a.common)) continue;
-      if (flag == "--bag") a.bags.push_back(value());
-      else if (flag == "--bags") splitInto(value(), &a.bags);
-      else if (flag == "--weights") a.weights = value();
-      else if (flag == "--out") a.out = value();
-      else if (flag == "--extend") a.extend = value();
-      else if (flag == "--utm-zone") a.utm_zone = value();
-      else if (flag == "--stride-m") a.stride_m = number(flag, value());
-      else if (flag == "--validate-only") a.validate_only = true;
-      else if (flag == "--max-scan-gap-s") a.max_scan_gap_s = number(flag, value());
-      else if (flag == "--max-fix-gap-s") a.max_fix_gap_s = number(flag, value());
-      else if (flag.rfind("--index-", 0) == 0) a.index_flags[flag.substr(8)] = value();
-      else usage("unknown argument '" + flag + "'");
-    }
     indexConfig({}, a.index_flags);  // refuse a bad index setting before reading any bag
   } catch (const std::invalid_argument& e) {
-    usage(e.what());
+    options.fail(e.what());
   }
-  if (a.bags.empty()) usage("--bag is required");
-  if (!a.validate_only && a.out.empty()) usage("--out is required");
-  if (!(a.stride_m > 0)) usage("--stride-m must be > 0");
-  if (!(a.max_fix_gap_s > 0)) usage("--max-fix-gap-s must be > 0");
+  if (a.bags.empty()) options.fail("--bag is required");
+  if (!a.validate_only && a.out.empty()) options.fail("--out is required");
+  if (!(a.stride_m > 0)) options.fail("--stride must be > 0");
+  if (!(a.max_fix_gap_s > 0)) options.fail("--max-fix-gap-s must be > 0");
   return a;
 }
 

@@ -130,10 +130,11 @@ int buildMap(const BuildMapArgs& args) {
   options.max_scan_gap_s = args.max_scan_gap_s >= 0 ? args.max_scan_gap_s : config.window.max_gap_s;
   options.max_fix_gap_s = args.max_fix_gap_s;
   options.need_odometry = config.window.spacing_m > 0;
-  if (args.validate_only && args.weights.empty()) return validateAll(args, options) ? 0 : 1;
+  // Without --weights, --validate-only checks the bags alone (no channel count to compare).
+  if (args.validate_only && args.common.weights.empty()) return validateAll(args, options) ? 0 : 1;
 
-  // --weights, else the configuration's (the shipped default weights).
-  const edenet::WeightsFile weights = edenet::readWeightsFile(args.weights.empty() ? config.weights : args.weights);
+  // --weights, else the configuration's (loadConfig applied --weights as the weights key).
+  const edenet::WeightsFile weights = edenet::readWeightsFile(config.weights);
   options.expected_channels = weights.arch.channels;
   if (args.validate_only) return validateAll(args, options) ? 0 : 1;
 

@@ -1,89 +1,80 @@
 #include "edenet_localization/offline/sim_args.hpp"
 
-#include <algorithm>
-#include <cstdlib>
-#include <iterator>
 #include <map>
 #include <sstream>
+
+#include "edenet_localization/offline/tool_options.hpp"
 
 namespace edenet::offline {
 
 namespace {
 
-const char* kUsage =
-    "usage: gpr_simulate --out FILE.bag [options]   (or --live to publish at the real rate)\n"
-    "  --world-seed N       world (route, soil, scatterers)            [1]\n"
-    "  --route-length M     route length of the world, m               [6000]\n"
-    "  --run-seed N         per-run variation (noise, speed, wander)   [1]\n"
-    "  --sensor NAME        grounded | cmu                             [grounded]\n"
-    "  --condition NAME     sunny | rainy | snowy                      [sunny]\n"
-    "  --gps NAME           rtk | consumer                             [rtk]\n"
-    "  --lane-offset M      mean lateral offset from the lane centre, left + [0]\n"
-    "  --lane PRESET        centre (0) | offset (0.3 m) | multilane (3.5 m)\n"
-    "  --speed MPS          mean speed, 0 = sensor default (8 / 0.8)   [0]\n"
-    "  --speed-variation F  relative std of speed changes             [0.15]\n"
-    "  --start M            arc length of the start (+-5 m jitter)     [50]\n"
-    "  --length M           distance driven, m                         [2000]\n"
-    "  --epoch S            stamp of the first sweep, s                [1700000000]\n"
-    "  --no-noise           no thermal noise, interference, ringing, drops, spikes\n"
-    "  --world-csv FILE     also write the world (route vertices, scatterers; UTM + lat/lon)\n"
-    "  --quiet              no progress bar\n";
-
-bool toDouble(const std::string& s, double* v) {
-  char* end = nullptr;
-  *v = std::strtod(s.c_str(), &end);
-  return !s.empty() && end && *end == '\0';
+// Each valid range, checked after parsing: "--speed 50: must be in [0, 40)".
+void check(const ToolOptions& options, const char* flag, double v, bool ok, const char* allowed) {
+  if (!ok) {
+    std::ostringstream o;
+    o << flag << " " << v << ": must be " << allowed;
+    options.fail(o.str());
+  }
 }
 
 }  // namespace
 
-bool parseSimArgs(int argc, char** argv, SimArgs* a, std::string* msg) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string k = argv[i];
-    if (k == "--help" || k == "-h") return *msg = kUsage, false;
-    if (k == "--live") { a->live = true; continue; }
-    if (k == "--quiet") { a->quiet = true; continue; }
-    if (k == "--no-noise") { a->run.noise = edenet::sim::NoiseRates::none(); continue; }
-    static const char* kValued[] = {"--out", "--world-csv", "--sensor", "--condition", "--gps", "--lane",
-                                    "--world-seed", "--run-seed", "--route-length", "--lane-offset", "--speed",
-                                    "--speed-variation", "--start", "--length", "--epoch"};
-    if (std::find(std::begin(kValued), std::end(kValued), k) == std::end(kValued))
-      return *msg = "unknown option " + k + "\n" + kUsage, false;
-    if (i + 1 >= argc) return *msg = k + ": missing value\n" + kUsage, false;
-    const std::string v = argv[++i];
-    double d = 0;
-    const bool num = toDouble(v, &d);
-    auto need = [&](bool ok) {
-      if (!ok) *msg = k + " = '" + v + "': not a valid value\n" + kUsage;
-      return ok;
-    };
-    if (k == "--out") a->out = v;
-    else if (k == "--world-csv") a->world_csv = v;
-    else if (k == "--sensor") a->run.sensor = v;
-    else if (k == "--condition") a->run.condition = v;
-    else if (k == "--gps") a->run.gps = v;
-    else if (k == "--lane") {
-      static const std::map<std::string, double> lanes{{"centre", 0.0}, {"center", 0.0}, {"offset", 0.3}, {"multilane", 3.5}};
-      if (!need(lanes.count(v) > 0)) return false;
-      a->run.motion.lane_offset_m = lanes.at(v);
-    } else if (k == "--world-seed") { if (!need(num && d >= 0)) return false; a->world.seed = static_cast<uint64_t>(d); }
-    else if (k == "--run-seed") { if (!need(num && d >= 0)) return false; a->run.run_seed = static_cast<uint64_t>(d); }
-    else if (k == "--route-length") { if (!need(num && d >= 200)) return false; a->world.route_length_m = d; }
-    else if (k == "--lane-offset") { if (!need(num && d > -6 && d < 6)) return false; a->run.motion.lane_offset_m = d; }
-    else if (k == "--speed") { if (!need(num && d >= 0 && d < 40)) return false; a->run.motion.speed_mps = d; }
-    else if (k == "--speed-variation") { if (!need(num && d >= 0 && d < 0.7)) return false; a->run.motion.speed_variation = d; }
-    else if (k == "--start") { if (!need(num && d >= 0)) return false; a->run.motion.start_m = d; }
-    else if (k == "--length") { if (!need(num && d > 0)) return false; a->run.motion.length_m = d; }
-    else if (k == "--epoch") { if (!need(num && d > 0)) return false; a->run.epoch_s = d; }
-    else return *msg = "unknown option " + k + "\n" + kUsage, false;
+SimArgs parseSimArgs(int argc, char** argv) {
+  SimArgs a;
+  edenet::sim::MotionConfig& m = a.run.motion;
+  // Seeds are read signed so that a negative one is refused, not wrapped around.
+  long long world_seed = static_cast<long long>(a.world.seed), run_seed = static_cast<long long>(a.run.run_seed);
+  std::string lane;
+  bool no_noise = false;
+  ToolOptions options("gpr_simulate", "--out FILE.bag [options]   (or --live instead of --out)",
+                      "one survey run over a simulated world -> a rosbag (same flags: the same bytes), or live topics");
+  options.add()
+      ("out", po::value(&a.out)->value_name("FILE.bag"), "the bag to write (atomically)")
+      ("live", po::bool_switch(&a.live), "publish at the real rate instead of writing a bag")
+      ("world-seed", withDefault(&world_seed, "N"), "the world: route, soil, scatterers")
+      ("route-length", withDefault(&a.world.route_length_m, "M"), "route length of the world, m (>= 200)")
+      ("run-seed", withDefault(&run_seed, "N"), "per-run variation: noise, speed, wander")
+      ("sensor", withDefault(&a.run.sensor, "NAME"), "grounded | cmu")
+      ("condition", withDefault(&a.run.condition, "NAME"), "sunny | rainy | snowy")
+      ("gps", withDefault(&a.run.gps, "NAME"), "rtk | consumer")
+      ("lane-offset", withDefault(&m.lane_offset_m, "M"), "mean lateral offset from the lane centre, left +")
+      ("lane", po::value(&lane)->value_name("PRESET"), "the lane offset by name: centre (0) | offset (0.3 m) | multilane (3.5 m)")
+      ("speed", withDefault(&m.speed_mps, "MPS"), "mean speed, m/s; 0: the sensor's default (8 / 0.8)")
+      ("speed-variation", withDefault(&m.speed_variation, "F"), "relative std of the speed changes")
+      ("start", withDefault(&m.start_m, "M"), "arc length of the start (+-5 m jitter)")
+      ("length", withDefault(&m.length_m, "M"), "distance driven, m")
+      ("epoch", withDefault(&a.run.epoch_s, "S"), "stamp of the first sweep, s")
+      ("no-noise", po::bool_switch(&no_noise), "no thermal noise, interference, ringing, drops, spikes")
+      ("world-csv", po::value(&a.world_csv)->value_name("FILE"), "also write the world (route vertices, scatterers; UTM + lat/lon)");
+  options.addQuiet(&a.quiet);
+  const po::variables_map given = options.parse(argc, argv);
+
+  if (!a.live && a.out.empty()) options.fail("--out is required (or --live)");
+  check(options, "--world-seed", static_cast<double>(world_seed), world_seed >= 0, ">= 0");
+  check(options, "--run-seed", static_cast<double>(run_seed), run_seed >= 0, ">= 0");
+  a.world.seed = static_cast<uint64_t>(world_seed);
+  a.run.run_seed = static_cast<uint64_t>(run_seed);
+  check(options, "--route-length", a.world.route_length_m, a.world.route_length_m >= 200, ">= 200");
+  check(options, "--lane-offset", m.lane_offset_m, m.lane_offset_m > -6 && m.lane_offset_m < 6, "in (-6, 6)");
+  check(options, "--speed", m.speed_mps, m.speed_mps >= 0 && m.speed_mps < 40, "in [0, 40)");
+  check(options, "--speed-variation", m.speed_variation, m.speed_variation >= 0 && m.speed_variation < 0.7, "in [0, 0.7)");
+  check(options, "--start", m.start_m, m.start_m >= 0, ">= 0");
+  check(options, "--length", m.length_m, m.length_m > 0, "> 0");
+  check(options, "--epoch", a.run.epoch_s, a.run.epoch_s > 0, "> 0");
+  if (!lane.empty()) {
+    static const std::map<std::string, double> kLanes{{"centre", 0.0}, {"center", 0.0}, {"offset", 0.3}, {"multilane", 3.5}};
+    if (kLanes.count(lane) == 0) options.fail("--lane '" + lane + "': allowed centre | offset | multilane");
+    if (!given["lane-offset"].defaulted()) options.fail("--lane and --lane-offset both set the lane offset: give one");
+    m.lane_offset_m = kLanes.at(lane);
   }
-  if (!a->live && a->out.empty()) return *msg = std::string("--out is required (or --live)\n") + kUsage, false;
+  if (no_noise) a.run.noise = edenet::sim::NoiseRates::none();
   edenet::sim::SensorConfig s;
   edenet::sim::Condition c;
   edenet::sim::GpsModel g;
-  const std::string err = edenet::sim::resolvePresets(a->run, &s, &c, &g);
-  if (!err.empty()) return *msg = err + "\n", false;
-  return true;
+  const std::string err = edenet::sim::resolvePresets(a.run, &s, &c, &g);  // "sensor = 'x': allowed ..."
+  if (!err.empty()) options.fail("--" + err);
+  return a;
 }
 
 std::string describe(const SimArgs& a, int zone, bool north, double speed_mps) {

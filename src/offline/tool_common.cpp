@@ -12,55 +12,12 @@
 
 namespace edenet::offline {
 
-bool parseCommonFlag(const std::string& flag, const std::function<std::string()>& value, CommonArgs* a) {
-  if (flag == "--config") {
-    a->config = value();
-  } else if (flag == "--overlay") {
-    a->overlays.push_back(value());
-  } else if (flag == "--set") {
-    const std::string kv = value();
-    const size_t eq = kv.find('=');
-    if (eq == std::string::npos) throw std::invalid_argument("--set takes key=value, got '" + kv + "'");
-    a->sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-  } else if (flag == "--scan-topic") {
-    a->topics.scan = value();
-  } else if (flag == "--odom-topic") {
-    a->topics.odom = value();
-  } else if (flag == "--pose-topic") {
-    a->topics.pose = value();
-  } else if (flag == "--fix-topic") {
-    a->topics.fix = value();
-  } else if (flag == "--quiet") {
-    a->quiet = true;
-  } else {
-    return false;
-  }
-  return true;
-}
-
-void parseFlags(int argc, char** argv, CommonArgs* common,
-                const std::function<bool(const std::string& flag, const std::function<std::string()>& value)>& own,
-                const std::function<void(const std::string& error)>& usage) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    const std::function<std::string()> value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(flag + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (parseCommonFlag(flag, value, common)) continue;
-      if (!own(flag, value)) usage("unknown argument '" + flag + "'");
-    } catch (const std::invalid_argument& e) {  // a malformed --set, a non-number
-      usage(flag + ": " + e.what());
-    }
-  }
-}
-
 edenet::LocalizerConfig loadConfig(const CommonArgs& args) {
   const std::string path =
       args.config.empty() ? ros::package::getPath("edenet_localization") + "/config/localizer.yaml" : args.config;
   edenet::FlatYaml yaml = edenet::FlatYaml::load(path);
   for (const std::string& overlay : args.overlays) yaml.overlay(edenet::FlatYaml::load(overlay));
+  if (!args.weights.empty()) yaml.set("weights", args.weights);  // as the first --set: a --set still wins
   for (const auto& kv : args.sets) yaml.set(kv.first, kv.second);
   edenet::ParamReader params(yaml);
   edenet::LocalizerConfig config = edenet::readLocalizerConfig(params);

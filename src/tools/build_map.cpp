@@ -4,7 +4,7 @@
 // stops the build before anything is computed). Each bag is then read directly (no
 // master, no playback); its sweeps go through the scan core (the same validation,
 // preprocessing and distance-resampled window as the localizer) and the C++ EDENet
-// engine's incremental forward; every --stride-m of travel (measured on the poses) the
+// engine's incremental forward; every --stride of travel (measured on the poses) the
 // window's descriptor becomes a map entry labelled with the ground-truth / GPS pose of its
 // newest column. GPS fixes are projected into the map's one UTM zone (--utm-zone, else the
 // zone of the first GPS bag; with --extend the map's own). --extend appends the bags as new

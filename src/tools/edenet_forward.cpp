@@ -1,6 +1,6 @@
 // edenet_forward: runs the C++ EDENet engine on float32 files, for parity checks against
 // the PyTorch reference and for offline use.
-//   edenet_forward WEIGHTS INPUT OUTPUT [--stream] [--dump PREFIX]
+//   edenet_forward WEIGHTS INPUT OUTPUT [--stream] [--dump PREFIX]   (edenet_forward --help)
 // Full mode: INPUT is float32 LE [N][C][D'][L] model-input windows; OUTPUT [N][d].
 // --stream:  INPUT is float32 LE [T][C][D'] raw columns pushed one by one (incremental
 //            forward); OUTPUT holds the T - L + 1 descriptors [T-L+1][d].
@@ -14,8 +14,11 @@
 #include <vector>
 
 #include "edenet_localization/model/edenet.hpp"
+#include "edenet_localization/offline/tool_options.hpp"
 
 namespace {
+
+namespace po = boost::program_options;
 
 std::vector<float> readFloats(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -34,34 +37,33 @@ void append(std::ofstream& out, const std::vector<float>& v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> pos;
+  std::string weights_path, input_path, output_path, dump;
   bool stream = false;
-  std::string dump;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--stream") stream = true;
-    else if (arg == "--dump" && i + 1 < argc) dump = argv[++i];
-    else pos.push_back(arg);
-  }
-  if (pos.size() != 3) {
-    std::cerr << "usage: edenet_forward WEIGHTS INPUT OUTPUT [--stream] [--dump PREFIX]\n";
-    return 2;
-  }
+  edenet::offline::ToolOptions options("edenet_forward", "WEIGHTS INPUT OUTPUT [--stream] [--dump PREFIX]",
+                                       "the C++ EDENet engine on float32 files (parity with PyTorch, offline use)");
+  options.positional("WEIGHTS", &weights_path, "an .edenet weights file");
+  options.positional("INPUT", &input_path, "float32 LE [N][C][D'][L] model-input windows ([T][C][D'] columns with --stream)");
+  options.positional("OUTPUT", &output_path, "float32 LE descriptors [N][d] ([T-L+1][d] with --stream)");
+  options.add()
+      ("stream", po::bool_switch(&stream), "push INPUT's columns one by one (the incremental forward)")
+      ("dump", po::value(&dump)->value_name("PREFIX"),
+       "also write each bank's LGF output V and DAA output V~ per descriptor to PREFIX.lgf<b>.bin / PREFIX.daa<b>.bin");
+  options.parse(argc, argv);
   try {
-    const edenet::WeightsFile weights = edenet::readWeightsFile(pos[0]);
+    const edenet::WeightsFile weights = edenet::readWeightsFile(weights_path);
     const edenet::EdenetArch& a = weights.arch;
     edenet::EngineRequest request;
     request.channels = a.channels;
     request.depth_bins = a.depth_bins;
     request.length = a.length;
     edenet::EdenetEngine engine(weights, request);
-    const std::vector<float> input = readFloats(pos[1]);
+    const std::vector<float> input = readFloats(input_path);
     const size_t unit = static_cast<size_t>(a.channels) * a.depth_bins * (stream ? 1 : a.length);
     if (input.empty() || input.size() % unit != 0)
-      throw std::runtime_error(pos[1] + ": " + std::to_string(input.size()) +
+      throw std::runtime_error(input_path + ": " + std::to_string(input.size()) +
                                " floats is not a whole number of " + std::to_string(unit) + "-float items");
-    std::ofstream out(pos[2], std::ios::binary);
-    if (!out) throw std::runtime_error(pos[2] + ": cannot create");
+    std::ofstream out(output_path, std::ios::binary);
+    if (!out) throw std::runtime_error(output_path + ": cannot create");
     std::vector<std::ofstream> dumps;
     for (size_t b = 0; !dump.empty() && b < a.kernel_sizes.size(); ++b) {
       dumps.emplace_back(dump + ".lgf" + std::to_string(b) + ".bin", std::ios::binary);
@@ -79,7 +81,7 @@ int main(int argc, char** argv) {
         append(dumps[2 * b + 1], engine.daaOutput(static_cast<int>(b)));
       }
     }
-    if (!out) throw std::runtime_error(pos[2] + ": write failed");
+    if (!out) throw std::runtime_error(output_path + ": write failed");
   } catch (const std::exception& e) {
     std::cerr << "edenet_forward: " << e.what() << "\n";
     return 1;

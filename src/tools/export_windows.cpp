@@ -7,13 +7,10 @@
 // complete windows as the C++ core normalises them are stored too, so the Python side
 // can prove it assembles identical windows.
 //
-// Usage: rosrun edenet_localization export_windows --bag run.bag --out run_windows.h5
-//          [--references 8] [--config config/localizer.yaml] [--set key=value]...
-//          [--scan-topic T] [--odom-topic T] [--pose-topic T] [--fix-topic T] [--quiet]
-#include <cstdio>
-#include <iostream>
+// Usage: export_windows --help.
 #include <string>
 
+#include "edenet_localization/offline/tool_options.hpp"
 #include "edenet_localization/offline/window_export.hpp"
 
 namespace {
@@ -26,22 +23,16 @@ struct Args {
   int references = 8;
 };
 
-[[noreturn]] void usage(const std::string& error) {
-  std::cerr << "export_windows: " << error << "\n"
-            << "usage: export_windows --bag BAG --out OUT.h5 [--references N]\n         " << kCommonUsage << "\n";
-  std::exit(2);
-}
-
 Args parse(int argc, char** argv) {
   Args a;
-  parseFlags(argc, argv, &a.common, [&a](const std::string& flag, const std::function<std::string()>& value) {
-    if (flag == "--bag") a.bag = value();
-    else if (flag == "--out") a.out = value();
-    else if (flag == "--references") a.references = std::stoi(value());
-    else return false;
-    return true;
-  }, usage);
-  if (a.bag.empty() || a.out.empty()) usage("--bag and --out are required");
+  ToolOptions options("export_windows", "--bag BAG --out OUT.h5 [options]",
+                      "a survey bag -> the scan core's columns and reference windows (HDF5), for training and analysis");
+  options.add()
+      ("bag", po::value(&a.bag)->value_name("BAG")->required(), "the survey bag to read")
+      ("out", po::value(&a.out)->value_name("OUT.h5")->required(), "the file to write")
+      ("references", withDefault(&a.references, "N"), "complete windows stored as the C++ core normalises them");
+  options.addCommon(&a.common);
+  options.parse(argc, argv);
   return a;
 }
 

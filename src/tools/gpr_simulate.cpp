@@ -1,6 +1,6 @@
 // gpr_simulate: one survey run over a simulated world, written as a rosbag (default) or
 // published live at the real rate (--live). Same flags -> byte-identical bag.
-// Usage and flags: gpr_simulate --help; physics and presets: docs/simulator.md.
+// Flags: gpr_simulate --help; physics and presets: docs/simulator.md.
 #include <ros/ros.h>
 
 #include <algorithm>
@@ -8,7 +8,6 @@
 #include <exception>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "edenet_localization/util/atomic_file.hpp"
 #include "edenet_localization/util/progress.hpp"
@@ -46,18 +45,8 @@ void writeWorldCsv(const edenet::sim::World& w, const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // roslaunch appends __name:= / __log:= (and remaps); keep those for ros::init only.
-  std::vector<std::string> plain;
-  ros::removeROSArgs(argc, argv, plain);
-  std::vector<char*> plain_argv;
-  for (std::string& a : plain) plain_argv.push_back(&a[0]);
-  edenet::offline::SimArgs args;
-  std::string message;
-  if (!edenet::offline::parseSimArgs(static_cast<int>(plain_argv.size()), plain_argv.data(), &args, &message)) {
-    const bool help = message.rfind("usage", 0) == 0;
-    std::fprintf(help ? stdout : stderr, "%s", message.c_str());
-    return help ? 0 : 2;
-  }
+  // roslaunch appends __name:= / __log:= (and remaps): parsing skips them, ros::init takes them.
+  const edenet::offline::SimArgs args = edenet::offline::parseSimArgs(argc, argv);
   try {
     if (args.live) ros::init(argc, argv, "gpr_simulate");
     else ros::Time::init();  // bags are stamped from the simulation clock only

@@ -2,16 +2,15 @@
 // playback, as fast as the CPU allows): one CSV row per estimate with the bag's ground
 // truth beside it (edenet::offline::replayBag). Score the CSV with scripts/score_replay.py.
 //
-// Usage: rosrun edenet_localization localize_bag --map MAP.h5 --bag Q.bag --out OUT.csv
-//          [--weights W.edenet] [--config YAML] [--overlay YAML]... [--set key=value]... [--quiet]
+// Usage: localize_bag --help.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <string>
 #include <vector>
 
 #include "edenet_localization/offline/bag_replay.hpp"
+#include "edenet_localization/offline/tool_options.hpp"
 
 namespace {
 
@@ -22,24 +21,19 @@ struct Args {
   CommonArgs common;
 };
 
-[[noreturn]] void usage(const std::string& error) {
-  std::cerr << "localize_bag: " << error << "\n"
-            << "usage: localize_bag --map MAP.h5 --bag QUERY.bag --out OUT.csv [--weights W.edenet]\n         "
-            << kCommonUsage << "\n";
-  std::exit(2);
-}
-
 Args parse(int argc, char** argv) {
   Args a;
-  parseFlags(argc, argv, &a.common, [&a](const std::string& flag, const std::function<std::string()>& value) {
-    if (flag == "--bag") a.bag = value();
-    else if (flag == "--out") a.out = value();
-    else if (flag == "--map") a.common.sets.emplace_back("map", value());
-    else if (flag == "--weights") a.common.sets.emplace_back("weights", value());
-    else return false;
-    return true;
-  }, usage);
-  if (a.bag.empty() || a.out.empty()) usage("--bag and --out are required");
+  std::string map;
+  ToolOptions options("localize_bag", "[--map MAP.h5] --bag QUERY.bag --out OUT.csv [options]",
+                      "the online localizer replayed from a bag -> one CSV row per estimate, with the bag's ground truth");
+  options.add()
+      ("map", po::value(&map)->value_name("MAP.h5"), "the map file (default: the configuration's map key)")
+      ("bag", po::value(&a.bag)->value_name("QUERY.bag")->required(), "the query bag to replay")
+      ("out", po::value(&a.out)->value_name("OUT.csv")->required(), "the CSV to write (score it: scripts/score_replay.py)");
+  options.addWeights(&a.common);
+  options.addCommon(&a.common);
+  options.parse(argc, argv);
+  if (!map.empty()) a.common.sets.insert(a.common.sets.begin(), {"map", map});  // as the first --set: a --set still wins
   return a;
 }
 

@@ -69,7 +69,7 @@ def test_map_descriptors_equal_the_model_on_the_exported_windows(tmp_path):
     bag = str(tmp_path / "survey.bag")
     write_survey(bag, speed=2.0, seconds=8.0)
     out = str(tmp_path / "map.h5")
-    r = build(bag, out, "--utm-zone", "19N", "--set", "window_spacing_m=0.05", "--stride-m", "0.5")
+    r = build(bag, out, "--utm-zone", "19N", "--set", "window_spacing_m=0.05", "--stride", "0.5")
     assert r.returncode == 0, r.stderr
     with h5py.File(out, "r") as f:
         desc, east, stamp = f["descriptors"][:], f["easting"][:], f["stamp"][:]
@@ -186,7 +186,7 @@ def test_extension_refusals_are_named_and_write_nothing(tmp_path):
     model, header = load_model(WEIGHTS)
     other = str(tmp_path / "other.edenet")
     fingerprint = write_weights(other, model, header["preprocess"], dict(header["meta"], note="retrained"))
-    assert f"weights fingerprint: the map was built with {open(WEIGHTS, 'rb').read()[-32:].hex()}, " \
+    assert f"weights fingerprint: the map was built with weights {open(WEIGHTS, 'rb').read()[-32:].hex()}, " \
            f"these weights are {fingerprint}" in refused(b, "--utm-zone", "19N", weights=other)
     data = open(base, "rb").read()
     flipped, truncated = str(tmp_path / "flipped.h5"), str(tmp_path / "truncated.h5")
@@ -256,7 +256,7 @@ def test_the_same_bag_weights_and_config_give_the_same_map(tmp_path):
         maps = []
         for k in range(2):
             out = str(tmp_path / f"map{k}.h5")
-            r = build(bag, out, "--utm-zone", "19N", *SPACING, "--stride-m", "0.2", *index)
+            r = build(bag, out, "--utm-zone", "19N", *SPACING, "--stride", "0.2", *index)
             assert r.returncode == 0, r.stderr
             with h5py.File(out, "r") as f:
                 maps.append(({k: f[k][:] for k in f}, dict(f.attrs)))

@@ -41,7 +41,7 @@ def maps(tmp_path_factory):
     bag = str(d / "survey.bag")
     write_survey(bag, speed=2.0, seconds=20.0)
     good = str(d / "good.h5")
-    r = build(bag, good, "--utm-zone", "19N", *SPACING, "--stride-m", "0.1")
+    r = build(bag, good, "--utm-zone", "19N", *SPACING, "--stride", "0.1")
     assert r.returncode == 0, r.stderr
     bad = {}
     for k, fraction in enumerate((0.1, 0.35, 0.5, 0.8)):

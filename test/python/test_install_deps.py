@@ -14,12 +14,13 @@ ROSDEP_TO_DEBIAN = {
     "std_msgs": "ros-std-msgs", "geometry_msgs": "ros-geometry-msgs",
     "sensor_msgs": "ros-sensor-msgs", "nav_msgs": "ros-nav-msgs",
     "diagnostic_msgs": "ros-diagnostic-msgs", "diagnostic_updater": "libdiagnostic-updater-dev",
-    "tf2": "libtf2-ros-dev", "tf2_ros": "libtf2-ros-dev", "tf2_eigen": "libtf2-eigen-dev",
+    "tf2": "libtf2-ros-dev", "tf2_ros": "libtf2-ros-dev",
     "tf2_geometry_msgs": "libtf2-geometry-msgs-dev", "tf2_msgs": "python3-tf2-msgs", "eigen": "libeigen3-dev",
-    "libopencv-dev": "libopencv-dev", "flann": "libflann-dev",
-    "geographiclib": "libgeographiclib-dev", "hdf5": "libhdf5-dev",
-    "python3-numpy": "python3-numpy", "python3-matplotlib": "python3-matplotlib",
-    "python3-h5py": "python3-h5py", "python3-torch": "python3-torch",
+    "boost": "libboost-program-options-dev", "libflann-dev": "libflann-dev",
+    "libgeographic-dev": "libgeographiclib-dev", "libhdf5-dev": "libhdf5-dev",
+    "roslaunch": "python3-roslaunch", "rospy": "python3-rospy", "python3-rospkg": "python3-rospkg",
+    "python3-yaml": "python3-yaml", "python3-numpy": "python3-numpy", "python3-matplotlib": "python3-matplotlib",
+    "python3-h5py": "python3-h5py",
     "rostest": "python3-rostest", "gtest": "libgtest-dev", "python3-pytest": "python3-pytest",
 }
 

@@ -124,12 +124,14 @@ def test_the_running_nodelet_and_localize_bag_give_the_same_outputs(survey):
             "--quiet")
     assert r.returncode == 0, r.stderr
     # The stamp to the microsecond (the node's passes through ros::Time's nanoseconds and
-    # may print one microsecond off); every other column as printed.
+    # may print one microsecond off: compared as numbers, not rounded, which would split
+    # two such stamps at a rounding boundary); every other column as printed.
     same = ("status", "easting", "northing", "confidence", "stddev_m", "map_entry")
-    node = [(round(float(row["stamp"]), 5),) + tuple(row[k] for k in same) for row in csv.DictReader(open(node_csv))]
-    bag = [(round(float(row["stamp"]), 5),) + tuple(row[k] for k in same) for row in csv.DictReader(open(bag_csv))]
-    assert len(bag) > 1000
-    assert node == bag, next(((i, a, b) for i, (a, b) in enumerate(zip(node, bag)) if a != b), (len(node), len(bag)))
+    node = [(float(row["stamp"]),) + tuple(row[k] for k in same) for row in csv.DictReader(open(node_csv))]
+    bag = [(float(row["stamp"]),) + tuple(row[k] for k in same) for row in csv.DictReader(open(bag_csv))]
+    assert len(bag) > 1000 and len(node) == len(bag), (len(node), len(bag))
+    differ = [(i, a, b) for i, (a, b) in enumerate(zip(node, bag)) if abs(a[0] - b[0]) > 1.5e-6 or a[1:] != b[1:]]
+    assert not differ, differ[0]
 
 
 def test_the_gps_prior_works_offline(survey):

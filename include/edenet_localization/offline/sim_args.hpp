@@ -1,4 +1,4 @@
-// Command line of gpr_simulate: flags -> world and run configuration (no ROS).
+// Command line of gpr_simulate: flags -> world and run configuration.
 #pragma once
 
 #include <string>
@@ -18,8 +18,9 @@ struct SimArgs {
   std::string frame_id = "gpr_array";
 };
 
-/// Parses argv; on error or --help returns false with the message / usage in *message.
-bool parseSimArgs(int argc, char** argv, SimArgs* out, std::string* message);
+/// Parses argv (ToolOptions: --help prints the usage and exits 0, a bad or missing argument
+/// prints it with the usage and exits 2).
+SimArgs parseSimArgs(int argc, char** argv);
 /// Every setting as "key: value" lines (written to /sim/info, yaml-readable).
 std::string describe(const SimArgs& args, int utm_zone, bool north, double speed_mps);
 

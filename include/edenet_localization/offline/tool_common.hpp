@@ -1,5 +1,5 @@
-// What every offline tool over survey bags shares (export_windows, build_map): the common
-// flags, the configuration (the shipped config/localizer.yaml or --config, with --set
+// What every offline tool over survey bags shares (export_windows, build_map, localize_bag):
+// the common flags' values, the configuration (the shipped config/localizer.yaml or --config, with --set
 // overrides, validated whole), and the loop that streams a bag through the scan core with
 // travelled distance from odometry, counting rejections and resets by reason.
 #pragma once
@@ -16,28 +16,17 @@
 
 namespace edenet::offline {
 
-/// --config YAML, --overlay YAML..., --set key=value, --scan-topic/--odom-topic/--pose-topic/--fix-topic T, --quiet.
+/// The flags the tools over survey bags share (ToolOptions::addCommon, addWeights).
 struct CommonArgs {
   std::string config;  ///< empty: the package's config/localizer.yaml
   /// Partial files whose keys override the config's, in order (e.g. config/localizer_cmu.yaml:
   /// what the cmu weights need beyond the defaults); --set still wins over them.
   std::vector<std::string> overlays;
   std::vector<std::pair<std::string, std::string>> sets;
+  std::string weights;  ///< --weights: the config's weights key; empty: the config's own
   edenet::offline::SurveyTopics topics;
   bool quiet = false;
 };
-constexpr char kCommonUsage[] =
-    "[--config YAML] [--overlay YAML]... [--set key=value]... [--scan-topic T] [--odom-topic T] [--pose-topic T] [--fix-topic T] [--quiet]";
-
-/// Takes `flag` (reading its value through `value`) when it is a common flag; false if not.
-/// Throws std::invalid_argument on a malformed --set.
-bool parseCommonFlag(const std::string& flag, const std::function<std::string()>& value, CommonArgs* args);
-
-/// Walks argv: common flags into *common, the tool's own through `own` (false: unknown
-/// flag). `usage(error)` must not return (print and exit).
-void parseFlags(int argc, char** argv, CommonArgs* common,
-                const std::function<bool(const std::string& flag, const std::function<std::string()>& value)>& own,
-                const std::function<void(const std::string& error)>& usage);
 
 /// The configuration the tool runs with; throws edenet::ConfigError naming the key.
 edenet::LocalizerConfig loadConfig(const CommonArgs& args);

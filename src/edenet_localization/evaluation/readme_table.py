@@ -6,6 +6,7 @@ test/python/test_readme_results.py holds the README equal to it.
 
   scripts/readme_table.py [docs/results/grounded_v1/results.json docs/results/cmu_v1/results.json]
 """
+import argparse
 import json
 import os
 
@@ -54,5 +55,7 @@ def build(paths=DEFAULT):
 
 
 def main(argv):
-    print(build(argv or DEFAULT))
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("results", nargs="*", default=DEFAULT, help="results.json files, one per suite [the committed two]")
+    print(build(p.parse_args(argv).results))
     return 0

@@ -42,7 +42,7 @@ class ToolOptions {
   /// --config, --overlay, --set, --scan-topic / --odom-topic / --pose-topic / --fix-topic and
   /// --quiet into *common: the tools over survey bags.
   void addCommon(CommonArgs* common);
-  /// --weights into common->weights: the tools that run the model (after addCommon).
+  /// --weights into common->weights, among the tool's own options: the tools that run the model.
   void addWeights(CommonArgs* common);
   /// --quiet alone, for a tool without the rest of addCommon.
   void addQuiet(bool* quiet);

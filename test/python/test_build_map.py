@@ -69,7 +69,7 @@ def test_map_descriptors_equal_the_model_on_the_exported_windows(tmp_path):
     bag = str(tmp_path / "survey.bag")
     write_survey(bag, speed=2.0, seconds=8.0)
     out = str(tmp_path / "map.h5")
-    r = build(bag, out, "--utm-zone", "19N", "--set", "window_spacing_m=0.05", "--stride-m", "0.5")
+    r = build(bag, out, "--utm-zone", "19N", "--set", "window_spacing_m=0.05", "--stride", "0.5")
     assert r.returncode == 0, r.stderr
     with h5py.File(out, "r") as f:
         desc, east, stamp = f["descriptors"][:], f["easting"][:], f["stamp"][:]
@@ -256,7 +256,7 @@ def test_the_same_bag_weights_and_config_give_the_same_map(tmp_path):
         maps = []
         for k in range(2):
             out = str(tmp_path / f"map{k}.h5")
-            r = build(bag, out, "--utm-zone", "19N", *SPACING, "--stride-m", "0.2", *index)
+            r = build(bag, out, "--utm-zone", "19N", *SPACING, "--stride", "0.2", *index)
             assert r.returncode == 0, r.stderr
             with h5py.File(out, "r") as f:
                 maps.append(({k: f[k][:] for k in f}, dict(f.attrs)))

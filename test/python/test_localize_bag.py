@@ -127,14 +127,15 @@ def test_the_running_nodelet_and_localize_bag_give_the_same_outputs(survey):
     r = run("localize_bag", "--map", str(survey / "map.h5"), "--bag", str(survey / "query.bag"), "--out", str(bag_csv),
             "--quiet")
     assert r.returncode == 0, r.stderr
-    # Every column as printed but the stamp, which matches to 2 microseconds (the node's
-    # passes through ros::Time's nanoseconds and may print one microsecond off).
+    # The stamp to the microsecond (the node's passes through ros::Time's nanoseconds and
+    # may print one microsecond off: compared as numbers, not rounded, which would split
+    # two such stamps at a rounding boundary); every other column as printed.
     same = ("status", "easting", "northing", "confidence", "stddev_m", "map_entry")
-    node = list(csv.DictReader(open(node_csv)))
-    bag = list(csv.DictReader(open(bag_csv)))
+    node = [(float(row["stamp"]),) + tuple(row[k] for k in same) for row in csv.DictReader(open(node_csv))]
+    bag = [(float(row["stamp"]),) + tuple(row[k] for k in same) for row in csv.DictReader(open(bag_csv))]
     assert len(bag) > 1000 and len(node) == len(bag), (len(node), len(bag))
-    for i, (a, b) in enumerate(zip(node, bag)):
-        assert abs(float(a["stamp"]) - float(b["stamp"])) <= 2e-6 and all(a[k] == b[k] for k in same), (i, a, b)
+    differ = [(i, a, b) for i, (a, b) in enumerate(zip(node, bag)) if abs(a[0] - b[0]) > 1.5e-6 or a[1:] != b[1:]]
+    assert not differ, differ[0]
 
 
 def test_the_gps_prior_works_offline(survey):

@@ -23,7 +23,7 @@ endif()
 
 set(CATKIN_DEPS
   roscpp roslib nodelet pluginlib rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
-  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_eigen tf2_geometry_msgs
+  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_eigen tf2_geometry_msgs std_srvs
   message_generation)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
@@ -43,7 +43,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES edenet_util edenet_core edenet_geo edenet_map edenet_model edenet_localize edenet_ros edenet_offline
   CATKIN_DEPENDS roscpp nodelet rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
-                 diagnostic_msgs diagnostic_updater tf2 tf2_ros message_runtime
+                 diagnostic_msgs diagnostic_updater tf2 tf2_ros std_srvs message_runtime
   DEPENDS EIGEN3)
 
 # ---- ROS-free utilities: SHA-256, atomic outputs, progress bar ------------------------
@@ -102,6 +102,8 @@ add_library(edenet_ros
   src/ros/conversions.cpp
   src/ros/param_reader.cpp
   src/ros/localizer_ros.cpp
+  src/ros/localizer_ros_amcl.cpp
+  src/ros/amcl_interface.cpp
   src/ros/localization_outputs.cpp)
 target_include_directories(edenet_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(edenet_ros edenet_localize edenet_geo ${catkin_LIBRARIES})
@@ -224,6 +226,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/localizer_rates.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
   add_rostest(test/rostest/localizer_kidnap.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/kidnap.bag)
   add_rostest(test/rostest/localizer_faults.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
+  # amcl's interfaces: ~reset, ~global_localization and the displays; an initial pose.
+  add_rostest(test/rostest/localizer_services.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
+  add_rostest(test/rostest/localizer_initialpose.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
 
   # make bench: the localizer's per-sweep cost with a 1M-entry map, on the rostest data.
   if(benchmark_FOUND)

@@ -30,6 +30,7 @@
   <depend>tf2_ros</depend>
   <depend>tf2_eigen</depend>
   <depend>tf2_geometry_msgs</depend>
+  <depend>std_srvs</depend>  <!-- ~reset, ~global_localization -->
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
   <depend>flann</depend>

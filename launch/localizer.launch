@@ -1,6 +1,7 @@
 <!-- GPR localizer: as a nodelet (default, in its own or an existing manager) or standalone.
      roslaunch edenet_localization localizer.launch map:=MAP.h5 [weights:=W.edenet]
                [overlay:=config/localizer_cmu.yaml] [standalone:=true] [manager:=name start_manager:=false] [scan_topic:=...] [odom_topic:=...]
+               [rviz:=true]
 -->
 <launch>
   <arg name="standalone" default="false"/>
@@ -17,6 +18,8 @@
   <arg name="odom_topic" default="odom"/>  <!-- distance resampling, motion, map -> odom tf -->
   <arg name="fix_topic" default="gps/fix"/>  <!-- used with gps_prior: true -->
   <arg name="bond" default="true"/>  <!-- false: load with no bond (tests; avoids a teardown race) -->
+  <arg name="rviz" default="false"/>  <!-- true: rviz with tf, pose, particle cloud, map entries (apt-get install rviz) -->
+  <arg name="rviz_config" default="$(find edenet_localization)/config/localizer.rviz"/>
 
   <group if="$(arg standalone)">
     <include file="$(find edenet_localization)/launch/include/localizer_node.launch.xml">
@@ -47,4 +50,8 @@
       <arg name="bond" value="$(arg bond)"/>
     </include>
   </group>
+  <include if="$(arg rviz)" file="$(find edenet_localization)/launch/include/rviz.launch.xml">
+    <arg name="name" value="$(arg name)"/>
+    <arg name="config" value="$(arg rviz_config)"/>
+  </include>
 </launch>

@@ -16,12 +16,12 @@ PACKAGES=(
   ros-message-generation ros-message-runtime
   ros-std-msgs ros-geometry-msgs ros-sensor-msgs ros-nav-msgs ros-diagnostic-msgs
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev
-  libdiagnostic-msgs-dev libdiagnostic-updater-dev
+  libdiagnostic-msgs-dev libdiagnostic-updater-dev libstd-srvs-dev ros-std-srvs
   # ROS 1 tools: launch, test, bags, introspection
   python3-roslaunch python3-rostest librostest-dev rosbash python3-rosbag
   python3-rospy python3-rostopic python3-rosnode python3-rosmsg python3-rosparam
   python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-diagnostic-msgs
-  python3-tf2-msgs
+  python3-tf2-msgs python3-std-srvs
   # core libraries
   libopencv-dev libeigen3-dev libflann-dev libgeographiclib-dev libhdf5-dev
   # tests and benchmarks; clang and its runtimes for make fuzz (libFuzzer)

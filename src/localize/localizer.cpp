@@ -72,6 +72,25 @@ void Localizer::reset() {
   last_status_ = FilterStatus::kInitializing;
 }
 
+void Localizer::globalLocalization() {
+  filter_.reset();
+  since_global_ = 0;
+  last_status_ = FilterStatus::kInitializing;
+}
+
+std::string Localizer::setInitialPose(double easting, double northing, double sigma_m, double distance_m) {
+  const double sigma = sigma_m >= 0 ? std::max(sigma_m, kMinInitialPoseSigmaM) : sigma_m;  // NaN, < 0: refused
+  const std::string refused = filter_.seedAround(easting, northing, sigma);
+  if (!refused.empty()) return refused;
+  since_global_ = 0;
+  last_status_ = FilterStatus::kInitializing;  // not lost: the next search stays near the seed
+  if (pipeline_.distanceMode() && std::isfinite(distance_m)) {
+    distance_at_update_ = distance_m;  // the seed stands for the place at that distance
+    have_update_distance_ = true;
+  }
+  return "";
+}
+
 PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutput* out, bool* produced) {
   *produced = false;
   if (sweep.channels != engine_.arch().channels && validateSweep(sweep).ok()) {

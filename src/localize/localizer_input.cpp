@@ -75,6 +75,12 @@ void LocalizerInput::addSweep(const Sweep& sweep, const Sink& sink) {
   release(false, sink);
 }
 
+std::string LocalizerInput::setInitialPose(double stamp, double easting, double northing, double sigma_m) {
+  double distance = travelled_.total();
+  if (!travelled_.at(stamp, &distance)) distance = travelled_.total();
+  return localizer_->setInitialPose(easting, northing, sigma_m, distance);
+}
+
 void LocalizerInput::flush(const Sink& sink) { release(true, sink); }
 
 void LocalizerInput::release(bool all, const Sink& sink) {

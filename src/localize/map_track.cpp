@@ -41,6 +41,17 @@ size_t MapTrack::indexAt(const Run& run, double s) const {
 
 uint32_t MapTrack::entryAt(int r, double s) const { return runs_[r].entries[indexAt(runs_[r], s)]; }
 
+double MapTrack::headingAt(int r, double s) const {
+  const Run& run = runs_[r];
+  const size_t k = indexAt(run, s);
+  const float yaw = map_.heading[run.entries[k]];
+  if (std::isfinite(yaw)) return yaw;
+  if (run.entries.size() < 2) return 0.0;
+  const uint32_t a = run.entries[k == 0 ? 0 : k - 1];
+  const uint32_t b = run.entries[k + 1 < run.entries.size() ? k + 1 : k];
+  return std::atan2(map_.northing[b] - map_.northing[a], map_.easting[b] - map_.easting[a]);
+}
+
 void MapTrack::entriesBetween(int r, double s0, double s1, std::vector<uint32_t>* out) const {
   const Run& run = runs_[r];
   auto k = std::lower_bound(run.arc.begin(), run.arc.end(), s0) - run.arc.begin();

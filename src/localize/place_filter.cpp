@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -200,6 +201,54 @@ void PlaceFilter::applyPrior(double easting, double northing, double sigma_m, do
   // The off-map hypothesis is as likely as a place at the fix's 1-sigma distance.
   null_weight_ *= std::pow(std::exp(-0.5) + floor, evidence);
   normalize();
+}
+
+std::string PlaceFilter::seedAround(double easting, double northing, double sigma_m) {
+  std::ostringstream why;
+  why << std::fixed << std::setprecision(2) << "initial pose (" << easting << ", " << northing << ") sigma "
+      << sigma_m << " m: ";
+  if (!std::isfinite(easting) || !std::isfinite(northing) || !std::isfinite(sigma_m) || !(sigma_m > 0)) {
+    return why.str() + "position and sigma must be finite, sigma > 0";
+  }
+  // One pass over the map: a seed is rare (an operator's click), so no spatial index.
+  const DescriptorMap& map = track_.map();
+  const double r2 = kSeedSigmas * kSeedSigmas * sigma_m * sigma_m;
+  const double two_s2 = 2.0 * sigma_m * sigma_m;
+  std::vector<uint32_t> entries;
+  std::vector<double> weights;
+  double nearest2 = INFINITY;
+  for (uint32_t i = 0; i < map.size(); ++i) {
+    const double dx = map.easting[i] - easting, dy = map.northing[i] - northing;
+    const double d2 = dx * dx + dy * dy;
+    nearest2 = std::min(nearest2, d2);
+    if (d2 > r2) continue;
+    entries.push_back(i);
+    weights.push_back(std::exp(-d2 / two_s2));
+  }
+  if (entries.empty()) {
+    why << "no map entry within " << std::setprecision(0) << kSeedSigmas << " sigma (" << std::setprecision(2)
+        << kSeedSigmas * sigma_m << " m); the nearest is " << std::sqrt(nearest2) << " m away";
+    return why.str();
+  }
+  reset();
+  std::discrete_distribution<size_t> pick(weights.begin(), weights.end());
+  const double weight = (1.0 - null_weight_) / config_.particles;
+  for (int k = 0; k < config_.particles; ++k) {
+    const uint32_t e = entries[pick(rng_)];
+    particles_.push_back({track_.runOf(e), track_.arcOf(e), weight});
+  }
+  return "";
+}
+
+void PlaceFilter::particlePoses(std::vector<ParticlePose>* out) const {
+  out->resize(particles_.size());
+  for (size_t i = 0; i < particles_.size(); ++i) {
+    const Particle& p = particles_[i];
+    ParticlePose& o = (*out)[i];
+    track_.positionAt(p.run, p.arc, &o.easting, &o.northing);
+    o.heading = track_.headingAt(p.run, p.arc);
+    o.weight = p.weight;
+  }
 }
 
 FilterEstimate PlaceFilter::estimate() const {

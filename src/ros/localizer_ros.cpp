@@ -49,6 +49,7 @@ LocalizerRos::LocalizerRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const
   scan_sub_ = nh.subscribe("gpr/scan", 200, &LocalizerRos::scanCallback, this);
   odom_sub_ = nh.subscribe("odom", 200, &LocalizerRos::odomCallback, this);
   if (params_.gps_prior.enabled) fix_sub_ = nh.subscribe("gps/fix", 20, &LocalizerRos::fixCallback, this);
+  advertiseAmclInterfaces(nh, private_nh);
   // The timer fires even when no scan arrives, so silence shows up as an error.
   diagnostics_timer_ = private_nh.createTimer(ros::Duration(params_.diagnostics_period_s), [this](const ros::TimerEvent&) {
     flushWhenInputStopped();
@@ -116,6 +117,7 @@ void LocalizerRos::publish(const edenet::LocalizerOutput& out) {
   const edenet::DescriptorMap& map = localizer_->map();
   const edenet::OutputConfig& o = params_.output;
   localization_pub_.publish(toLocalizationMsg(out, map, o.map_frame));
+  publishParticlesThrottled(out.stamp);  // whatever the status: a lost filter is worth seeing
   const edenet::FilterStatus s = out.estimate.status;
   if (s != edenet::FilterStatus::kTracking && s != edenet::FilterStatus::kRelocalizing) return;
   pose_pub_.publish(toPoseMsg(out, o.map_frame));
@@ -275,12 +277,17 @@ void LocalizerRos::diagnoseLocalization(diagnostic_updater::DiagnosticStatusWrap
   status.add("outputs", outputs);
   status.add("output rate (Hz)", rate);
   status.add("global searches", localizer_->globalSearches());
+  status.add("initial poses applied", static_cast<uint64_t>(initial_poses_applied_));
+  status.add("initial poses refused", static_cast<uint64_t>(initial_poses_refused_));
+  status.add("reset requests", static_cast<uint64_t>(reset_requests_));
+  status.add("global localization requests", static_cast<uint64_t>(global_localization_requests_));
   {
     std::lock_guard<std::mutex> lock(messages_mutex_);
     if (busy_count_ > 0) {  // otherwise keep reporting the last period that had sweeps
       reported_busy_mean_ms_ = busy_sum_ms_ / busy_count_;
       reported_busy_max_ms_ = busy_max_ms_;
     }
+    if (!last_initial_pose_refusal_.empty()) status.add("last initial pose refusal", last_initial_pose_refusal_);
     status.add("processing mean (ms)", reported_busy_mean_ms_);
     status.add("processing max (ms)", reported_busy_max_ms_);
     busy_sum_ms_ = busy_max_ms_ = 0.0;

@@ -294,3 +294,107 @@ TEST(PlaceFilter, GpsPriorPicksTheRightOneOfTwoIdenticalRoads) {
   EXPECT_NEAR(e.easting, 300139.0, 1.5);
   EXPECT_EQ(e.status, FilterStatus::kTracking);
 }
+
+TEST(MapTrack, HeadingFallsBackToTheRunsDirection) {
+  DescriptorMap m;
+  m.dim = 1;
+  m.meta.runs = {"a"};
+  const float d = 0;
+  m.add(&d, 0, 0, NAN, 0, 0.0);
+  m.add(&d, 3, 4, NAN, 0, 1.0);
+  m.add(&d, 6, 8, 1.0f, 0, 2.0);
+  MapTrack t(m);
+  EXPECT_DOUBLE_EQ(t.headingAt(0, 0.0), std::atan2(4.0, 3.0));  // unknown: along the run
+  EXPECT_DOUBLE_EQ(t.headingAt(0, 10.0), 1.0);                   // known: the map's
+}
+
+TEST(PlaceFilter, SeedPutsTheHypothesesAroundTheGivenPlace) {
+  // An initial pose 1 m beside the road at s = 300 (sigma 1 m): every particle on the road
+  // within 3 m of it, and after one window of that ground the estimate is there.
+  Scene scene;
+  PlaceFilter filter(*scene.track, FilterConfig());
+  double x, y;
+  scene.truthAt(300.0, &x, &y);
+  ASSERT_EQ(filter.seedAround(x + 0.4, y + 1.0, 1.0), "");
+  EXPECT_TRUE(filter.initialized());
+  std::vector<PlaceFilter::ParticlePose> poses;
+  filter.particlePoses(&poses);
+  ASSERT_EQ(poses.size(), 400u);
+  double mean_e = 0.0, total = filter.offMapProbability();
+  for (const auto& p : poses) {
+    EXPECT_LE(std::hypot(p.easting - x - 0.4, p.northing - y - 1.0), 3.0 + 1e-9);
+    EXPECT_DOUBLE_EQ(p.heading, 0.0);  // the eastward leg
+    mean_e += p.easting / poses.size();
+    total += p.weight;
+  }
+  EXPECT_NEAR(mean_e, x + 0.4, 0.3);
+  EXPECT_NEAR(total, 1.0, 1e-9);
+  const uint32_t seeded = filter.estimate().entry;
+  EXPECT_NEAR(scene.track->arcOf(seeded), 300.4, 1.0);
+
+  std::mt19937 rng(7);
+  const FilterEstimate e = step(scene, filter, 0.0, 300.0, rng);
+  EXPECT_NE(e.status, FilterStatus::kInitializing);
+  EXPECT_EQ(scene.track->entryAt(0, 300.0), scene.track->entryAt(0, scene.track->arcOf(e.entry)));
+  EXPECT_NEAR(scene.track->arcOf(e.entry), 300.0, 0.5);
+  EXPECT_LT(errorTo(scene, e, 300.0), 1.0);
+}
+
+TEST(PlaceFilter, SeedSpreadFollowsSigma) {
+  Scene scene;
+  PlaceFilter filter(*scene.track, FilterConfig());
+  ASSERT_EQ(filter.seedAround(300200.0, 4700000.0, 10.0), "");
+  std::vector<PlaceFilter::ParticlePose> poses;
+  filter.particlePoses(&poses);
+  double sum = 0.0, sum2 = 0.0;
+  for (const auto& p : poses) {
+    EXPECT_LE(std::fabs(p.easting - 300200.0), 30.0 + 1e-9);
+    sum += p.easting - 300200.0;
+    sum2 += (p.easting - 300200.0) * (p.easting - 300200.0);
+  }
+  const double n = static_cast<double>(poses.size());
+  const double sd = std::sqrt(sum2 / n - (sum / n) * (sum / n));
+  EXPECT_NEAR(sd, 10.0 * 0.986, 1.5);  // a Gaussian cut at 3 sigma
+}
+
+TEST(PlaceFilter, SeedAwayFromTheMapIsRefusedAndChangesNothing) {
+  Scene scene;
+  PlaceFilter filter(*scene.track, FilterConfig());
+  const std::string far = filter.seedAround(300500.0, 4699000.0, 5.0);  // 1 km south of the road
+  EXPECT_NE(far.find("no map entry within 3 sigma (15.00 m); the nearest is 1000.00 m away"), std::string::npos)
+      << far;
+  EXPECT_FALSE(filter.initialized());
+  EXPECT_NE(filter.seedAround(NAN, 4700000.0, 5.0).find("finite"), std::string::npos);
+  EXPECT_NE(filter.seedAround(300100.0, 4700000.0, INFINITY).find("finite"), std::string::npos);
+  EXPECT_NE(filter.seedAround(300100.0, 4700000.0, 0.0).find("sigma > 0"), std::string::npos);
+  EXPECT_FALSE(filter.initialized());
+
+  // While tracking, a refused seed leaves the hypotheses where they were.
+  std::mt19937 rng(8);
+  double s = 100.0;
+  for (int i = 0; i < 15; ++i) step(scene, filter, 1.0, s += 1.0, rng);
+  const FilterEstimate before = filter.estimate();
+  EXPECT_NE(filter.seedAround(0.0, 0.0, 1.0), "");
+  const FilterEstimate after = filter.estimate();
+  EXPECT_EQ(before.entry, after.entry);
+  EXPECT_DOUBLE_EQ(before.confidence, after.confidence);
+}
+
+TEST(PlaceFilter, WrongSeedIsCorrectedByTheEvidence) {
+  // An operator's click 200 m off along the road: the retrievals re-seed the true place
+  // and the evidence moves the mass there.
+  Scene scene;
+  PlaceFilter filter(*scene.track, FilterConfig());
+  double x, y;
+  scene.truthAt(400.0, &x, &y);
+  ASSERT_EQ(filter.seedAround(x, y, 2.0), "");
+  std::mt19937 rng(9);
+  double s = 200.0;
+  int recovered_after = -1;
+  for (int i = 0; i < 30 && recovered_after < 0; ++i) {
+    const FilterEstimate e = step(scene, filter, 1.0, s += 1.0, rng);
+    if (e.status == FilterStatus::kTracking && errorTo(scene, e, s) < 1.5) recovered_after = i;
+  }
+  ASSERT_GE(recovered_after, 0) << "never found the true place";
+  EXPECT_LE(recovered_after, 15);
+}

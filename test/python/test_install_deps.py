@@ -15,7 +15,7 @@ ROSDEP_TO_DEBIAN = {
     "sensor_msgs": "ros-sensor-msgs", "nav_msgs": "ros-nav-msgs",
     "diagnostic_msgs": "ros-diagnostic-msgs", "diagnostic_updater": "libdiagnostic-updater-dev",
     "tf2": "libtf2-ros-dev", "tf2_ros": "libtf2-ros-dev", "tf2_eigen": "libtf2-eigen-dev",
-    "tf2_geometry_msgs": "libtf2-geometry-msgs-dev", "tf2_msgs": "python3-tf2-msgs", "eigen": "libeigen3-dev",
+    "tf2_geometry_msgs": "libtf2-geometry-msgs-dev", "std_srvs": "libstd-srvs-dev", "tf2_msgs": "python3-tf2-msgs", "eigen": "libeigen3-dev",
     "libopencv-dev": "libopencv-dev", "flann": "libflann-dev",
     "geographiclib": "libgeographiclib-dev", "hdf5": "libhdf5-dev",
     "python3-numpy": "python3-numpy", "python3-matplotlib": "python3-matplotlib",

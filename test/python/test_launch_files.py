@@ -34,6 +34,22 @@ def test_standalone_localizer_is_one_node():
     assert r.stdout.split() == ["/localizer"]
 
 
+def test_rviz_starts_only_when_asked():
+    launch = os.path.join(ROOT, "launch", "localizer.launch")
+    r = subprocess.run(["roslaunch", "--nodes", launch, "rviz:=true", *REQUIRED_ARGS["localizer.launch"]],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert set(r.stdout.split()) == EXPECTED["localizer.launch"] | {"/rviz"}
+    # The node's arguments and remaps as roslaunch resolves them (rviz itself need not be installed).
+    import roslaunch.config
+    argv = ["rviz:=true", "name:=gpr", *REQUIRED_ARGS["localizer.launch"]]
+    config = roslaunch.config.load_config_default([(launch, argv)], None)
+    rviz = next(n for n in config.nodes if n.name == "rviz")
+    assert rviz.args.split() == ["-d", os.path.join(ROOT, "config", "localizer.rviz")]
+    assert ["localizer/particlecloud", "gpr/particlecloud"] in rviz.remap_args
+    assert ["localizer/map_entries", "gpr/map_entries"] in rviz.remap_args
+
+
 def test_localizer_without_a_map_is_refused_by_name():
     r = subprocess.run(["roslaunch", "--nodes", os.path.join(ROOT, "launch", "localizer.launch")],
                        capture_output=True, text=True)

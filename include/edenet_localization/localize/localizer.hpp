@@ -57,8 +57,24 @@ class Localizer {
   void setGpsFix(double stamp, double easting, double northing, double sigma_m);
   /// Empties the window and forgets every hypothesis (the vehicle was moved).
   void reset();
+  /// Forgets the hypotheses but keeps the window (amcl's global localization): the next
+  /// update searches the whole map and the filter starts again from its retrievals.
+  void globalLocalization();
+  /// An operator's initial pose in the map's UTM zone (amcl's /initialpose): the filter is
+  /// seeded on the map's runs around it (PlaceFilter::seedAround) with sigma_m, at least
+  /// kMinInitialPoseSigmaM. `distance_m` is the travelled distance when the vehicle was
+  /// there (NaN: unknown), so the next update moves the seed by what was driven since.
+  /// The window is kept, and the search stays near the seed until the next global one.
+  /// Empty when applied; otherwise why not, and nothing changed.
+  std::string setInitialPose(double easting, double northing, double sigma_m, double distance_m);
+  /// A click is no better than a metre, and a tighter seed would leave the evidence no
+  /// room to correct it (the filter's clusters are 3 m).
+  static constexpr double kMinInitialPoseSigmaM = 1.0;
+  /// Where the filter's hypotheses are (for display).
+  void particlePoses(std::vector<PlaceFilter::ParticlePose>* out) const { filter_.particlePoses(out); }
 
   const DescriptorMap& map() const { return map_; }
+  const MapTrack& track() const { return track_; }
   const ScanPipeline& pipeline() const { return pipeline_; }
   const LocalizerConfig& config() const { return config_; }
   uint64_t globalSearches() const { return global_searches_; }

@@ -22,6 +22,10 @@ class MapTrack {
   uint32_t entryAt(int r, double s) const;
   /// Easting/northing at arc length s of run r, interpolated between entries.
   void positionAt(int r, double s, double* easting, double* northing) const;
+  /// ENU yaw of travel at arc length s of run r: the map's heading of the entry there
+  /// when known, otherwise the direction between its neighbours along the run (0 for a
+  /// run of one entry).
+  double headingAt(int r, double s) const;
   /// Appends the entries of run r with arc length in [s0, s1], in time order.
   void entriesBetween(int r, double s0, double s1, std::vector<uint32_t>* out) const;
   /// Where entry i sits: its run and arc length.

@@ -99,6 +99,13 @@ class PlaceFilter {
   /// wrong fix cannot erase the true place, tempered by `evidence` like update(). Call
   /// before update() of the same window.
   void applyPrior(double easting, double northing, double sigma_m, double evidence);
+  /// An outside guess of the place (an operator's initial pose): every hypothesis is
+  /// replaced by map places within kSeedSigmas * sigma_m of (easting, northing), drawn
+  /// with a Gaussian weight of their distance; the off-map hypothesis starts over as after
+  /// reset(), so the evidence still decides. Empty when seeded; otherwise why not (a
+  /// non-finite value, sigma <= 0, no map entry that close), and nothing changed.
+  std::string seedAround(double easting, double northing, double sigma_m);
+  static constexpr double kSeedSigmas = 3.0;
   /// The current answer (computed on demand: O(particles^2)).
   FilterEstimate estimate() const;
   /// Map entries within `radius_m` along the runs of the particles' places (for a
@@ -107,6 +114,13 @@ class PlaceFilter {
   /// Posterior mass within `radius_m` of a position; uses the particle positions of the
   /// last estimate() call.
   double massNear(double easting, double northing, double radius_m) const;
+
+  /// Where the hypotheses are, for display: position on their run, the heading of travel
+  /// there and their weight (they sum to 1 - offMapProbability()). O(particles log entries).
+  struct ParticlePose {
+    double easting, northing, heading, weight;
+  };
+  void particlePoses(std::vector<ParticlePose>* out) const;
 
   bool initialized() const { return !particles_.empty(); }
   double offMapProbability() const { return null_weight_; }

@@ -7,6 +7,10 @@
 // Out: localization (Localization), localization/pose (PoseWithCovarianceStamped in
 //      map_frame), localization/fix (NavSatFix), tf map_frame -> odom_frame (with
 //      odometry) or map_frame -> base_frame (without), /diagnostics.
+// amcl's interfaces: initialpose (PoseWithCovarianceStamped in map_frame) seeds the
+//      filter; services ~reset (forget everything) and ~global_localization (forget the
+//      hypotheses, keep the window); ~particlecloud (PoseArray, at most 5 Hz, only while
+//      someone listens) and ~map_entries (PoseArray, latched) for rviz.
 // Pose, fix and tf are published while the filter is TRACKING or RELOCALIZING; the
 // Localization message for every estimate (LOST included). A sweep that arrives before
 // the odometry covering its stamp waits for it (edenet::LocalizerInput), so the estimate
@@ -19,12 +23,16 @@
 
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/NavSatFix.h>
+#include <std_srvs/Empty.h>
 
 #include "edenet_localization/GprScan.h"
 #include "edenet_localization/core/odometry_check.hpp"
@@ -49,6 +57,14 @@ class LocalizerRos {
   void odomCallback(const nav_msgs::OdometryConstPtr& msg);
   void fixCallback(const sensor_msgs::NavSatFixConstPtr& msg);
   void publish(const edenet::LocalizerOutput& out);
+  // amcl's interfaces (localizer_ros_amcl.cpp).
+  void advertiseAmclInterfaces(ros::NodeHandle& nh, ros::NodeHandle& private_nh);
+  void initialPoseCallback(const geometry_msgs::PoseWithCovarianceStampedConstPtr& msg);
+  bool resetService(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
+  bool globalLocalizationService(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
+  void publishParticles(double stamp);  // with input_mutex_ held
+  void publishParticlesThrottled(double stamp);  // with input_mutex_ held
+  void showChange();  // after a seed or a service, with input_mutex_ held
   void countPush(const edenet::Sweep& sweep, const edenet::PushResult& result);
   void addBusy(double ms);
   void flushWhenInputStopped();
@@ -70,6 +86,13 @@ class LocalizerRos {
   edenet::LocalizerInput input_;  // guarded by input_mutex_
   edenet::LocalizerInput::Sink sink_;
   std::mutex input_mutex_;
+  ros::Subscriber initial_pose_sub_;
+  ros::ServiceServer reset_srv_, global_localization_srv_;
+  ros::Publisher particles_pub_, map_entries_pub_;
+  std::vector<edenet::PlaceFilter::ParticlePose> particles_;  // guarded by input_mutex_ (scratch)
+  double last_particles_stamp_ = -INFINITY;                    // guarded by input_mutex_
+  std::atomic<uint64_t> initial_poses_applied_{0}, initial_poses_refused_{0};
+  std::atomic<uint64_t> reset_requests_{0}, global_localization_requests_{0};
   std::atomic<uint64_t> fixes_received_{0}, fixes_ignored_{0};
   std::atomic<uint64_t> odom_received_{0};
   std::array<std::atomic<uint64_t>, static_cast<size_t>(edenet::OdometryFault::kCount)> odom_rejected_{};
@@ -108,7 +131,7 @@ class LocalizerRos {
   uint64_t reported_rejected_ = 0, reported_odom_rejected_ = 0;
   // Guarded by messages_mutex_: the last fault texts, per-sweep processing time since the
   // last diagnostics.
-  std::string last_reset_message_, last_reject_message_;
+  std::string last_reset_message_, last_reject_message_, last_initial_pose_refusal_;
   double busy_max_ms_ = 0.0, busy_sum_ms_ = 0.0;
   double reported_busy_mean_ms_ = 0.0, reported_busy_max_ms_ = 0.0;
   uint64_t busy_count_ = 0;

@@ -193,6 +193,8 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_bag_roundtrip test/ros/test_bag_roundtrip.cpp)
   target_link_libraries(test_bag_roundtrip edenet_ros ${GTEST_MAIN_LIBRARIES})
+  catkin_add_gtest(test_amcl_interface test/ros/test_amcl_interface.cpp)
+  target_link_libraries(test_amcl_interface edenet_ros ${GTEST_MAIN_LIBRARIES})
 
   # Parameter reading needs a master: a rostest that also loads every shipped yaml.
   add_rostest_gtest(test_params test/rostest/params.test test/rostest/test_params.cpp)

@@ -76,7 +76,7 @@ void LocalizerInput::addSweep(const Sweep& sweep, const Sink& sink) {
 }
 
 std::string LocalizerInput::setInitialPose(double stamp, double easting, double northing, double sigma_m) {
-  double distance = travelled_.total();
+  double distance = 0.0;
   if (!travelled_.at(stamp, &distance)) distance = travelled_.total();
   return localizer_->setInitialPose(easting, northing, sigma_m, distance);
 }

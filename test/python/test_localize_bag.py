@@ -123,13 +123,16 @@ def test_the_running_nodelet_and_localize_bag_give_the_same_outputs(survey):
     r = run("localize_bag", "--map", str(survey / "map.h5"), "--bag", str(survey / "query.bag"), "--out", str(bag_csv),
             "--quiet")
     assert r.returncode == 0, r.stderr
-    # The stamp to the microsecond (the node's passes through ros::Time's nanoseconds and
-    # may print one microsecond off); every other column as printed.
+    # The stamp within a microsecond (the node's passes through ros::Time's nanoseconds and
+    # may print one microsecond off: rounding both would still split a pair that straddles
+    # a rounding boundary); every other column as printed.
     same = ("status", "easting", "northing", "confidence", "stddev_m", "map_entry")
-    node = [(round(float(row["stamp"]), 5),) + tuple(row[k] for k in same) for row in csv.DictReader(open(node_csv))]
-    bag = [(round(float(row["stamp"]), 5),) + tuple(row[k] for k in same) for row in csv.DictReader(open(bag_csv))]
+    node = [(float(row["stamp"]),) + tuple(row[k] for k in same) for row in csv.DictReader(open(node_csv))]
+    bag = [(float(row["stamp"]),) + tuple(row[k] for k in same) for row in csv.DictReader(open(bag_csv))]
     assert len(bag) > 1000
-    assert node == bag, next(((i, a, b) for i, (a, b) in enumerate(zip(node, bag)) if a != b), (len(node), len(bag)))
+    assert len(node) == len(bag), (len(node), len(bag))
+    for i, (a, b) in enumerate(zip(node, bag)):
+        assert abs(a[0] - b[0]) <= 1.5e-6 and a[1:] == b[1:], (i, a, b)
 
 
 def test_the_gps_prior_works_offline(survey):

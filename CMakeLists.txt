@@ -23,7 +23,7 @@ endif()
 
 set(CATKIN_DEPS
   roscpp roslib nodelet pluginlib rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
-  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs
+  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs std_srvs
   message_generation)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
@@ -44,7 +44,7 @@ catkin_package(
   LIBRARIES edenet_util edenet_core edenet_geo edenet_map edenet_model edenet_io edenet_sim edenet_localize edenet_ros
             edenet_offline
   CATKIN_DEPENDS roscpp nodelet rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
-                 diagnostic_msgs diagnostic_updater tf2 tf2_ros message_runtime
+                 diagnostic_msgs diagnostic_updater tf2 tf2_ros std_srvs message_runtime
   DEPENDS EIGEN3)
 
 # Installed binaries find the package's libraries beside them (lib/) or one folder up (the
@@ -108,6 +108,8 @@ add_library(edenet_ros
   src/ros/conversions.cpp
   src/ros/param_reader.cpp
   src/ros/localizer_ros.cpp
+  src/ros/localizer_ros_amcl.cpp
+  src/ros/amcl_interface.cpp
   src/ros/localization_outputs.cpp)
 target_include_directories(edenet_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(edenet_ros edenet_localize edenet_geo ${catkin_LIBRARIES})
@@ -198,6 +200,8 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_bag_roundtrip test/ros/test_bag_roundtrip.cpp)
   target_link_libraries(test_bag_roundtrip edenet_ros ${GTEST_MAIN_LIBRARIES})
+  catkin_add_gtest(test_amcl_interface test/ros/test_amcl_interface.cpp)
+  target_link_libraries(test_amcl_interface edenet_ros ${GTEST_MAIN_LIBRARIES})
 
   # Parameter reading needs a master: a rostest that also loads every shipped yaml.
   add_rostest_gtest(test_params test/rostest/params.test test/rostest/test_params.cpp)
@@ -231,6 +235,9 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/rostest/localizer_rates.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
   add_rostest(test/rostest/localizer_kidnap.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/kidnap.bag)
   add_rostest(test/rostest/localizer_faults.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
+  # amcl's interfaces: ~reset, ~global_localization and the displays; an initial pose.
+  add_rostest(test/rostest/localizer_services.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
+  add_rostest(test/rostest/localizer_initialpose.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
 
   # make bench: the localizer's per-sweep cost with a 1M-entry map, on the rostest data.
   if(benchmark_FOUND)

@@ -31,6 +31,7 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
+  <depend>std_srvs</depend>  <!-- ~reset, ~global_localization -->
   <depend>eigen</depend>
   <depend>boost</depend>  <!-- program_options: the tools' command lines -->
   <depend>libflann-dev</depend>

@@ -15,7 +15,7 @@ ROSDEP_TO_DEBIAN = {
     "sensor_msgs": "ros-sensor-msgs", "nav_msgs": "ros-nav-msgs",
     "diagnostic_msgs": "ros-diagnostic-msgs", "diagnostic_updater": "libdiagnostic-updater-dev",
     "tf2": "libtf2-ros-dev", "tf2_ros": "libtf2-ros-dev",
-    "tf2_geometry_msgs": "libtf2-geometry-msgs-dev", "tf2_msgs": "python3-tf2-msgs", "eigen": "libeigen3-dev",
+    "tf2_geometry_msgs": "libtf2-geometry-msgs-dev", "std_srvs": "libstd-srvs-dev", "tf2_msgs": "python3-tf2-msgs", "eigen": "libeigen3-dev",
     "boost": "libboost-program-options-dev", "libflann-dev": "libflann-dev",
     "libgeographic-dev": "libgeographiclib-dev", "libhdf5-dev": "libhdf5-dev",
     "roslaunch": "python3-roslaunch", "rospy": "python3-rospy", "python3-rospkg": "python3-rospkg",

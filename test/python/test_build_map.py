@@ -186,7 +186,7 @@ def test_extension_refusals_are_named_and_write_nothing(tmp_path):
     model, header = load_model(WEIGHTS)
     other = str(tmp_path / "other.edenet")
     fingerprint = write_weights(other, model, header["preprocess"], dict(header["meta"], note="retrained"))
-    assert f"weights fingerprint: the map was built with weights {open(WEIGHTS, 'rb').read()[-32:].hex()}, " \
+    assert f"weights fingerprint: the map was built with {open(WEIGHTS, 'rb').read()[-32:].hex()}, " \
            f"these weights are {fingerprint}" in refused(b, "--utm-zone", "19N", weights=other)
     data = open(base, "rb").read()
     flipped, truncated = str(tmp_path / "flipped.h5"), str(tmp_path / "truncated.h5")

@@ -51,3 +51,14 @@ def test_hd_date_reads_line_3():
     site = yaml.safe_load(open(SUITE))["sites"]["flagogna"]
     assert real_grids.hd_date(os.path.join(REAL, site["file"].format(line=10))) == "10/08/2011"
     assert real_grids.hd_date(os.path.join(REAL, site["file"].format(line=67))) == "10/09/2011"
+
+
+def test_an_impulseradar_line_counts_its_traces_from_the_header():
+    need_real()
+    site = yaml.safe_load(open(SUITE))["sites"]["gpr-seal"]
+    header = os.path.join(REAL, site["file"].format(line=1))
+    samples, bytes_per_sample = 351, 4  # the header's SAMPLES and DATA VERSION 32 (int32)
+    assert real_grids.trace_count(header) == 834
+    assert os.path.getsize(header[:-1] + "b") == 834 * samples * bytes_per_sample
+    positions = real_grids.line_positions(site, 2, header, REAL)
+    assert len(positions) == 834 and positions[1] == (site["step_m"], 0.2)  # line 2 at y = 0.2 (k - 1)

@@ -21,6 +21,7 @@ import torch
 from edenet_localization.edenet.training import KS, embed
 from edenet_localization.edenet.training_data import WindowSet, run_name
 from edenet_localization.edenet.weights_io import load_model
+from edenet_localization.atomic import atomic_open
 
 RADII = (3.0, 1.0)
 
@@ -61,10 +62,8 @@ def main():
         one = "/".join(f"{row[f'r@{k}_1m']:.2f}" for k in KS)
         print(f"{name:<18} {three:>20} {one:>20} {row['queries']:>8}")
     if a.json:
-        tmp = a.json + ".tmp"
-        with open(tmp, "w") as f:
+        with atomic_open(a.json) as f:
             json.dump({"weights": a.weights, "map": a.map, "stride_m": a.stride, "results": results}, f, indent=1)
-        os.replace(tmp, a.json)
     return 0
 
 

@@ -17,6 +17,7 @@ import subprocess
 import sys
 
 import yaml
+from edenet_localization.atomic import atomic_open
 
 SUITE_KEYS = {"suite", "version", "sensor", "route_length_m", "test_worlds", "train_worlds", "runs"}
 RUN_KEYS = {"name", "role", "condition", "lane_offset_m", "speed_mps", "gps", "run_seed", "start_m", "length_m"}
@@ -126,16 +127,13 @@ def generate(path, cache, exe, sets, only_worlds):
               flush=True)
         if not fresh:
             subprocess.check_call(cmd + ["--out", bag])
-            with open(args_path + ".tmp", "w") as f:
+            with atomic_open(args_path) as f:
                 f.write(args_text)
-            os.replace(args_path + ".tmp", args_path)
         manifest["bags"].append({"set": s, "world_seed": world, "run": run["name"], "role": run["role"],
                                  "condition": run["condition"], "lane_offset_m": run["lane_offset_m"],
                                  "path": os.path.relpath(bag, root), "bytes": os.path.getsize(bag), "md5": md5(bag)})
-    tmp = os.path.join(root, "manifest.yaml.tmp")
-    with open(tmp, "w") as f:
+    with atomic_open(os.path.join(root, "manifest.yaml")) as f:
         yaml.safe_dump(manifest, f, sort_keys=False)
-    os.replace(tmp, os.path.join(root, "manifest.yaml"))
     print("wrote", os.path.join(root, "manifest.yaml"))
 
 

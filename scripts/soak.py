@@ -17,6 +17,7 @@ import socket
 import subprocess
 import sys
 import time
+from edenet_localization.atomic import atomic_open
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -172,9 +173,8 @@ def main():
         }
         print(json.dumps(summary, indent=2))
         if a.json:
-            with open(a.json + ".tmp", "w") as f:
+            with atomic_open(a.json) as f:
                 json.dump(summary, f, indent=2)
-            os.replace(a.json + ".tmp", a.json)
     finally:
         for p in reversed(procs):
             try:

@@ -18,6 +18,8 @@ import sys
 import rosbag
 import rospy
 
+from edenet_localization.atomic import atomic_path
+
 
 def shifted(msg, dt):
     if hasattr(msg, "header"):
@@ -53,23 +55,17 @@ def main(argv=None):
             sys.exit("splice_bags: %s has no odometry on %s in both ranges" % (a.inp, a.odom_topic))
         ox, oy = last1.x - first2.x, last1.y - first2.y
 
-        tmp = a.out + ".tmp-%d" % os.getpid()
-        try:
-            with rosbag.Bag(tmp, "w") as out:
-                n1 = n2 = 0
-                for topic, m, t in bag.read_messages(start_time=r1[0], end_time=r1[1]):
-                    out.write(topic, m, t)
-                    n1 += 1
-                for topic, m, t in bag.read_messages(start_time=r2[0], end_time=r2[1]):
-                    if topic == a.odom_topic:
-                        m.pose.pose.position.x += ox
-                        m.pose.pose.position.y += oy
-                    out.write(topic, shifted(m, dt), t + dt)
-                    n2 += 1
-            os.replace(tmp, a.out)
-        finally:
-            if os.path.exists(tmp):
-                os.remove(tmp)
+        with atomic_path(a.out) as tmp, rosbag.Bag(tmp, "w") as out:
+            n1 = n2 = 0
+            for topic, m, t in bag.read_messages(start_time=r1[0], end_time=r1[1]):
+                out.write(topic, m, t)
+                n1 += 1
+            for topic, m, t in bag.read_messages(start_time=r2[0], end_time=r2[1]):
+                if topic == a.odom_topic:
+                    m.pose.pose.position.x += ox
+                    m.pose.pose.position.y += oy
+                out.write(topic, shifted(m, dt), t + dt)
+                n2 += 1
     print("splice_bags: %d + %d messages -> %s (splice at %.3f s)" % (n1, n2, a.out, r1[1].to_sec()))
 
 

@@ -45,6 +45,7 @@ from edenet_localization.edenet.training import KS, collapse_warning, embed, rec
 from edenet_localization.edenet.training_data import WindowSet, cross_run_neighbours, preprocess_for_weights
 from edenet_localization.edenet.weights_io import load_model, write_weights
 from edenet_localization.evaluation import data as eval_data
+from edenet_localization.atomic import atomic_path
 
 
 def parse(argv=None):
@@ -127,9 +128,8 @@ class Progress:
 
 
 def save_checkpoint(path, model, opt, state):
-    tmp = path + ".tmp"
-    torch.save({"model": model.state_dict(), "opt": opt.state_dict(), "state": state}, tmp)
-    os.replace(tmp, path)
+    with atomic_path(path) as tmp:
+        torch.save({"model": model.state_dict(), "opt": opt.state_dict(), "state": state}, tmp)
 
 
 def plot_curve(path, history):
@@ -151,9 +151,8 @@ def plot_curve(path, history):
     ax[1].grid(alpha=0.3)
     ax[1].legend()
     fig.tight_layout()
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, path)
+    with atomic_path(path, suffix=".png") as tmp:
+        fig.savefig(tmp, dpi=110)
 
 
 def main(argv=None):

@@ -20,6 +20,7 @@ import math
 import os
 
 import numpy as np
+from .atomic import atomic_open
 
 # The CSV's columns, in the order localize_bag writes them (test_localize_bag.py holds the two
 # equal); the printf formats are localize_bag's, so both writers produce the same text.
@@ -39,13 +40,11 @@ JUMP_M = 20.0
 def write_csv(path, rows):
     """Rows (dicts with the COLUMNS; None or NaN = no value) written to a temporary file and
     renamed: a reader never sees half a file."""
-    tmp = path + ".tmp"
-    with open(tmp, "w", newline="") as f:
+    with atomic_open(path, newline="") as f:
         w = csv.writer(f)
         w.writerow(COLUMNS)
         for r in rows:
             w.writerow([_format(c, r.get(c)) for c in COLUMNS])
-    os.replace(tmp, path)
 
 
 def _format(column, value):

@@ -22,6 +22,7 @@ import torch
 from edenet_localization.defaults import PREPROCESS_KEYS
 from .config import EdenetConfig
 from .model import EDENet
+from ..atomic import atomic_open
 
 MAGIC = b"EDENETWT"
 VERSION = 1
@@ -59,12 +60,8 @@ def write_weights(path: str, model: EDENet, preprocess: dict, meta: dict = None)
     """Writes atomically (temporary file beside the target, then rename); returns the
     fingerprint as hex."""
     data = encode(model, preprocess, meta)
-    tmp = f"{path}.tmp{os.getpid()}"
-    with open(tmp, "wb") as f:
+    with atomic_open(path, "wb") as f:
         f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
     return data[-32:].hex()
 
 

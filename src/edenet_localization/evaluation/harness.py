@@ -30,6 +30,7 @@ from edenet_localization.edenet.training_data import WindowSet, run_name
 from . import data, metrics, online, plots, report
 from .methods import make, retrieve
 from .report import key as key_of
+from ..atomic import atomic_path
 
 
 def parse(argv=None):
@@ -183,8 +184,8 @@ def retrieval_cache(a, key, value=None):
         with np.load(path) as f:
             return f["top"], f["score"]
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    np.savez(path + ".tmp.npz", top=value[0], score=value[1])
-    os.replace(path + ".tmp.npz", path)
+    with atomic_path(path, suffix=".npz") as tmp:
+        np.savez(tmp, top=value[0], score=value[1])
     return None
 
 
@@ -287,13 +288,14 @@ def localize_cached(a, map_file, weights, bag):
         h.update(f" nodelet {a.online_rate:g}".encode())
     cached = os.path.join(a.cache, "online", h.hexdigest() + ".csv")
     if not (a.reuse and os.path.exists(cached)):
-        if a.online == "nodelet":
-            from . import nodelet_replay  # needs ROS (rosbag, roslaunch): only here
-            nodelet_replay.localize(a.build, map_file, weights, bag, cached + ".tmp", a.config, a.sets, a.overlay,
-                                    a.online_rate)
-        else:
-            online.localize(a.build, map_file, weights, bag, cached + ".tmp", a.config, a.sets, a.overlay)
-        os.replace(cached + ".tmp", cached)
+        os.makedirs(os.path.dirname(cached), exist_ok=True)
+        with atomic_path(cached, suffix=".csv") as tmp:
+            if a.online == "nodelet":
+                from . import nodelet_replay  # needs ROS (rosbag, roslaunch): only here
+                nodelet_replay.localize(a.build, map_file, weights, bag, tmp, a.config, a.sets, a.overlay,
+                                        a.online_rate)
+            else:
+                online.localize(a.build, map_file, weights, bag, tmp, a.config, a.sets, a.overlay)
     return cached
 
 

@@ -6,14 +6,14 @@ import numpy as np
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from ..atomic import atomic_path
 
 
 def _save(fig, path):
     fig.tight_layout()
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=100)
+    with atomic_path(path, suffix=".png") as tmp:
+        fig.savefig(tmp, dpi=100)
     plt.close(fig)
-    os.replace(tmp, path)
 
 
 def recall_curves(path, curves, radius_m):
@@ -57,10 +57,9 @@ def trajectory(path, map_xy, panels, title, clip_m=20.0):
     fig.colorbar(sc, ax=axes.ravel().tolist(), shrink=0.7,
                  label=f"error of the retrieved position (m, clipped at {clip_m:g})")
     fig.suptitle(title)
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=90)
+    with atomic_path(path, suffix=".png") as tmp:
+        fig.savefig(tmp, dpi=90)
     plt.close(fig)
-    os.replace(tmp, path)
 
 
 def error_cdf(path, errors, xlabel="error (m)", title="online output: error CDF"):

@@ -23,6 +23,7 @@ import yaml
 from edenet_localization.defaults import package_root
 
 from . import data, harness, report
+from ..atomic import atomic_open
 
 ROOT = package_root()
 REFERENCE = os.path.join(ROOT, "..", "shared", "tools", "reference_ncc.py")
@@ -116,9 +117,8 @@ def reversed_copy(path, folder):
         n = trace_count(path)
         raw = open(path, "rb").read()
         rec = len(raw) // n
-        with open(out + ".tmp", "wb") as f:
+        with atomic_open(out, "wb") as f:
             f.write(b"".join(raw[i * rec:(i + 1) * rec] for i in reversed(range(n))))
-        os.replace(out + ".tmp", out)
         hd = re.sub(r"\.DT1$", ".HD", path, flags=re.I)
         shutil.copyfile(hd, os.path.join(folder, os.path.basename(hd)))
     return out

@@ -5,6 +5,7 @@ import json
 import os
 
 from .data import CONDITIONS
+from ..atomic import atomic_open
 
 KS = (1, 5, 10)
 
@@ -46,23 +47,19 @@ def pooled(per_run, pool_all=False):
 
 
 def write_json(path, data):
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
+    with atomic_open(path) as f:
         json.dump(data, f, indent=1, sort_keys=False)
         f.write("\n")
-    os.replace(tmp, path)
 
 
 def write_csv(path, rows):
     if not rows:
         return
     cols = list(dict.fromkeys(k for r in rows for k in r))
-    tmp = path + ".tmp"
-    with open(tmp, "w", newline="") as f:
+    with atomic_open(path, newline="") as f:
         w = csv.DictWriter(f, fieldnames=cols)
         w.writeheader()
         w.writerows(rows)
-    os.replace(tmp, path)
 
 
 ROUTE_CONDITIONS = ("multi-lane",)  # measured from the footpoint on the map route

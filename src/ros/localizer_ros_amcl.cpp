@@ -21,7 +21,8 @@ constexpr size_t kMaxMapEntryPoses = 50000;
 
 void LocalizerRos::advertiseAmclInterfaces(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
   // The public "initialpose", as amcl: /initialpose for a localizer in the root namespace.
-  initial_pose_sub_ = nh.subscribe("initialpose", 2, &LocalizerRos::initialPoseCallback, this);
+  // A queue of 10: a burst of poses (a tool, a test) is taken whole even while a sweep is processed.
+  initial_pose_sub_ = nh.subscribe("initialpose", 10, &LocalizerRos::initialPoseCallback, this);
   reset_srv_ = private_nh.advertiseService("reset", &LocalizerRos::resetService, this);
   global_localization_srv_ =
       private_nh.advertiseService("global_localization", &LocalizerRos::globalLocalizationService, this);

@@ -86,5 +86,7 @@ methods:
   - {label: edenet_cmu, weights: config/weights/edenet_cmu_v1.edenet, config: shipped}
   # EDENet trained on the train lines of the sites (docs/edenet.md, "Real grids"; kept with
   # its checkpoint in training/, not shipped); skipped while absent.
+  # (its preprocessing is the overlay's: a site's own preprocessing is for the other rows)
   - {label: edenet_real, weights: training/edenet_real_v1/edenet_real_v1.edenet, config: real,
-     sets: [window_spacing_m=0.05, window_length=100]}
+     sets: [window_spacing_m=0.05, window_length=100],
+     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}

@@ -242,7 +242,7 @@ if(CATKIN_ENABLE_TESTING)
   # make bench: the localizer's per-sweep cost with a 1M-entry map, on the rostest data.
   if(benchmark_FOUND)
     add_executable(bench_localizer EXCLUDE_FROM_ALL bench/bench_localizer.cpp)
-    target_link_libraries(bench_localizer edenet_ros)
+    target_link_libraries(bench_localizer edenet_offline)
     target_compile_definitions(bench_localizer PRIVATE EDENET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
                                EDENET_TEST_DATA="${TEST_DATA}")
     add_dependencies(bench_localizer localizer_test_data)

@@ -7,7 +7,8 @@ add_library(edenet_model
   src/model/weights_file.cpp
   src/model/gabor.cpp
   src/model/edenet.cpp
-  src/model/edenet_layers.cpp)
+  src/model/edenet_layers.cpp
+  src/model/file_forward.cpp)
 target_link_libraries(edenet_model edenet_core)
 
 add_executable(edenet_forward src/tools/edenet_forward.cpp)

@@ -16,6 +16,7 @@
 
 #include "edenet_localization/offline/atomic_bag.hpp"
 #include "edenet_localization/ros/conversions.hpp"
+#include "edenet_localization/util/atomic_file.hpp"
 
 namespace edenet::offline {
 
@@ -146,5 +147,29 @@ std::unique_ptr<SimSink> makeBagSink(const std::string& path, const SimTopics& t
   return std::make_unique<BagSink>(path, topics);
 }
 std::unique_ptr<SimSink> makeLiveSink(const SimTopics& topics) { return std::make_unique<LiveSink>(topics); }
+
+void writeWorldCsv(const edenet::sim::World& w, const std::string& path) {
+  edenet::AtomicTextFile file(path);
+  std::ostream& out = file.stream();
+  char line[512];
+  std::snprintf(line, sizeof line, "# utm_zone=%d%s world_seed=%llu\n", w.utmZone(), w.utmNorth() ? "N" : "S",
+                static_cast<unsigned long long>(w.config().seed));
+  out << line << "kind,id,type,easting,northing,easting_b,northing_b,lat,lon,depth_m,radius_m,metal,eps_r\n";
+  for (size_t i = 0; i < w.route().vertices().size(); ++i) {
+    const auto& p = w.route().vertices()[i];
+    const auto ll = w.latLon(p);
+    std::snprintf(line, sizeof line, "route,%zu,vertex,%.3f,%.3f,,,%.9f,%.9f,,,,\n", i, p.x, p.y, ll.lat_deg,
+                  ll.lon_deg);
+    out << line;
+  }
+  for (const auto& sc : w.scatterers()) {
+    const auto ll = w.latLon(sc.a);
+    std::snprintf(line, sizeof line, "scatterer,%d,%s,%.3f,%.3f,%.3f,%.3f,%.9f,%.9f,%.3f,%.3f,%d,%.2f\n", sc.id,
+                  sc.type.c_str(), sc.a.x, sc.a.y, sc.b.x, sc.b.y, ll.lat_deg, ll.lon_deg, sc.depth_m, sc.radius_m,
+                  sc.metal ? 1 : 0, sc.eps_r);
+    out << line;
+  }
+  file.commit();
+}
 
 }  // namespace edenet::offline

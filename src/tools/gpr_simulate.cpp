@@ -9,40 +9,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "edenet_localization/util/atomic_file.hpp"
 #include "edenet_localization/util/progress.hpp"
 #include "edenet_localization/sim/run.hpp"
 #include "edenet_localization/offline/sim_args.hpp"
 #include "edenet_localization/offline/sim_bag_writer.hpp"
-
-namespace {
-
-// The world as CSV (one row per route vertex and per scatterer), for maps and checks.
-void writeWorldCsv(const edenet::sim::World& w, const std::string& path) {
-  edenet::AtomicTextFile file(path);
-  std::ostream& out = file.stream();
-  char line[512];
-  std::snprintf(line, sizeof line, "# utm_zone=%d%s world_seed=%llu\n", w.utmZone(), w.utmNorth() ? "N" : "S",
-                static_cast<unsigned long long>(w.config().seed));
-  out << line << "kind,id,type,easting,northing,easting_b,northing_b,lat,lon,depth_m,radius_m,metal,eps_r\n";
-  for (size_t i = 0; i < w.route().vertices().size(); ++i) {
-    const auto& p = w.route().vertices()[i];
-    const auto ll = w.latLon(p);
-    std::snprintf(line, sizeof line, "route,%zu,vertex,%.3f,%.3f,,,%.9f,%.9f,,,,\n", i, p.x, p.y, ll.lat_deg,
-                  ll.lon_deg);
-    out << line;
-  }
-  for (const auto& sc : w.scatterers()) {
-    const auto ll = w.latLon(sc.a);
-    std::snprintf(line, sizeof line, "scatterer,%d,%s,%.3f,%.3f,%.3f,%.3f,%.9f,%.9f,%.3f,%.3f,%d,%.2f\n", sc.id,
-                  sc.type.c_str(), sc.a.x, sc.a.y, sc.b.x, sc.b.y, ll.lat_deg, ll.lon_deg, sc.depth_m, sc.radius_m,
-                  sc.metal ? 1 : 0, sc.eps_r);
-    out << line;
-  }
-  file.commit();
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   // roslaunch appends __name:= / __log:= (and remaps): parsing skips them, ros::init takes them.
@@ -51,7 +21,7 @@ int main(int argc, char** argv) {
     if (args.live) ros::init(argc, argv, "gpr_simulate");
     else ros::Time::init();  // bags are stamped from the simulation clock only
     const edenet::sim::World world(args.world);
-    if (!args.world_csv.empty()) writeWorldCsv(world, args.world_csv);
+    if (!args.world_csv.empty()) edenet::offline::writeWorldCsv(world, args.world_csv);
     edenet::sim::RunSimulator sim(world, args.run);
     edenet::offline::SimTopics topics;
     topics.gpr_frame = args.frame_id;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "edenet_localization/sim/run.hpp"
+#include "edenet_localization/sim/world.hpp"
 
 namespace edenet::offline {
 
@@ -33,5 +34,9 @@ class SimSink {
 std::unique_ptr<SimSink> makeBagSink(const std::string& path, const SimTopics& topics);
 /// Live publishers; each step is published when the wall clock reaches its time.
 std::unique_ptr<SimSink> makeLiveSink(const SimTopics& topics);
+
+/// The world as CSV (one row per route vertex and per scatterer, lat/lon beside UTM), for
+/// maps and checks; written atomically.
+void writeWorldCsv(const edenet::sim::World& world, const std::string& path);
 
 }  // namespace edenet::offline

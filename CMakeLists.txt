@@ -23,7 +23,7 @@ endif()
 
 set(CATKIN_DEPS
   roscpp roslib nodelet pluginlib rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
-  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs std_srvs
+  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs tf2_msgs std_srvs
   message_generation)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
@@ -67,6 +67,7 @@ add_library(edenet_core
   src/core/scan_pipeline.cpp
   src/core/travelled_distance.cpp
   src/core/pose_history.cpp
+  src/core/mounting.cpp
   src/core/odometry_check.cpp
   src/core/params.cpp
   src/core/flat_yaml.cpp)
@@ -110,7 +111,8 @@ add_library(edenet_ros
   src/ros/localizer_ros.cpp
   src/ros/localizer_ros_amcl.cpp
   src/ros/amcl_interface.cpp
-  src/ros/localization_outputs.cpp)
+  src/ros/localization_outputs.cpp
+  src/ros/mounting_lookup.cpp)
 target_include_directories(edenet_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(edenet_ros edenet_localize edenet_geo ${catkin_LIBRARIES})
 add_dependencies(edenet_ros ${PROJECT_NAME}_generate_messages_cpp)

@@ -44,7 +44,7 @@
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>python3-rospkg</exec_depend>
-  <exec_depend>tf2_msgs</exec_depend>  <!-- the localization monitor reads /tf -->
+  <depend>tf2_msgs</depend>  <!-- static tf read from bags; the localization monitor reads /tf -->
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

@@ -12,7 +12,7 @@ PACKAGES=(
   build-essential cmake catkin
   # ROS 1 C++ and message packages
   libroscpp-dev libroslib-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
-  libtf2-ros-dev libtf2-geometry-msgs-dev librosbag-dev
+  libtf2-ros-dev libtf2-geometry-msgs-dev libtf2-msgs-dev librosbag-dev
   ros-message-generation ros-message-runtime
   ros-std-msgs ros-geometry-msgs ros-sensor-msgs ros-nav-msgs ros-diagnostic-msgs
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev

@@ -78,9 +78,16 @@ void Localizer::globalLocalization() {
   last_status_ = FilterStatus::kInitializing;
 }
 
-std::string Localizer::setInitialPose(double easting, double northing, double sigma_m, double distance_m) {
-  const double sigma = sigma_m >= 0 ? std::max(sigma_m, kMinInitialPoseSigmaM) : sigma_m;  // NaN, < 0: refused
-  const std::string refused = filter_.seedAround(easting, northing, sigma);
+std::string Localizer::setInitialPose(double easting, double northing, double yaw, double sigma_m,
+                                      double distance_m) {
+  double sigma = sigma_m >= 0 ? std::max(sigma_m, kMinInitialPoseSigmaM) : sigma_m;  // NaN, < 0: refused
+  PlanarPose array{0.0, easting, northing, std::isfinite(yaw) ? yaw : 0.0};
+  if (std::isfinite(yaw)) {
+    array = sensorPose(array, mounting_);
+  } else {
+    sigma = std::hypot(sigma, mounting_.offset());  // the array is somewhere on a circle around the vehicle
+  }
+  const std::string refused = filter_.seedAround(array.x, array.y, sigma);
   if (!refused.empty()) return refused;
   since_global_ = 0;
   last_status_ = FilterStatus::kInitializing;  // not lost: the next search stays near the seed
@@ -154,6 +161,7 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   out->stamp = w.stamp(w.size() - 1);
   out->estimate = filter_.estimate();
   last_status_ = out->estimate.status;
+  toBaseFrame(&out->estimate);
   const float* matched = map_.descriptor(out->estimate.entry);
   out->descriptor_distance = static_cast<float>(std::sqrt(squaredDistance(descriptor_.data(), matched, map_.dim)));
   out->candidates.clear();
@@ -167,6 +175,32 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   }
   *produced = true;
   return result;
+}
+
+void Localizer::toBaseFrame(FilterEstimate* e) const {
+  if (mounting_.identity()) return;
+  if (!e->heading_valid) {
+    // Without a heading the vehicle is somewhere on a circle of the mounting's offset
+    // around the array's place: its spread grows by that circle's (offset^2 / 2 per axis).
+    e->stddev_m = std::sqrt(e->stddev_m * e->stddev_m + 0.5 * mounting_.offset() * mounting_.offset());
+    return;
+  }
+  const PlanarPose base = basePose({0.0, e->easting, e->northing, e->heading}, mounting_);
+  e->easting = base.x;
+  e->northing = base.y;
+  e->heading = base.yaw;
+}
+
+void Localizer::particlePoses(std::vector<PlaceFilter::ParticlePose>* out) const {
+  filter_.particlePoses(out);
+  if (mounting_.identity()) return;
+  for (PlaceFilter::ParticlePose& p : *out) {
+    if (!std::isfinite(p.heading)) continue;  // a run without headings: the array's place is the best there is
+    const PlanarPose base = basePose({0.0, p.easting, p.northing, p.heading}, mounting_);
+    p.easting = base.x;
+    p.northing = base.y;
+    p.heading = base.yaw;
+  }
 }
 
 void Localizer::setGpsFix(double stamp, double easting, double northing, double sigma_m) {

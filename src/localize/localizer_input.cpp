@@ -75,10 +75,11 @@ void LocalizerInput::addSweep(const Sweep& sweep, const Sink& sink) {
   release(false, sink);
 }
 
-std::string LocalizerInput::setInitialPose(double stamp, double easting, double northing, double sigma_m) {
+std::string LocalizerInput::setInitialPose(double stamp, double easting, double northing, double yaw,
+                                           double sigma_m) {
   double distance = 0.0;
   if (!travelled_.at(stamp, &distance)) distance = travelled_.total();
-  return localizer_->setInitialPose(easting, northing, sigma_m, distance);
+  return localizer_->setInitialPose(easting, northing, yaw, sigma_m, distance);
 }
 
 void LocalizerInput::flush(const Sink& sink) { release(true, sink); }

@@ -41,6 +41,7 @@ std::string metadataText(const DescriptorMap& m) {
     << "\nwindow_length=" << m.meta.window_length << "\nwindow_spacing_m=" << m.meta.window_spacing_m
     << "\nruns=" << joinLines(m.meta.runs) << "\nsources=" << joinLines(m.meta.sources)
     << "\nbuild_time=" << m.meta.build_time << "\nbuilder=" << m.meta.builder
+    << "\nentry_frame=" << m.meta.entry_frame
     << "\nindex_type=" << m.meta.index.type << "\nindex_trees=" << m.meta.index.trees
     << "\nindex_branching=" << m.meta.index.branching << "\nindex_iterations=" << m.meta.index.iterations
     << "\nindex_checks=" << m.meta.index.checks << "\nindex_seed=" << m.meta.index.seed;
@@ -103,6 +104,7 @@ void writeMapFile(const std::string& path, const DescriptorMap& m) {
     w.attr("sources", joinLines(meta.sources));
     w.attr("build_time", meta.build_time);
     w.attr("builder", meta.builder);
+    w.attr("entry_frame", meta.entry_frame);
     w.attr("index_type", meta.index.type);
     w.attr("index_trees", meta.index.trees);
     w.attr("index_branching", meta.index.branching);
@@ -171,6 +173,7 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
   meta.sources = splitLines(r.text("sources"));
   meta.build_time = r.text("build_time");
   meta.builder = r.text("builder");
+  meta.entry_frame = r.text("entry_frame");
 
   // The content checksum names the map (diagnostics, outputs). It is not hashed again:
   // the seal has vouched for every byte, the checksum's included.

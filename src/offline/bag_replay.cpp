@@ -16,6 +16,10 @@ ReplayStats replayBag(const edenet::LocalizerConfig& config, const std::string& 
   edenet::LocalizerInput input(&localizer);
   const edenet::DescriptorMap& map = localizer.map();
   const edenet::offline::SurveyBag bag(bag_path, topics, {map.meta.utm_zone, map.meta.northern});
+  edenet::Mounting mount;  // as the node takes it from tf: outputs are the vehicle's pose
+  const std::string no_mount = bag.mounting(config.output.base_frame, &mount);
+  if (!no_mount.empty()) std::fprintf(stderr, "localize_bag: warning: %s\n", no_mount.c_str());
+  localizer.setMounting(mount);
   if (localizer.pipeline().distanceMode() && !bag.hasOdometry()) {
     throw std::runtime_error("window_spacing_m > 0 resamples by travelled distance, but " + bag_path +
                              " has no odometry");

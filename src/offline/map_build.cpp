@@ -86,6 +86,16 @@ struct Builder {
                                "'), which does not say its UTM zone: pass --utm-zone (e.g. 19N)");
     }
     const uint16_t run_id = static_cast<uint16_t>(map->meta.runs.size() - 1);
+    edenet::Mounting mount;
+    const std::string no_mount = bag.mounting(config.output.base_frame, &mount);
+    if (!no_mount.empty()) std::fprintf(stderr, "build_map: warning: %s\n", no_mount.c_str());
+    const std::string frame = no_mount.empty() && !bag.sensorFrame().empty() ? bag.sensorFrame() : config.output.base_frame;
+    if (map->meta.entry_frame.empty()) {
+      map->meta.entry_frame = frame;
+    } else if (frame != map->meta.entry_frame) {
+      std::fprintf(stderr, "build_map: warning: %s: entries are places of %s, the map's so far of %s\n", path.c_str(),
+                   frame.c_str(), map->meta.entry_frame.c_str());
+    }
 
     edenet::ScanPipeline pipeline(config.preprocess, config.window);
     engine.reset();
@@ -105,7 +115,7 @@ struct Builder {
         const int i = w.size() - k;
         if (!engine.pushColumn(w.column(i), descriptor.data())) continue;
         edenet::PlanarPose pose;
-        if (!bag.poseAt(w.stamp(i), &pose)) {
+        if (!bag.sensorPoseAt(w.stamp(i), mount, &pose)) {
           ++unposed;
           continue;
         }
@@ -117,8 +127,9 @@ struct Builder {
       }
     });
     std::printf("build_map: %s: %zu sweeps -> %zu entries (%zu rejected, %zu resets, %zu windows without a pose, "
-                "%zu fixes skipped)\n",
-                path.c_str(), stats.sweeps, entries, stats.rejected, stats.resets, unposed, bag.fixesSkipped());
+                "%zu fixes skipped); places of %s (x %.3f y %.3f m, yaw %.3f rad in %s)\n",
+                path.c_str(), stats.sweeps, entries, stats.rejected, stats.resets, unposed, bag.fixesSkipped(),
+                frame.c_str(), mount.x, mount.y, mount.yaw, config.output.base_frame.c_str());
   }
 };
 

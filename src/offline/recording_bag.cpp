@@ -6,6 +6,7 @@
 #include <rosbag/view.h>
 #include <sensor_msgs/NavSatFix.h>
 #include <std_msgs/String.h>
+#include <tf2_msgs/TFMessage.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -38,6 +39,16 @@ void writeAll(edenet::offline::AtomicBag& bag, const GprRecording& rec, const st
   std_msgs::String info;
   info.data = infoText(rec);
   bag.write(kInfoTopic, ros::Time(rec.sweeps.front().stamp), info);
+  // A recording's positions are the antenna's own: the vehicle frame is the array's
+  // (identity mounting), said on /tf_static so the frames of the bag are connected.
+  geometry_msgs::TransformStamped mount;
+  mount.header.stamp = ros::Time(rec.sweeps.front().stamp);
+  mount.header.frame_id = "base_link";
+  mount.child_frame_id = frame_id;
+  mount.transform.rotation.w = 1.0;
+  tf2_msgs::TFMessage tf;
+  tf.transforms.push_back(mount);
+  if (frame_id != mount.header.frame_id) bag.writeLatched("/tf_static", mount.header.stamp, tf);
   for (size_t i = 0; i < rec.sweeps.size(); ++i) {
     const auto msg = edenet::node::toMsg(rec.sweeps[i], frame_id);
     bag.write(kScanTopic, msg->header.stamp, *msg);

@@ -1,5 +1,6 @@
 #include "edenet_localization/offline/sim_args.hpp"
 
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -25,7 +26,7 @@ SimArgs parseSimArgs(int argc, char** argv) {
   edenet::sim::MotionConfig& m = a.run.motion;
   // Seeds are read signed so that a negative one is refused, not wrapped around.
   long long world_seed = static_cast<long long>(a.world.seed), run_seed = static_cast<long long>(a.run.run_seed);
-  std::string lane;
+  std::string lane, mount;
   bool no_noise = false;
   ToolOptions options("gpr_simulate", "--out FILE.bag [options]   (or --live instead of --out)",
                       "one survey run over a simulated world -> a rosbag (same flags: the same bytes), or live topics");
@@ -45,6 +46,7 @@ SimArgs parseSimArgs(int argc, char** argv) {
       ("start", withDefault(&m.start_m, "M"), "arc length of the start (+-5 m jitter)")
       ("length", withDefault(&m.length_m, "M"), "distance driven, m")
       ("epoch", withDefault(&a.run.epoch_s, "S"), "stamp of the first sweep, s")
+      ("mount", po::value(&mount)->value_name("X,Y[,YAW]"), "the array's place on the vehicle (m, m, rad; x forward, y left): truth, GPS and odometry are the vehicle's, /tf_static says where the array is")
       ("no-noise", po::bool_switch(&no_noise), "no thermal noise, interference, ringing, drops, spikes")
       ("world-csv", po::value(&a.world_csv)->value_name("FILE"), "also write the world (route vertices, scatterers; UTM + lat/lon)");
   options.addQuiet(&a.quiet);
@@ -68,6 +70,22 @@ SimArgs parseSimArgs(int argc, char** argv) {
     if (!given["lane-offset"].defaulted()) options.fail("--lane and --lane-offset both set the lane offset: give one");
     m.lane_offset_m = kLanes.at(lane);
   }
+  if (!mount.empty()) {
+    std::istringstream in(mount);
+    double v[3] = {0.0, 0.0, 0.0};
+    char comma = ',';
+    int n = 0;
+    while (n < 3 && in >> v[n]) {
+      ++n;
+      if (!(in >> comma)) break;
+      if (comma != ',') n = 0;
+    }
+    const bool ended = (in >> std::ws).eof();
+    if (n < 2 || !ended || comma != ',' || !(std::fabs(v[0]) <= 10 && std::fabs(v[1]) <= 10 && std::fabs(v[2]) <= M_PI)) {
+      options.fail("--mount '" + mount + "': expected X,Y or X,Y,YAW (|x|, |y| <= 10 m, |yaw| <= pi)");
+    }
+    a.run.mount = {v[0], v[1], v[2]};
+  }
   if (no_noise) a.run.noise = edenet::sim::NoiseRates::none();
   edenet::sim::SensorConfig s;
   edenet::sim::Condition c;
@@ -88,7 +106,8 @@ std::string describe(const SimArgs& a, int zone, bool north, double speed_mps) {
     << "\nspeed_mps: " << speed_mps << "\nspeed_variation: " << a.run.motion.speed_variation
     << "\nstart_m: " << a.run.motion.start_m << "\nlength_m: " << a.run.motion.length_m
     << "\nepoch_s: " << a.run.epoch_s << "\nnoise: " << (a.run.noise.thermal ? "on" : "off")
-    << "\nframe_gpr: " << a.frame_id << "\nframe_ground_truth: utm\n";
+    << "\nframe_gpr: " << a.frame_id << "\nframe_ground_truth: utm"
+    << "\nmount: [" << a.run.mount.x << ", " << a.run.mount.y << ", " << a.run.mount.yaw << "]\n";
   return o.str();
 }
 

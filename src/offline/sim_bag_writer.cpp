@@ -6,6 +6,7 @@
 #include <rosbag/bag.h>
 #include <sensor_msgs/NavSatFix.h>
 #include <std_msgs/String.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <cmath>
 #include <cstdio>
@@ -38,11 +39,23 @@ struct Messages {
     geometry_msgs::PoseStamped m;
     m.header.stamp = stamp;
     m.header.frame_id = t.utm_frame;
-    m.pose.position.x = s.truth.p.x;  // UTM easting (zone in /sim/info)
-    m.pose.position.y = s.truth.p.y;  // UTM northing
+    m.pose.position.x = s.base.x;  // the vehicle's UTM easting (zone in /sim/info)
+    m.pose.position.y = s.base.y;  // UTM northing
     m.pose.position.z = 0.0;
-    yawQuaternion(s.truth.heading, &m.pose.orientation);
+    yawQuaternion(s.base.yaw, &m.pose.orientation);
     return m;
+  }
+  tf2_msgs::TFMessage mounting(const ros::Time& stamp) const {
+    geometry_msgs::TransformStamped m;
+    m.header.stamp = stamp;
+    m.header.frame_id = t.base_frame;
+    m.child_frame_id = t.gpr_frame;
+    m.transform.translation.x = t.mount.x;
+    m.transform.translation.y = t.mount.y;
+    yawQuaternion(t.mount.yaw, &m.transform.rotation);
+    tf2_msgs::TFMessage tf;
+    tf.transforms.push_back(m);
+    return tf;
   }
   sensor_msgs::NavSatFix fix(const edenet::sim::GpsFix& f, const ros::Time& stamp) const {
     sensor_msgs::NavSatFix m;
@@ -84,6 +97,7 @@ class BagSink : public SimSink {
     std_msgs::String m;
     m.data = yaml;
     bag_.write(t_.info, ros::Time(stamp), m);
+    bag_.writeLatched(t_.tf_static, ros::Time(stamp), msgs_.mounting(ros::Time(stamp)));
   }
   void step(const edenet::sim::SimStep& s) override {
     const ros::Time stamp(s.stamp);
@@ -109,6 +123,7 @@ class LiveSink : public SimSink {
     odom_ = nh.advertise<nav_msgs::Odometry>(t_.odom, 100);
     truth_ = nh.advertise<geometry_msgs::PoseStamped>(t_.truth, 200);
     info_ = nh.advertise<std_msgs::String>(t_.info, 1, true);
+    tf_static_ = nh.advertise<tf2_msgs::TFMessage>(t_.tf_static, 1, true);  // as tf2_ros's static broadcaster
   }
   void info(double stamp, const std::string& yaml) override {
     sim0_ = stamp;
@@ -116,6 +131,7 @@ class LiveSink : public SimSink {
     std_msgs::String m;
     m.data = yaml;
     info_.publish(m);
+    tf_static_.publish(msgs_.mounting(wall0_));
   }
   void step(const edenet::sim::SimStep& s) override {
     // Live stamps: wall time at the start + simulation time (the demo's clock).
@@ -136,7 +152,7 @@ class LiveSink : public SimSink {
  private:
   SimTopics t_;
   Messages msgs_;
-  ros::Publisher scan_, fix_, odom_, truth_, info_;
+  ros::Publisher scan_, fix_, odom_, truth_, info_, tf_static_;
   double sim0_ = 0;
   ros::Time wall0_;
 };

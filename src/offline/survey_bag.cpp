@@ -5,6 +5,8 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/NavSatFix.h>
+#include <tf2/buffer_core.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <tf2/utils.h>
 
@@ -14,6 +16,7 @@
 #include "edenet_localization/GprScan.h"
 #include "edenet_localization/geo/utm.hpp"
 #include "edenet_localization/ros/conversions.hpp"
+#include "edenet_localization/ros/mounting_lookup.hpp"
 
 namespace edenet::offline {
 
@@ -21,7 +24,11 @@ using node::fromMsg;
 
 
 SurveyBag::SurveyBag(const std::string& path, const SurveyTopics& topics, const UtmZone& zone)
-    : path_(path), topics_(topics), utm_zone_(zone.zone), utm_north_(zone.north) {
+    : path_(path),
+      topics_(topics),
+      static_tf_(std::make_unique<tf2::BufferCore>()),
+      utm_zone_(zone.zone),
+      utm_north_(zone.north) {
   rosbag::Bag bag;
   try {
     bag.open(path, rosbag::bagmode::Read);
@@ -38,6 +45,19 @@ SurveyBag::SurveyBag(const std::string& path, const SurveyTopics& topics, const 
       }
     }
     if (scan_count_ == 0) throw SurveyBagError("bag " + path + ": no messages on " + topics.scan);
+    if (const auto first = scans.begin()->instantiate<edenet_localization::GprScan>()) {
+      sensor_frame_ = first->header.frame_id;
+    }
+    if (!topics.tf_static.empty()) {
+      rosbag::View tf(bag, rosbag::TopicQuery(topics.tf_static));
+      for (const rosbag::MessageInstance& m : tf) {
+        const auto msg = m.instantiate<tf2_msgs::TFMessage>();
+        if (!msg) throw SurveyBagError("bag " + path + ": " + topics.tf_static + " is not tf2_msgs/TFMessage");
+        for (const geometry_msgs::TransformStamped& t : msg->transforms) {
+          static_tf_->setTransform(t, "bag " + path, /*is_static=*/true);  // a malformed one is refused with a console error
+        }
+      }
+    }
 
     std::vector<std::string> small;
     if (!topics.odom.empty()) small.push_back(topics.odom);
@@ -99,6 +119,21 @@ SurveyBag::SurveyBag(const std::string& path, const SurveyTopics& topics, const 
   } catch (const rosbag::BagException& e) {
     throw SurveyBagError("bag " + path + ": unreadable (truncated?): " + e.what());
   }
+}
+
+SurveyBag::~SurveyBag() = default;
+
+std::string SurveyBag::mounting(const std::string& base_frame, edenet::Mounting* out) const {
+  *out = edenet::Mounting{};
+  const std::string why = node::lookupMounting(*static_tf_, base_frame, sensor_frame_, out);
+  return why.empty() ? why : "bag " + path_ + ": " + why + ": the array is taken to be at " + base_frame + "'s origin";
+}
+
+bool SurveyBag::sensorPoseAt(double stamp, const edenet::Mounting& mounting, edenet::PlanarPose* pose) const {
+  edenet::PlanarPose base;
+  if (!poseAt(stamp, &base)) return false;
+  *pose = edenet::sensorPose(base, mounting);
+  return true;
 }
 
 bool SurveyBag::distanceAt(double stamp, double* distance) const { return odom_.at(stamp, distance); }

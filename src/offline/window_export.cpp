@@ -29,6 +29,9 @@ struct Columns {
 void exportWindows(const edenet::LocalizerConfig& config, const std::string& bag_path, const SurveyTopics& topics,
                    const std::string& out_path, int references, bool quiet) {
   const SurveyBag bag(bag_path, topics);
+  edenet::Mounting mount;  // windows are the array's places, as map entries are
+  const std::string no_mount = bag.mounting(config.output.base_frame, &mount);
+  if (!no_mount.empty()) std::fprintf(stderr, "export_windows: warning: %s\n", no_mount.c_str());
   edenet::ScanPipeline pipeline(config.preprocess, config.window);
   Columns out;
   int segment = 0, channels = 0;
@@ -55,7 +58,7 @@ void exportWindows(const edenet::LocalizerConfig& config, const std::string& bag
       out.distance.push_back(w.distance(i));
       out.segment.push_back(segment);
       edenet::PlanarPose pose;
-      const bool posed = bag.poseAt(w.stamp(i), &pose);
+      const bool posed = bag.sensorPoseAt(w.stamp(i), mount, &pose);
       unposed += !posed;
       out.easting.push_back(posed ? pose.x : NAN);
       out.northing.push_back(posed ? pose.y : NAN);

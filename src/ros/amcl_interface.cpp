@@ -4,6 +4,9 @@
 #include <cmath>
 #include <sstream>
 
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/utils.h>
+
 namespace edenet::node {
 namespace {
 
@@ -36,6 +39,10 @@ std::string fromMsg(const geometry_msgs::PoseWithCovarianceStamped& msg, const s
   out->easting = p.x;
   out->northing = p.y;
   out->sigma_m = std::sqrt(std::max(var_x, var_y));
+  const geometry_msgs::Quaternion& q = msg.pose.pose.orientation;
+  const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  // A zero quaternion (a tool that only sets the position) says nothing about the heading.
+  out->yaw = std::isfinite(norm) && norm > 1e-6 ? tf2::getYaw(tf2::Quaternion(q.x, q.y, q.z, q.w).normalized()) : NAN;
   return "";
 }
 

@@ -1,8 +1,10 @@
 #include "edenet_localization/ros/localizer_ros.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "edenet_localization/ros/conversions.hpp"
+#include "edenet_localization/ros/mounting_lookup.hpp"
 #include "edenet_localization/ros/param_reader.hpp"
 
 namespace edenet::node {
@@ -12,6 +14,9 @@ namespace {
 // problem (a bag played without use_sim_time, an array with an unset clock): outputs and
 // tf then carry stamps no tf consumer can use.
 constexpr double kStampFarFromNowS = 10.0;
+// A missing mounting transform is looked up again this often (a tf lookup per sweep at
+// 126 Hz would cost more than the sweep).
+constexpr double kMountLookupPeriodS = 1.0;
 
 std::unique_ptr<edenet::Localizer> makeLocalizer(const edenet::LocalizerConfig& params, std::string* weights_id) {
   edenet::LocalizerModel model = edenet::loadLocalizerModel(params);
@@ -72,9 +77,38 @@ void LocalizerRos::scanCallback(const edenet_localization::GprScanConstPtr& msg)
   last_receipt_wall_ = ros::WallTime::now().toSec();
   {
     std::lock_guard<std::mutex> lock(input_mutex_);
+    updateMounting(msg->header.frame_id);
     fromMsg(*msg, &sweep_);
     input_.addSweep(sweep_, sink_);
   }
+}
+
+void LocalizerRos::updateMounting(const std::string& frame) {
+  if (frame == mount_frame_ && (mount_known_ || ros::WallTime::now().toSec() < next_mount_lookup_wall_)) return;
+  next_mount_lookup_wall_ = ros::WallTime::now().toSec() + kMountLookupPeriodS;
+  const bool new_frame = frame != mount_frame_;
+  mount_frame_ = frame;
+  edenet::Mounting m;
+  const std::string why = lookupMounting(tf_buffer_, params_.output.base_frame, frame, &m);
+  mount_known_ = why.empty();
+  mount_missing_ = !mount_known_;
+  if (!mount_known_) {
+    if (new_frame) {
+      localizer_->setMounting({});
+      ROS_WARN_STREAM(name_ << ": " << why << ": until it arrives the array is taken to be at " << params_.output.base_frame
+                            << "'s origin (the poses are the array's)");
+    }
+    std::lock_guard<std::mutex> lock(messages_mutex_);
+    mount_text_ = why;
+    return;
+  }
+  localizer_->setMounting(m);
+  std::ostringstream text;
+  text << "'" << (frame.empty() ? params_.output.base_frame : frame) << "' at x " << m.x << " y " << m.y << " m, yaw " << m.yaw
+       << " rad in '" << params_.output.base_frame << "'";
+  ROS_INFO_STREAM(name_ << ": array " << text.str() << ": poses are of " << params_.output.base_frame);
+  std::lock_guard<std::mutex> lock(messages_mutex_);
+  mount_text_ = text.str();
 }
 
 void LocalizerRos::flushWhenInputStopped() {
@@ -202,9 +236,12 @@ void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("seconds since last sweep", silence);
   const double stamp_age = ros::Time::now().toSec() - last_stamp_;
   if (received > 0) status.add("last sweep age (s)", stamp_age);
+  std::string mounting;
   {
     std::lock_guard<std::mutex> lock(messages_mutex_);
+    mounting = mount_text_;
     if (!last_reject_message_.empty()) status.add("last rejection", last_reject_message_);
+    if (!mounting.empty()) status.add("array mounting", mounting);
   }
 
   // Faults since the previous update: the state now, not the history of the run.
@@ -224,6 +261,9 @@ void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& st
   } else if (localizer_->pipeline().distanceMode() && odom_age > params_.odom_timeout_s) {
     status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "no usable odometry on %s for %.1f s (%lu rejected)",
                     odom_sub_.getTopic().c_str(), odom_age, static_cast<unsigned long>(odom_rejected_total));
+  } else if (mount_missing_) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%s: the poses are the array's, not the vehicle's",
+                    mounting.c_str());
   } else if (recent_odom_rejected > 0) {
     status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%lu odometry messages rejected",
                     static_cast<unsigned long>(recent_odom_rejected));

@@ -36,7 +36,7 @@ void LocalizerRos::initialPoseCallback(const geometry_msgs::PoseWithCovarianceSt
   std::string refused = fromMsg(*msg, params_.output.map_frame, &pose);
   if (refused.empty()) {
     std::lock_guard<std::mutex> lock(input_mutex_);
-    refused = input_.setInitialPose(pose.stamp, pose.easting, pose.northing, pose.sigma_m);
+    refused = input_.setInitialPose(pose.stamp, pose.easting, pose.northing, pose.yaw, pose.sigma_m);
     if (refused.empty()) showChange();
   }
   if (!refused.empty()) {

@@ -88,6 +88,7 @@ bool RunSimulator::next(SimStep* out) {
   out->index = index_;
   out->truth = v;
   out->stamp = cfg_.epoch_s + v.t;
+  out->base = edenet::basePose({out->stamp, v.p.x, v.p.y, v.heading}, cfg_.mount);
   out->dropped = receiver_.dropped(v.t);
   if (!out->dropped) fillSweep(v, &out->sweep);
   // GPS fixes and odometry samples due before the next trigger, at their own exact
@@ -99,9 +100,10 @@ bool RunSimulator::next(SimStep* out) {
     const double tau = next_gps_ - v.t;
     g.p.x += v.speed * tau * std::cos(v.heading);
     g.p.y += v.speed * tau * std::sin(v.heading);
+    const edenet::PlanarPose antenna = edenet::basePose({0.0, g.p.x, g.p.y, v.heading}, cfg_.mount);  // on the vehicle
     GpsFix f;
     f.stamp = cfg_.epoch_s + next_gps_;
-    gps_.measure(g.p, next_gps_ - last_gps_, &f.easting, &f.northing, &f.altitude);
+    gps_.measure({antenna.x, antenna.y}, next_gps_ - last_gps_, &f.easting, &f.northing, &f.altitude);
     f.ll = geo::toLatLon({world_.utmZone(), world_.utmNorth(), f.easting, f.northing});
     f.sigma_m = gps_.sigma();
     f.rtk = gps_.model().rtk;
@@ -113,9 +115,11 @@ bool RunSimulator::next(SimStep* out) {
     odom_.integrate(v, 1.0 / cfg_.odom_rate_hz);
     OdomSample o;
     o.stamp = cfg_.epoch_s + next_odom_;
-    o.x = odom_.x();
-    o.y = odom_.y();
-    o.yaw = odom_.yaw();
+    // Dead reckoning of the array's motion, reported for the vehicle that carries it.
+    const edenet::PlanarPose base = edenet::basePose({0.0, odom_.x(), odom_.y(), odom_.yaw()}, cfg_.mount);
+    o.x = base.x;
+    o.y = base.y;
+    o.yaw = base.yaw;
     o.speed = odom_.speed();
     o.yaw_rate = odom_.yawRate();
     out->odom.push_back(o);

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
     edenet::sim::RunSimulator sim(world, args.run);
     edenet::offline::SimTopics topics;
     topics.gpr_frame = args.frame_id;
+    topics.mount = args.run.mount;
     auto sink = args.live ? edenet::offline::makeLiveSink(topics) : edenet::offline::makeBagSink(args.out, topics);
     sink->info(args.run.epoch_s, edenet::offline::describe(args, world.utmZone(), world.utmNorth(), sim.config().motion.speed_mps));
     edenet::ProgressBar progress("gpr_simulate", "m", !args.quiet);

@@ -1,6 +1,9 @@
 """localize_bag (the localizer class replayed offline) end to end on simulator bags: a
 sunny revisit of a mapped road localizes within a metre nearly all the time; a map made
-with other weights, or no map at all, is refused by name and writes nothing."""
+with other weights, or no map at all, is refused by name and writes nothing. The two
+vehicles carry the array off-centre (1 m ahead of base_link when mapping, 1.5 m behind
+when localizing, both on /tf_static): the map holds the array's places and the outputs
+are the vehicle's."""
 import csv
 import json
 import os
@@ -18,6 +21,7 @@ from tools import devel_tool
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_v1.edenet")
 OTHER_WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_conv_v1.edenet")
+MAP_MOUNT_X, QUERY_MOUNT_X = 1.0, -1.5  # the array ahead of / behind base_link (m)
 
 
 def run(tool, *args):
@@ -28,9 +32,11 @@ def run(tool, *args):
 def survey(tmp_path_factory):
     d = tmp_path_factory.mktemp("localize_bag")
     sim = ["--world-seed", "3", "--sensor", "grounded", "--quiet"]
-    r = run("gpr_simulate", *sim, "--run-seed", "1", "--start", "50", "--length", "150", "--out", str(d / "map.bag"))
+    r = run("gpr_simulate", *sim, "--run-seed", "1", "--start", "50", "--length", "150", "--mount", f"{MAP_MOUNT_X},0",
+            "--out", str(d / "map.bag"))
     assert r.returncode == 0, r.stderr
-    r = run("gpr_simulate", *sim, "--run-seed", "9", "--start", "70", "--length", "100", "--out", str(d / "query.bag"))
+    r = run("gpr_simulate", *sim, "--run-seed", "9", "--start", "70", "--length", "100", "--mount",
+            f"{QUERY_MOUNT_X},0", "--out", str(d / "query.bag"))
     assert r.returncode == 0, r.stderr
     r = run("build_map", "--bag", str(d / "map.bag"), "--weights", WEIGHTS, "--out", str(d / "map.h5"),
             "--utm-zone", "19N", "--quiet")
@@ -152,3 +158,64 @@ def test_the_gps_prior_works_offline(survey):
     used, read = (int(v) for v in re.search(r"GPS prior from (\d+) of (\d+) fixes", r.stdout).groups())
     assert read > 50 and used == read, r.stdout
     assert outputs["true"] != outputs["false"]
+
+
+def test_map_entries_are_the_arrays_places(survey):
+    """Each entry sits MAP_MOUNT_X ahead of the mapping vehicle's true pose at its stamp."""
+    import h5py
+    import math
+    import numpy as np
+    import rosbag
+    rows = []
+    with rosbag.Bag(str(survey / "map.bag")) as bag:
+        for _, m, _ in bag.read_messages(topics=["/ground_truth/pose"]):
+            q = m.pose.orientation
+            rows.append((m.header.stamp.to_sec(), m.pose.position.x, m.pose.position.y, 2 * math.atan2(q.z, q.w)))
+    t, x, y, yaw = (np.array(c) for c in zip(*rows))
+    yaw = np.unwrap(yaw)
+    with h5py.File(survey / "map.h5", "r") as f:
+        frame = f.attrs["entry_frame"]
+        stamp, easting, northing = f["stamp"][:], f["easting"][:], f["northing"][:]
+    assert (frame.decode() if isinstance(frame, bytes) else frame) == "gpr_array"
+    # Entries are stamped at resampled columns, between sweeps: the truth interpolated there.
+    tx, ty, tyaw = (np.interp(stamp, t, v) for v in (x, y, yaw))
+    along = (easting - tx) * np.cos(tyaw) + (northing - ty) * np.sin(tyaw)
+    across = -(easting - tx) * np.sin(tyaw) + (northing - ty) * np.cos(tyaw)
+    offsets = list(zip(along, across))
+    assert len(offsets) > 100
+    assert all(abs(a - MAP_MOUNT_X) < 1e-2 and abs(b) < 1e-2 for a, b in offsets), offsets[:3]
+
+
+def along_track_errors(rows):
+    """Signed error along the direction of travel (m), the truth's heading from its own track."""
+    import math
+    errors = []
+    for a, b in zip(rows, rows[10:]):
+        hx = float(b["truth_easting"]) - float(a["truth_easting"])
+        hy = float(b["truth_northing"]) - float(a["truth_northing"])
+        n = math.hypot(hx, hy)
+        if n > 1e-6:
+            errors.append(((float(a["easting"]) - float(a["truth_easting"])) * hx +
+                           (float(a["northing"]) - float(a["truth_northing"])) * hy) / n)
+    return errors
+
+
+def test_without_the_mounting_the_outputs_are_the_arrays_places(survey):
+    """The query bag without its /tf_static: localize_bag says the array is taken to be at
+    base_link, and every estimate moves by the mounting, to where the array was; with it
+    they are the vehicle's (the mapped-revisit test above)."""
+    import rosbag
+    stripped = survey / "query_no_tf.bag"
+    with rosbag.Bag(str(survey / "query.bag")) as src, rosbag.Bag(str(stripped), "w") as dst:
+        for topic, m, t in src.read_messages(raw=True):
+            if topic != "/tf_static":
+                dst.write(topic, m, t, raw=True)
+    along = {}
+    for name, bag in (("mounted", survey / "query.bag"), ("unmounted", stripped)):
+        out = survey / f"{name}.csv"
+        r = run("localize_bag", "--map", str(survey / "map.h5"), "--bag", str(bag), "--out", str(out), "--quiet")
+        assert r.returncode == 0, r.stderr
+        assert ("no tf from base_link to the array frame gpr_array" in r.stderr) == (name == "unmounted"), r.stderr
+        along[name] = statistics.median(
+            along_track_errors([row for row in csv.DictReader(open(out)) if row["status"] == "tracking"]))
+    assert abs(along["unmounted"] - along["mounted"] - QUERY_MOUNT_X) < 0.1, along

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 
 #include <cmath>
 #include <functional>
@@ -34,7 +36,17 @@ class LocalizerInput : public ::testing::Test {
     ASSERT_GT(pub_.getNumSubscribers(), 0u) << "localizer never subscribed to gpr/scan";
     ASSERT_GT(odom_pub_.getNumSubscribers(), 0u) << "localizer never subscribed to odom";
     stamp_ = ros::Time::now();
+    // The array mounted off-centre, as a vehicle's URDF would say (latched /tf_static).
+    geometry_msgs::TransformStamped mount;
+    mount.header.stamp = stamp_;
+    mount.header.frame_id = "base_link";
+    mount.child_frame_id = "gpr_array";
+    mount.transform.translation.x = kMountX;
+    mount.transform.translation.y = kMountY;
+    mount.transform.rotation.w = 1.0;
+    static_tf_.sendTransform(mount);
   }
+  static constexpr double kMountX = 0.4, kMountY = -0.1;
 
   void onDiagnostics(const diagnostic_msgs::DiagnosticArrayConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -48,7 +60,7 @@ class LocalizerInput : public ::testing::Test {
     edenet_localization::GprScan m;
     stamp_ += ros::Duration(1.0 / 126.0);
     m.header.stamp = stamp_;
-    m.header.frame_id = "gpr_array";
+    m.header.frame_id = frame_;
     m.channels = 11;
     m.samples = 369;
     m.sample_interval_ns = 0.1;
@@ -143,6 +155,11 @@ class LocalizerInput : public ::testing::Test {
       if (kv.key == key) return std::stod(kv.value);
     return NAN;
   }
+  static std::string text(const Status& s, const std::string& key) {
+    for (const auto& kv : s.values)
+      if (kv.key == key) return kv.value;
+    return "";
+  }
   static std::function<bool(const Status&)> valueIs(const std::string& key, double v) {
     return [key, v](const Status& s) { return value(s, key) == v; };
   }
@@ -150,6 +167,8 @@ class LocalizerInput : public ::testing::Test {
   ros::NodeHandle nh_;
   ros::Publisher pub_, odom_pub_;
   ros::Subscriber sub_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  std::string frame_ = "gpr_array";  // of the sweeps published
   ros::Time stamp_;
   int count_ = 0;
   int odom_steps_ = 0;

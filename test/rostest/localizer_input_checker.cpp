@@ -2,7 +2,8 @@
 // the window, each kind of bad sweep is rejected and counted by name on /diagnostics,
 // a backwards stamp resets the window, filling resumes afterwards, silence is an error;
 // the watchdogs: a stale estimate, bad odometry, a window that cannot fill (a stationary
-// vehicle) and odometry gone silent are each reported while they last.
+// vehicle) and odometry gone silent are each reported while they last; the array's
+// mounting is read from tf, and a scan frame tf does not know is a warning.
 // The localizer runs with the shipped config and a real map and weights, so the
 // same sweeps also flow through EDENet, the search and the filter without harm.
 #include "localizer_fixture.hpp"
@@ -105,6 +106,28 @@ TEST_F(LocalizerInput, WatchdogsReportBadOdometryAStationaryVehicleAndSilentOdom
   };
   const auto [silent, unused] = publishUntil(no_odometry, "GPR input", isError, "GPR input", isError, 10.0);
   EXPECT_NE(silent.message.find("no usable odometry"), std::string::npos) << silent.message;
+}
+
+TEST_F(LocalizerInput, TheArrayMountingComesFromTfAndAnUnknownFrameIsAWarning) {
+  const auto mounted = [](const Status& s) {
+    return text(s, "array mounting") == "'gpr_array' at x 0.4 y -0.1 m, yaw 0 rad in 'base_link'";
+  };
+  const auto drive = [this] { publishGood(1); };
+  Status input = publishUntil(drive, "GPR input", mounted, "GPR input", mounted, 15.0).first;
+  EXPECT_EQ(input.message.find("no tf"), std::string::npos) << input.message;
+
+  // Sweeps in a frame tf has never heard of: WARN naming it; the last mounting is dropped.
+  frame_ = "unmounted_array";
+  const auto unmounted = [](const Status& s) {
+    return s.level == Status::WARN && s.message.find("no tf from base_link to the array frame unmounted_array") == 0;
+  };
+  input = publishUntil(drive, "GPR input", unmounted, "GPR input", unmounted, 15.0).first;
+  EXPECT_NE(input.message.find("the poses are the array's"), std::string::npos) << input.message;
+
+  // Back on the mounted frame: the warning clears.
+  frame_ = "gpr_array";
+  const auto cleared = [&](const Status& s) { return mounted(s) && s.message.find("no tf") == std::string::npos; };
+  publishUntil(drive, "GPR input", cleared, "GPR input", cleared, 15.0);
 }
 
 }  // namespace

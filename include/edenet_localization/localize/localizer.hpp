@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "edenet_localization/core/mounting.hpp"
 #include "edenet_localization/core/scan_pipeline.hpp"
 #include "edenet_localization/localize/localizer_config.hpp"
 #include "edenet_localization/localize/map_track.hpp"
@@ -38,7 +39,7 @@ struct LocalizerCandidate {
 
 struct LocalizerOutput {
   double stamp = 0.0;                      ///< newest sweep of the window
-  FilterEstimate estimate;
+  FilterEstimate estimate;                 ///< of the vehicle (base frame), see setMounting()
   float descriptor_distance = 0.0f;        ///< query to the estimate's map entry
   bool global_search = false;              ///< this update searched the whole map
   std::vector<LocalizerCandidate> candidates;  ///< top-k retrievals, best first
@@ -60,18 +61,24 @@ class Localizer {
   /// Forgets the hypotheses but keeps the window (amcl's global localization): the next
   /// update searches the whole map and the filter starts again from its retrievals.
   void globalLocalization();
-  /// An operator's initial pose in the map's UTM zone (amcl's /initialpose): the filter is
-  /// seeded on the map's runs around it (PlaceFilter::seedAround) with sigma_m, at least
-  /// kMinInitialPoseSigmaM. `distance_m` is the travelled distance when the vehicle was
+  /// An operator's initial pose of the vehicle in the map's UTM zone (amcl's /initialpose),
+  /// `yaw` its heading (NaN: not given; the array's place is then known to the mounting's
+  /// offset only, which widens sigma_m): the filter is seeded on the map's runs around the
+  /// array's place (PlaceFilter::seedAround) with sigma_m, at least kMinInitialPoseSigmaM. `distance_m` is the travelled distance when the vehicle was
   /// there (NaN: unknown), so the next update moves the seed by what was driven since.
   /// The window is kept, and the search stays near the seed until the next global one.
   /// Empty when applied; otherwise why not, and nothing changed.
-  std::string setInitialPose(double easting, double northing, double sigma_m, double distance_m);
+  std::string setInitialPose(double easting, double northing, double yaw, double sigma_m, double distance_m);
   /// A click is no better than a metre, and a tighter seed would leave the evidence no
   /// room to correct it (the filter's clusters are 3 m).
   static constexpr double kMinInitialPoseSigmaM = 1.0;
-  /// Where the filter's hypotheses are (for display).
-  void particlePoses(std::vector<PlaceFilter::ParticlePose>* out) const { filter_.particlePoses(out); }
+  /// Where the filter's hypotheses put the vehicle (for display).
+  void particlePoses(std::vector<PlaceFilter::ParticlePose>* out) const;
+  /// The array's mounting on the vehicle (identity until set). The map's entries and the
+  /// filter's places are the array's; outputs, particles and the initial pose are the
+  /// vehicle's: converted here, the one place that knows both.
+  void setMounting(const Mounting& mounting) { mounting_ = mounting; }
+  const Mounting& mounting() const { return mounting_; }
 
   const DescriptorMap& map() const { return map_; }
   const MapTrack& track() const { return track_; }
@@ -81,6 +88,7 @@ class Localizer {
 
  private:
   void search(const float* query, LocalizerOutput* out);
+  void toBaseFrame(FilterEstimate* estimate) const;
 
   LocalizerConfig config_;
   DescriptorMap map_;
@@ -99,6 +107,7 @@ class Localizer {
   bool have_fix_ = false;
   double fix_stamp_ = 0.0, fix_easting_ = 0.0, fix_northing_ = 0.0, fix_sigma_ = 0.0;
   FilterStatus last_status_ = FilterStatus::kInitializing;  // of the previous update
+  Mounting mounting_;
   uint64_t global_searches_ = 0, since_global_ = 0;
 };
 

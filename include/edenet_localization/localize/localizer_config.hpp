@@ -32,7 +32,7 @@ struct GpsPriorConfig {
 struct OutputConfig {
   std::string map_frame = "utm";        ///< frame of the pose output (UTM of the map)
   std::string odom_frame = "odom";      ///< odometry's frame (map_frame -> odom_frame on tf)
-  std::string base_frame = "base_link"; ///< the vehicle (the GPR array's reference point)
+  std::string base_frame = "base_link"; ///< the vehicle; the array (GprScan frame_id) is placed on it by tf
   bool publish_tf = true;
   double confidence_warn = 0.5;         ///< diagnostics: WARN below
   double confidence_error = 0.2;        ///< diagnostics: ERROR below

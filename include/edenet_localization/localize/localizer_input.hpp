@@ -47,10 +47,11 @@ class LocalizerInput {
   /// A sweep: pushed now, or once the odometry covering it arrives (distance mode), if
   /// the newest odometry is at most odom_max_extrapolation_s older than the sweep.
   void addSweep(const Sweep& sweep, const Sink& sink);
-  /// An operator's initial pose at `stamp` (Localizer::setInitialPose), with the travelled
+  /// An operator's initial pose of the vehicle at `stamp` (Localizer::setInitialPose; `yaw`
+  /// NaN when not given), with the travelled
   /// distance at that stamp; a stamp outside the odometry history (rviz stamps with the
   /// wall clock) means now: the newest distance, 0 before any odometry. Empty when applied.
-  std::string setInitialPose(double stamp, double easting, double northing, double sigma_m);
+  std::string setInitialPose(double stamp, double easting, double northing, double yaw, double sigma_m);
   /// End of input: every waiting sweep is pushed with the distance there is.
   void flush(const Sink& sink);
 

@@ -23,6 +23,10 @@ struct MapMetadata {
   std::vector<std::string> sources; ///< "<sha256> <path>" of every input bag
   std::string build_time;           ///< ISO 8601, UTC
   std::string builder;              ///< tool and version that wrote the map
+  /// The frame whose ground places the entries are: the array frame (GprScan frame_id)
+  /// placed on the vehicle by the survey's tf, or the base frame when the array was taken
+  /// to be at its origin (no tf for it, or the scans were in the base frame).
+  std::string entry_frame;
   IndexConfig index;                ///< how the stored search index was built
 };
 

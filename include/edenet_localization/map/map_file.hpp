@@ -17,7 +17,7 @@
 namespace edenet {
 
 /// 2: sealed (file_seal.hpp): the whole file is checked before any parser reads it.
-constexpr int kMapFormatVersion = 2;
+constexpr int kMapFormatVersion = 3;  // 3: entries are the array's places (entry_frame)
 
 /// A map file that cannot be used: names the file and the fault.
 class MapFileError : public std::runtime_error {

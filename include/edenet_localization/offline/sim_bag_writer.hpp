@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "edenet_localization/core/mounting.hpp"
 #include "edenet_localization/sim/run.hpp"
 #include "edenet_localization/sim/world.hpp"
 
@@ -14,15 +15,17 @@ namespace edenet::offline {
 
 /// Topic names and frames of the simulator's output (one source for bag and live).
 struct SimTopics {
-  std::string scan = "/gpr/scan", fix = "/gps/fix", odom = "/odom", truth = "/ground_truth/pose", info = "/sim/info";
+  std::string scan = "/gpr/scan", fix = "/gps/fix", odom = "/odom", truth = "/ground_truth/pose", info = "/sim/info",
+              tf_static = "/tf_static";  ///< base_frame -> gpr_frame: the array's mounting
   std::string gpr_frame = "gpr_array", gps_frame = "gps", odom_frame = "odom", base_frame = "base_link",
               utm_frame = "utm";
+  edenet::Mounting mount;  ///< published on tf_static (the run's RunConfig::mount)
 };
 
 class SimSink {
  public:
   virtual ~SimSink() = default;
-  /// Writes the run description once, before the first step.
+  /// Writes the run description and the array's mounting once, before the first step.
   virtual void info(double stamp, const std::string& yaml) = 0;
   /// Writes one step: ground truth, the sweep unless dropped, GPS fixes, odometry.
   virtual void step(const edenet::sim::SimStep& step) = 0;

@@ -6,21 +6,29 @@
 // (a map's zone is fixed by its first bag) or that of the bag's first usable fix. A run
 // that crosses a zone boundary thus stays in one metric frame (transverse Mercator is
 // accurate well past a zone's edge); the fixes outside the zone are counted. Fixes
-// without a fix are skipped and counted; headings from the direction of travel.
+// without a fix are skipped and counted; headings from the direction of travel. The
+// poses are the vehicle's (base frame); the array's mounting on it comes from the bag's
+// /tf_static (mounting()), and sensorPoseAt() gives the ground place the array saw.
 // Shared by every offline tool: window export for training, map building, evaluation.
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <limits>
 
+#include "edenet_localization/core/mounting.hpp"
 #include "edenet_localization/core/pose_history.hpp"
 #include "edenet_localization/core/sweep.hpp"
 #include "edenet_localization/core/travelled_distance.hpp"
 #include "edenet_localization/geo/gps_fix.hpp"
+
+namespace tf2 {
+class BufferCore;
+}
 
 namespace edenet::offline {
 
@@ -30,6 +38,7 @@ struct SurveyTopics {
   std::string odom = "/odom";                ///< nav_msgs/Odometry: travelled distance
   std::string pose = "/ground_truth/pose";   ///< geometry_msgs/PoseStamped in a metric frame
   std::string fix = "/gps/fix";              ///< sensor_msgs/NavSatFix: used when there is no pose topic
+  std::string tf_static = "/tf_static";      ///< tf2_msgs/TFMessage: the array's mounting
 };
 
 class SurveyBagError : public std::runtime_error {
@@ -56,6 +65,9 @@ class SurveyBag {
   /// the problem (unreadable, no scans on the topic, wrong message type, a fix too far
   /// from `zone` to project into it).
   SurveyBag(const std::string& path, const SurveyTopics& topics, const UtmZone& zone = {});
+  ~SurveyBag();
+  SurveyBag(const SurveyBag&) = delete;
+  SurveyBag& operator=(const SurveyBag&) = delete;
 
   const std::string& path() const { return path_; }
   size_t scanCount() const { return scan_count_; }
@@ -75,6 +87,14 @@ class SurveyBag {
   bool poseAt(double stamp, edenet::PlanarPose* pose, double max_gap_s = 1.0) const {
     return poses_.at(stamp, pose, max_gap_s);
   }
+  /// The array frame (the first scan's frame_id).
+  const std::string& sensorFrame() const { return sensor_frame_; }
+  /// The array's mounting on `base_frame` from the bag's static tf. Empty when found (or
+  /// the array frame is the base frame); otherwise why not, and *out is the identity:
+  /// the array is taken to be at the base's origin.
+  std::string mounting(const std::string& base_frame, edenet::Mounting* out) const;
+  /// Where the array was at `stamp`: poseAt() composed with `mounting`.
+  bool sensorPoseAt(double stamp, const edenet::Mounting& mounting, edenet::PlanarPose* pose) const;
 
   /// Streams every scan in time order; `fn` returns false to stop early.
   void forEachSweep(const std::function<bool(const edenet::Sweep&)>& fn) const;
@@ -90,6 +110,8 @@ class SurveyBag {
   size_t odom_samples_ = 0;
   edenet::PoseHistory poses_;
   std::string pose_frame_;
+  std::string sensor_frame_;
+  std::unique_ptr<tf2::BufferCore> static_tf_;
   int utm_zone_ = 0;
   bool utm_north_ = true;
   size_t fixes_skipped_ = 0, fixes_outside_zone_ = 0;

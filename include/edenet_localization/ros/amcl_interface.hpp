@@ -17,6 +17,7 @@ namespace edenet::node {
 struct InitialPose {
   double stamp = 0.0;
   double easting = 0.0, northing = 0.0;
+  double yaw = 0.0;      ///< ENU heading of the vehicle; NaN when the orientation is not a rotation
   double sigma_m = 0.0;  ///< the larger of the x/y standard deviations
 };
 

@@ -11,6 +11,9 @@
 //      filter; services ~reset (forget everything) and ~global_localization (forget the
 //      hypotheses, keep the window); ~particlecloud (PoseArray, at most 5 Hz, only while
 //      someone listens) and ~map_entries (PoseArray, latched) for rviz.
+// The array's mounting (GprScan frame_id -> base_frame) comes from tf, looked up for each
+// new scan frame and retried once a second while missing (diagnostics WARN meanwhile:
+// the poses are then the array's, not the vehicle's).
 // Pose, fix and tf are published while the filter is TRACKING or RELOCALIZING; the
 // Localization message for every estimate (LOST included). A sweep that arrives before
 // the odometry covering its stamp waits for it (edenet::LocalizerInput), so the estimate
@@ -19,7 +22,9 @@
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
+#include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
 
 #include <array>
 #include <atomic>
@@ -68,6 +73,7 @@ class LocalizerRos {
   void countPush(const edenet::Sweep& sweep, const edenet::PushResult& result);
   void addBusy(double ms);
   void flushWhenInputStopped();
+  void updateMounting(const std::string& frame);  // with input_mutex_ held
   void diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status);
   void diagnoseWindow(diagnostic_updater::DiagnosticStatusWrapper& status);
   void diagnoseLocalization(diagnostic_updater::DiagnosticStatusWrapper& status);
@@ -81,6 +87,13 @@ class LocalizerRos {
   ros::Subscriber scan_sub_, odom_sub_, fix_sub_;
   ros::Publisher localization_pub_, pose_pub_, fix_pub_;
   tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_{tf_buffer_};
+  std::string mount_frame_;             // guarded by input_mutex_: the scan frame last looked up
+  bool mount_known_ = false;            // guarded by input_mutex_
+  double next_mount_lookup_wall_ = 0.0; // guarded by input_mutex_
+  std::string mount_text_;              // guarded by messages_mutex_: the mounting, or why it is missing
+  std::atomic<bool> mount_missing_{false};
   // Every input goes through the ROS-free adapter that localize_bag feeds too; the
   // callbacks may run on several threads of a manager, so one mutex serialises it.
   edenet::LocalizerInput input_;  // guarded by input_mutex_

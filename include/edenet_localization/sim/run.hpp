@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "edenet_localization/core/mounting.hpp"
 #include "edenet_localization/core/sweep.hpp"
 #include "edenet_localization/sim/kinematics.hpp"
 #include "edenet_localization/sim/receiver.hpp"
@@ -29,6 +30,9 @@ struct RunConfig {
   /// both slow random fields of time; ground-coupled sensors (height < 0.1 m) skip them.
   double bounce_sigma_m = 0.01, bounce_corr_s = 0.25;
   double roll_sigma_rad = 0.005, roll_corr_s = 0.5;
+  /// Where the array sits on the vehicle. The simulation moves the array; the truth, GPS
+  /// and odometry a bag holds are the vehicle's (base frame), as on a real vehicle.
+  edenet::Mounting mount;
   SynthParts parts;
 };
 
@@ -50,9 +54,10 @@ struct SimStep {
   bool dropped = false;       ///< the sweep was lost (no GprScan), the pose still holds
   edenet::Sweep sweep;        ///< valid unless dropped
   VehicleState truth;         ///< exact array-centre pose at the sweep's stamp
+  edenet::PlanarPose base;    ///< the vehicle's pose then: truth with the mounting undone
   double stamp = 0;
-  std::vector<GpsFix> gps;    ///< fixes stamped in [stamp, next sweep)
-  std::vector<OdomSample> odom;
+  std::vector<GpsFix> gps;    ///< the vehicle's fixes stamped in [stamp, next sweep)
+  std::vector<OdomSample> odom;  ///< the vehicle's odometry
 };
 
 class RunSimulator {

@@ -190,7 +190,8 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_scan_pipeline.cpp
     test/core/test_travelled_distance.cpp
     test/core/test_params.cpp
-    test/core/test_sha256.cpp)
+    test/core/test_sha256.cpp
+    test/core/test_mounting.cpp)
   target_link_libraries(test_scan_core edenet_localize ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_scan_core PRIVATE EDENET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 

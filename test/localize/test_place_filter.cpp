@@ -177,11 +177,22 @@ TEST(PlaceFilter, GroundTheMapNeverSawIsReportedLost) {
   }
   EXPECT_EQ(e.status, FilterStatus::kLost) << "confidence " << e.confidence;
   EXPECT_GT(e.off_map, 0.5);
-  // Without the off-map hypothesis the same evidence yields some place, confidently or not.
+  // Without the off-map hypothesis the same evidence never grows off-map mass: the filter
+  // can only name some place.
   FilterConfig none;
   none.null_distance = 0.0;
   PlaceFilter plain(*scene.track, none);
+  std::mt19937 same_rng(5);
+  for (int i = 0; i < 30; ++i) {
+    plain.predict(1.0);
+    const std::vector<float> q = elsewhere.at(10.0 * i, 0.35, &same_rng);
+    std::vector<Neighbor> nn;
+    scene.index->knn(q.data(), 10, &nn);
+    plain.update(q.data(), nn);
+  }
   EXPECT_EQ(plain.offMapProbability(), 0.0);
+  EXPECT_EQ(plain.estimate().off_map, 0.0);
+  EXPECT_TRUE(plain.initialized());
 }
 
 TEST(PlaceFilter, EvidenceTemperingSlowsConvergence) {

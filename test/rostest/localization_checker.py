@@ -26,6 +26,11 @@ class LocalizationChecker(unittest.TestCase):
         self.assertGreaterEqual(s["output_rate_hz"], p("min_output_rate_hz", 0.0), report(s))
         self.assertEqual(s["final_status"], TRACKING, report(s))
         self.assertGreaterEqual(s["correct_when_confident"], p("min_within_2m_when_confident", 0.8), report(s))
+        # Honesty guards, where the test sets them: confident false fixes and calibration.
+        if rospy.has_param("~max_confident_false_fix_rate"):
+            self.assertLessEqual(s["confident_false_fix_rate"], p("max_confident_false_fix_rate", 0.0), report(s))
+        if rospy.has_param("~max_calibration_error"):
+            self.assertLessEqual(s["expected_calibration_error"], p("max_calibration_error", 0.0), report(s))
         # REP-105: map -> odom on tf, consistent with the pose output and the odometry.
         self.assertGreater(s["tf_transforms"], 100, report(s))
         self.assertLessEqual(s["tf_error_p50_m"], p("max_median_error_m", 2.0) + 0.5, report(s))

@@ -200,6 +200,12 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_localize test/localize/test_place_filter.cpp)
   target_link_libraries(test_localize edenet_localize ${GTEST_MAIN_LIBRARIES})
+  # The Localizer class on a simulated road (gpr_simulate + build_map in its set-up).
+  catkin_add_gtest(test_localizer test/localize/test_localizer.cpp)
+  target_link_libraries(test_localizer edenet_offline ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_localizer PRIVATE EDENET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    EDENET_GPR_SIMULATE="$<TARGET_FILE:gpr_simulate>" EDENET_BUILD_MAP="$<TARGET_FILE:build_map>")
+  add_dependencies(test_localizer build_map gpr_simulate)
 
   catkin_add_gtest(test_bag_roundtrip test/ros/test_bag_roundtrip.cpp)
   target_link_libraries(test_bag_roundtrip edenet_ros ${GTEST_MAIN_LIBRARIES})

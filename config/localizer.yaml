@@ -64,6 +64,9 @@ filter_confidence_radius_m: 2.0    # raw confidence = posterior mass this close 
 filter_confidence_calibration: "0.021:0.012 0.048:0.154 0.084:0.176 0.143:0.314 0.259:0.427 0.431:0.587 0.594:0.616 0.702:0.623 0.783:0.661 0.837:0.689 0.876:0.770 0.910:0.822"
 filter_tracking_confidence: 0.6    # status TRACKING at or above this (calibrated) confidence
 filter_lost_confidence: 0.3        # status LOST below (RELOCALIZING in between)
+filter_verify_length_m: 3.0        # TRACKING only after the winning place held over this much
+                                   #   travel, moving as the odometry says (RELOCALIZING before);
+                                   #   chosen on validation worlds (docs/localizer.md)
 filter_seed: 1                     # random seed: a replay gives the same answers
 
 # --- GPS as a weak prior (sensor_msgs/NavSatFix on `gps/fix`) --------------------------

@@ -103,6 +103,7 @@ def summarize(cols, confident=CONFIDENT, false_fix_m=FALSE_FIX_M, correct_m=CORR
         "error_p50_m": percentile(err[tracking & scored], 50), "error_p95_m": percentile(err[tracking & scored], 95),
         "error_p99_m": percentile(err[tracking & scored], 99),
         "error_all_p50_m": percentile(err[scored], 50), "error_all_p95_m": percentile(err[scored], 95),
+        "first_status": str(status[0]) if n else "NONE",
         "final_status": str(status[-1]) if n else "NONE",
         "final_error_m": float(err[scored][-1]) if scored.any() else float("nan"),
         "time_to_first_fix_s": float(cols["stamp"][first[0]] - cols["stamp"][0]) if len(first) else None,

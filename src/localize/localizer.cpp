@@ -67,6 +67,7 @@ void Localizer::reset() {
   pipeline_.reset();
   engine_.reset();
   filter_.reset();
+  forgetWinner();
   have_update_distance_ = false;
   since_global_ = 0;
   last_status_ = FilterStatus::kInitializing;
@@ -74,6 +75,7 @@ void Localizer::reset() {
 
 void Localizer::globalLocalization() {
   filter_.reset();
+  forgetWinner();
   since_global_ = 0;
   last_status_ = FilterStatus::kInitializing;
 }
@@ -90,6 +92,7 @@ std::string Localizer::setInitialPose(double easting, double northing, double ya
   const std::string refused = filter_.seedAround(array.x, array.y, sigma);
   if (!refused.empty()) return refused;
   since_global_ = 0;
+  forgetWinner();
   last_status_ = FilterStatus::kInitializing;  // not lost: the next search stays near the seed
   if (pipeline_.distanceMode() && std::isfinite(distance_m)) {
     distance_at_update_ = distance_m;  // the seed stands for the place at that distance
@@ -123,6 +126,7 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
       // A looped bag, an odometry restart, a new sensor: the past says nothing any more.
       engine_.reset();
       filter_.reset();
+      forgetWinner();
       have_update_distance_ = false;
       last_status_ = FilterStatus::kInitializing;
       break;
@@ -140,12 +144,14 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   // fraction moved / evidence_length_m of an independent observation (time mode: the
   // fraction of the window that is new).
   double evidence = static_cast<double>(result.columns_added) / config_.window.length;
+  double travel = evidence * config_.filter.evidence_length_m;  // time mode: the window's new fraction
   if (pipeline_.distanceMode() && std::isfinite(distance_m)) {
     const double moved = have_update_distance_ ? std::max(0.0, distance_m - distance_at_update_) : 0.0;
     if (have_update_distance_) filter_.predict(moved);
     distance_at_update_ = distance_m;
     have_update_distance_ = true;
     evidence = moved / config_.filter.evidence_length_m;
+    travel = moved;
   } else {
     filter_.predict(0.0);
   }
@@ -160,6 +166,7 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
 
   out->stamp = w.stamp(w.size() - 1);
   out->estimate = filter_.estimate();
+  verify(travel, &out->estimate);
   last_status_ = out->estimate.status;
   toBaseFrame(&out->estimate);
   const float* matched = map_.descriptor(out->estimate.entry);
@@ -175,6 +182,18 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   }
   *produced = true;
   return result;
+}
+
+void Localizer::verify(double moved, FilterEstimate* e) {
+  const bool held = have_winner_ && std::hypot(e->easting - winner_easting_, e->northing - winner_northing_) <=
+                                        moved + config_.filter.cluster_radius_m;
+  held_m_ = held ? held_m_ + moved : 0.0;
+  have_winner_ = true;
+  winner_easting_ = e->easting;
+  winner_northing_ = e->northing;
+  if (e->status == FilterStatus::kTracking && held_m_ < config_.filter.verify_length_m) {
+    e->status = FilterStatus::kRelocalizing;  // confident, but not yet borne out by the drive
+  }
 }
 
 void Localizer::toBaseFrame(FilterEstimate* e) const {

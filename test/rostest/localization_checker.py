@@ -26,7 +26,10 @@ class LocalizationChecker(unittest.TestCase):
         self.assertGreaterEqual(s["output_rate_hz"], p("min_output_rate_hz", 0.0), report(s))
         self.assertEqual(s["final_status"], TRACKING, report(s))
         self.assertGreaterEqual(s["correct_when_confident"], p("min_within_2m_when_confident", 0.8), report(s))
-        # Honesty guards, where the test sets them: confident false fixes and calibration.
+        # Honesty guards, where the test sets them: no TRACKING before the evidence exists,
+        # confident false fixes, calibration.
+        if p("first_output_not_tracking", False):
+            self.assertNotEqual(s["first_status"], TRACKING, report(s))
         if rospy.has_param("~max_confident_false_fix_rate"):
             self.assertLessEqual(s["confident_false_fix_rate"], p("max_confident_false_fix_rate", 0.0), report(s))
         if rospy.has_param("~max_calibration_error"):

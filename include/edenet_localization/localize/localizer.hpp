@@ -89,6 +89,10 @@ class Localizer {
  private:
   void search(const float* query, LocalizerOutput* out);
   void toBaseFrame(FilterEstimate* estimate) const;
+  /// TRACKING only once the winner has held over verify_length_m; `moved`: the travel since
+  /// the last update (distance mode: odometry; time mode: the window's new fraction).
+  void verify(double moved, FilterEstimate* estimate);
+  void forgetWinner() { have_winner_ = false, held_m_ = 0.0; }
 
   LocalizerConfig config_;
   DescriptorMap map_;
@@ -108,6 +112,9 @@ class Localizer {
   double fix_stamp_ = 0.0, fix_easting_ = 0.0, fix_northing_ = 0.0, fix_sigma_ = 0.0;
   FilterStatus last_status_ = FilterStatus::kInitializing;  // of the previous update
   Mounting mounting_;
+  // The filter's winning place at the last update and the travel it has held over.
+  bool have_winner_ = false;
+  double winner_easting_ = 0.0, winner_northing_ = 0.0, held_m_ = 0.0;
   uint64_t global_searches_ = 0, since_global_ = 0;
 };
 

@@ -55,6 +55,9 @@ struct FilterConfig {
   std::vector<std::pair<double, double>> calibration = parseCalibration(kDefaultConfidenceCalibration);
   double tracking_confidence = 0.6;   ///< at or above: TRACKING
   double lost_confidence = 0.3;       ///< below: LOST (between: RELOCALIZING)
+  /// TRACKING only once the winning place has held, moving as the odometry says, over this
+  /// much travel (Localizer): one window's match cannot tell a place from its look-alikes.
+  double verify_length_m = 3.0;
   unsigned seed = 1;
 
   /// Empty when valid, otherwise "name = value: what is allowed".

@@ -1,0 +1,229 @@
+// edenet::Localizer itself, on a simulated road with the shipped weights and config: when
+// it searches the whole map and when only near its hypotheses, which resets keep the
+// filter and which forget it, what reset() and globalLocalization() keep, and the
+// vehicle's pose under the array's mounting.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "edenet_localization/localize/localizer.hpp"
+#include "edenet_localization/localize/localizer_input.hpp"
+#include "edenet_localization/offline/survey_bag.hpp"
+
+namespace {
+
+using edenet::FilterStatus;
+using edenet::LocalizerOutput;
+
+// One message of the query bag, in bag order.
+struct Event {
+  bool is_sweep = false;
+  edenet::Sweep sweep;
+  edenet::PlanarPose odom;
+};
+
+struct Output {
+  LocalizerOutput out;
+  edenet::ResetReason reset;  // of the sweep that produced it, or of an earlier one since the last output
+};
+
+class LocalizerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = "/tmp/edenet_localizer_" + std::to_string(getpid());
+    ASSERT_EQ(std::system(("mkdir -p " + dir_).c_str()), 0);
+    const std::string sim = std::string(EDENET_GPR_SIMULATE) + " --world-seed 3 --sensor grounded --quiet";
+    ASSERT_EQ(std::system((sim + " --run-seed 1 --start 50 --length 150 --out " + dir_ + "/map.bag").c_str()), 0);
+    ASSERT_EQ(std::system((sim + " --run-seed 9 --start 70 --length 100 --out " + dir_ + "/query.bag").c_str()), 0);
+    ASSERT_EQ(std::system((std::string(EDENET_BUILD_MAP) + " --bag " + dir_ + "/map.bag --weights " + weights() +
+                           " --config " + EDENET_SOURCE_DIR + "/config/localizer.yaml --utm-zone 19N --quiet --out " +
+                           dir_ + "/map.h5 > /dev/null")
+                              .c_str()),
+              0);
+    const edenet::offline::SurveyBag bag(dir_ + "/query.bag", edenet::offline::SurveyTopics{});
+    edenet::offline::SurveyVisitor visit;
+    visit.sweep = [](const edenet::Sweep& s) { events_.push_back({true, s, {}}); };
+    visit.odometry = [](const edenet::PlanarPose& p) { events_.push_back({false, {}, p}); };
+    bag.forEachMessage(visit);
+  }
+  static void TearDownTestSuite() { (void)std::system(("rm -rf " + dir_).c_str()); }
+  static std::string weights() { return std::string(EDENET_SOURCE_DIR) + "/config/weights/edenet_grounded_v1.edenet"; }
+
+  LocalizerTest() : model_(load()), localizer_(config(), model_.weights, model_.map), input_(&localizer_) {}
+
+  static edenet::LocalizerConfig config() {
+    edenet::LocalizerConfig c;  // the shipped config (its defaults are config/localizer.yaml)
+    c.weights = weights();
+    c.map = dir_ + "/map.h5";
+    return c;
+  }
+  static edenet::LocalizerModel load() { return edenet::loadLocalizerModel(config()); }
+
+  // Feeds events [begin, end), each sweep with `time_shift` s added to its stamp (and the
+  // odometry's), collecting every estimate.
+  void feed(size_t begin, size_t end, double time_shift = 0.0) {
+    const edenet::LocalizerInput::Sink sink = [this](const edenet::LocalizerInput::Pushed& p) {
+      if (p.result.reset != edenet::ResetReason::kNone) pending_reset_ = p.result.reset;
+      if (!p.output) return;
+      outputs_.push_back({*p.output, pending_reset_});
+      pending_reset_ = edenet::ResetReason::kNone;
+    };
+    for (size_t i = begin; i < end && i < events_.size(); ++i) {
+      Event e = events_[i];
+      if (e.is_sweep) {
+        e.sweep.stamp += time_shift;
+        input_.addSweep(e.sweep, sink);
+      } else {
+        e.odom.stamp += time_shift;
+        input_.addOdometry(e.odom, sink);
+      }
+    }
+    input_.flush(sink);
+  }
+  // Index of the first event at or after `fraction` of the bag that is a sweep.
+  static size_t sweepAt(double fraction) {
+    size_t i = static_cast<size_t>(fraction * events_.size());
+    while (i < events_.size() && !events_[i].is_sweep) ++i;
+    return i;
+  }
+  // Odometry distance driven over events [begin, end) (m).
+  static double driven(size_t begin, size_t end) {
+    double d = 0.0;
+    const edenet::PlanarPose* last = nullptr;
+    for (size_t i = begin; i < end && i < events_.size(); ++i) {
+      if (events_[i].is_sweep) continue;
+      if (last) d += std::hypot(events_[i].odom.x - last->x, events_[i].odom.y - last->y);
+      last = &events_[i].odom;
+    }
+    return d;
+  }
+
+  static std::string dir_;
+  static std::vector<Event> events_;
+  edenet::LocalizerModel model_;
+  edenet::Localizer localizer_;
+  edenet::LocalizerInput input_;
+  std::vector<Output> outputs_;
+  edenet::ResetReason pending_reset_ = edenet::ResetReason::kNone;
+};
+std::string LocalizerTest::dir_;
+std::vector<Event> LocalizerTest::events_;
+
+TEST_F(LocalizerTest, WhileTrackingEveryGlobalIntervalthUpdateSearchesTheWholeMap) {
+  feed(0, events_.size());
+  ASSERT_GT(outputs_.size(), 500u);
+  EXPECT_TRUE(outputs_.front().out.global_search);  // nothing known yet: the whole map
+  const int interval = config().search.global_interval;
+  // In every stretch where the previous update was not LOST, whole-map searches are
+  // exactly `interval` updates apart.
+  std::vector<int> gaps;
+  int last_global = -1;
+  for (size_t i = 1; i < outputs_.size(); ++i) {
+    if (outputs_[i - 1].out.estimate.status == FilterStatus::kLost) {
+      last_global = -1;  // a lost filter searches globally every time; the count restarts
+      continue;
+    }
+    if (!outputs_[i].out.global_search) continue;
+    if (last_global >= 0) gaps.push_back(static_cast<int>(i) - last_global);
+    last_global = static_cast<int>(i);
+  }
+  ASSERT_GE(gaps.size(), 10u);
+  for (int g : gaps) EXPECT_EQ(g, interval);
+  EXPECT_EQ(localizer_.globalSearches(),
+            static_cast<uint64_t>(std::count_if(outputs_.begin(), outputs_.end(),
+                                                [](const Output& o) { return o.out.global_search; })));
+}
+
+TEST_F(LocalizerTest, AGapInTheSweepsKeepsTheHypothesesALoopedBagForgetsThem) {
+  const size_t mid = sweepAt(0.6);
+  feed(0, mid);
+  ASSERT_EQ(outputs_.back().out.estimate.status, FilterStatus::kTracking);
+  const double place_e = outputs_.back().out.estimate.easting, place_n = outputs_.back().out.estimate.northing;
+
+  // A second of sweeps lost (the odometry goes on): the window empties, the hypotheses stay.
+  size_t resume = mid;
+  while (resume < events_.size() && !(events_[resume].is_sweep && events_[resume].sweep.stamp > events_[mid].sweep.stamp + 1.0)) {
+    if (!events_[resume].is_sweep) feed(resume, resume + 1);
+    ++resume;
+  }
+  const size_t before = outputs_.size();
+  feed(resume, events_.size());
+  ASSERT_GT(outputs_.size(), before);
+  EXPECT_EQ(outputs_[before].reset, edenet::ResetReason::kTimeGap);
+  EXPECT_EQ(outputs_[before].out.estimate.status, FilterStatus::kTracking);
+  // ... moved on by the odometry: the first estimate after the gap is ahead of the last one.
+  EXPECT_GT(std::hypot(outputs_[before].out.estimate.easting - place_e, outputs_[before].out.estimate.northing - place_n),
+            8.0);
+
+  // The bag again from the start (stamps go back): the past says nothing any more.
+  const size_t looped = outputs_.size();
+  feed(0, events_.size());
+  ASSERT_GT(outputs_.size(), looped);
+  EXPECT_EQ(outputs_[looped].reset, edenet::ResetReason::kBackwardsStamp);
+  EXPECT_NE(outputs_[looped].out.estimate.status, FilterStatus::kTracking);
+  EXPECT_TRUE(outputs_[looped].out.global_search);
+}
+
+TEST_F(LocalizerTest, GlobalLocalizationKeepsTheWindowResetEmptiesIt) {
+  const size_t mid = sweepAt(0.6);
+  feed(0, mid);
+  ASSERT_EQ(outputs_.back().out.estimate.status, FilterStatus::kTracking);
+
+  localizer_.globalLocalization();
+  size_t before = outputs_.size();
+  size_t next = mid;
+  while (outputs_.size() == before && next < events_.size()) feed(next, next + 1), ++next;
+  ASSERT_GT(outputs_.size(), before);
+  EXPECT_LE(next - mid, 10u);  // the window was kept: the next new column gives an estimate
+  EXPECT_TRUE(outputs_[before].out.global_search);
+  EXPECT_NE(outputs_[before].out.estimate.status, FilterStatus::kTracking);
+
+  localizer_.reset();
+  before = outputs_.size();
+  const size_t from = next;
+  while (outputs_.size() == before && next < events_.size()) feed(next, next + 1), ++next;
+  ASSERT_GT(outputs_.size(), before);
+  // Emptied: a whole window of travel (length x spacing) before the next estimate.
+  const edenet::WindowConfig w = config().window;
+  EXPECT_NEAR(driven(from, next), (w.length - 1) * w.spacing_m, 0.3);
+}
+
+TEST_F(LocalizerTest, TheOutputIsTheVehiclesPoseUnderTheMounting) {
+  feed(0, events_.size());
+  const std::vector<Output> centred = outputs_;
+  edenet::Localizer mounted(config(), model_.weights, model_.map);
+  const edenet::Mounting mount{1.0, 0.2, 0.0};
+  mounted.setMounting(mount);
+  edenet::LocalizerInput input(&mounted);
+  std::vector<LocalizerOutput> shifted;
+  const edenet::LocalizerInput::Sink sink = [&](const edenet::LocalizerInput::Pushed& p) {
+    if (p.output) shifted.push_back(*p.output);
+  };
+  for (const Event& e : events_) {
+    if (e.is_sweep) input.addSweep(e.sweep, sink);
+    else input.addOdometry(e.odom, sink);
+  }
+  input.flush(sink);
+  ASSERT_EQ(shifted.size(), centred.size());
+  size_t compared = 0;
+  for (size_t i = 0; i < shifted.size(); ++i) {
+    const edenet::FilterEstimate& a = centred[i].out.estimate;
+    const edenet::FilterEstimate& b = shifted[i].estimate;
+    ASSERT_EQ(a.status, b.status);  // the filter sees the array's places either way
+    if (!a.heading_valid) continue;
+    // The array is 1 m ahead and 0.2 m left: the vehicle is that far behind and right.
+    const double c = std::cos(a.heading), s = std::sin(a.heading);
+    EXPECT_NEAR(b.easting, a.easting - (c * mount.x - s * mount.y), 1e-9);
+    EXPECT_NEAR(b.northing, a.northing - (s * mount.x + c * mount.y), 1e-9);
+    EXPECT_NEAR(b.heading, a.heading, 1e-12);
+    ++compared;
+  }
+  EXPECT_GT(compared, shifted.size() / 2);
+}
+
+}  // namespace

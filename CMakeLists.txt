@@ -209,7 +209,7 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_bag_roundtrip test/ros/test_bag_roundtrip.cpp)
   target_link_libraries(test_bag_roundtrip edenet_ros ${GTEST_MAIN_LIBRARIES})
-  catkin_add_gtest(test_amcl_interface test/ros/test_amcl_interface.cpp)
+  catkin_add_gtest(test_amcl_interface test/ros/test_amcl_interface.cpp test/ros/test_localization_outputs.cpp)
   target_link_libraries(test_amcl_interface edenet_ros ${GTEST_MAIN_LIBRARIES})
 
   # Parameter reading needs a master: a rostest that also loads every shipped yaml.

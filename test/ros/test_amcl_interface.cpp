@@ -1,5 +1,5 @@
 // The amcl-style conversions: which initial poses are refused and why, the sigma taken
-// from the covariance, the particle cloud's poses and the map entries' subsampling.
+// from the covariance, the heading from the orientation, the particle cloud's poses and the map entries' subsampling.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,6 +35,18 @@ TEST(AmclInterface, InitialPoseTakesTheLargerSigmaInTheMapFrame) {
   EXPECT_DOUBLE_EQ(p.sigma_m, 2.0);
   EXPECT_EQ(edenet::node::fromMsg(clicked("/utm", 1, 2, 0, 0), "utm", &p), "");  // tf1-style name
   EXPECT_DOUBLE_EQ(p.sigma_m, 0.0);  // the localizer applies its floor
+}
+
+TEST(AmclInterface, InitialPoseHeadingFromTheOrientation) {
+  InitialPose p;
+  auto m = clicked("utm", 1, 2, 1, 1);
+  m.pose.pose.orientation.z = 2.0 * std::sin(0.5);  // yaw 1 rad, not normalised (a tool's quaternion)
+  m.pose.pose.orientation.w = 2.0 * std::cos(0.5);
+  ASSERT_EQ(edenet::node::fromMsg(m, "utm", &p), "");
+  EXPECT_NEAR(p.yaw, 1.0, 1e-12);
+  m.pose.pose.orientation.z = m.pose.pose.orientation.w = 0.0;  // no orientation at all
+  ASSERT_EQ(edenet::node::fromMsg(m, "utm", &p), "");
+  EXPECT_TRUE(std::isnan(p.yaw));  // the localizer then widens sigma by the mounting's offset
 }
 
 TEST(AmclInterface, InitialPoseRefusals) {

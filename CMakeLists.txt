@@ -23,7 +23,7 @@ endif()
 
 set(CATKIN_DEPS
   roscpp roslib nodelet pluginlib rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
-  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs std_srvs
+  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs std_srvs topic_tools
   message_generation)
 find_package(catkin REQUIRED COMPONENTS ${CATKIN_DEPS})
 find_package(Eigen3 REQUIRED)
@@ -44,7 +44,7 @@ catkin_package(
   LIBRARIES edenet_util edenet_core edenet_geo edenet_map edenet_model edenet_io edenet_sim edenet_localize edenet_ros
             edenet_offline
   CATKIN_DEPENDS roscpp nodelet rosbag std_msgs geometry_msgs sensor_msgs nav_msgs
-                 diagnostic_msgs diagnostic_updater tf2 tf2_ros std_srvs message_runtime
+                 diagnostic_msgs diagnostic_updater tf2 tf2_ros std_srvs topic_tools message_runtime
   DEPENDS EIGEN3)
 
 # Installed binaries find the package's libraries beside them (lib/) or one folder up (the
@@ -69,7 +69,10 @@ add_library(edenet_core
   src/core/pose_history.cpp
   src/core/odometry_check.cpp
   src/core/params.cpp
-  src/core/flat_yaml.cpp)
+  src/core/flat_yaml.cpp
+  src/core/trace_config.cpp
+  src/core/trace_layout.cpp
+  src/core/header_trace.cpp)
 target_include_directories(edenet_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
 target_link_libraries(edenet_core edenet_util)
 
@@ -110,7 +113,8 @@ add_library(edenet_ros
   src/ros/localizer_ros.cpp
   src/ros/localizer_ros_amcl.cpp
   src/ros/amcl_interface.cpp
-  src/ros/localization_outputs.cpp)
+  src/ros/localization_outputs.cpp
+  src/ros/trace_adapter_ros.cpp)
 target_include_directories(edenet_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(edenet_ros edenet_localize edenet_geo ${catkin_LIBRARIES})
 add_dependencies(edenet_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -138,17 +142,19 @@ target_link_libraries(export_windows edenet_offline)
 add_executable(localize_bag src/tools/localize_bag.cpp)  # the online localizer, replayed offline
 target_link_libraries(localize_bag edenet_offline)
 
-# ---- Thin shells: node and nodelet ---------------------------------------------------
+# ---- Thin shells: nodes and nodelets (the localizer; the adapter from drivers' traces) -
 add_executable(localizer_node src/nodes/localizer_node.cpp)
 target_link_libraries(localizer_node edenet_ros)
+add_executable(trace_adapter_node src/nodes/trace_adapter_node.cpp)
+target_link_libraries(trace_adapter_node edenet_ros)
 
-add_library(edenet_localization_nodelet src/nodelets/localizer_nodelet.cpp)
+add_library(edenet_localization_nodelet src/nodelets/localizer_nodelet.cpp src/nodelets/trace_adapter_nodelet.cpp)
 target_link_libraries(edenet_localization_nodelet edenet_ros)
 
 install(TARGETS edenet_util edenet_core edenet_geo edenet_map edenet_localize edenet_ros edenet_offline edenet_localization_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS localizer_node export_windows localize_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS localizer_node trace_adapter_node export_windows localize_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -188,7 +194,9 @@ if(CATKIN_ENABLE_TESTING)
     test/core/test_scan_pipeline.cpp
     test/core/test_travelled_distance.cpp
     test/core/test_params.cpp
-    test/core/test_sha256.cpp)
+    test/core/test_sha256.cpp
+    test/core/test_trace_layout.cpp
+    test/core/test_header_trace.cpp)
   target_link_libraries(test_scan_core edenet_localize ${GTEST_MAIN_LIBRARIES})
   target_compile_definitions(test_scan_core PRIVATE EDENET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
@@ -218,7 +226,7 @@ if(CATKIN_ENABLE_TESTING)
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     COMMENT "Simulating the localizer rostests' map and query bags")
   add_custom_target(localizer_test_data DEPENDS ${TEST_DATA}/map.h5 ${TEST_DATA}/query_rainy.bag ${TEST_DATA}/kidnap.bag)
-  add_dependencies(tests localizer_test_data edenet_localization_nodelet localizer_node)
+  add_dependencies(tests localizer_test_data edenet_localization_nodelet localizer_node trace_adapter_node)
   set(TEST_MAP map:=${TEST_DATA}/map.h5)
 
   # The same checker drives the nodelet (in a manager, from the shipped launch file)
@@ -238,6 +246,10 @@ if(CATKIN_ENABLE_TESTING)
   # amcl's interfaces: ~reset, ~global_localization and the displays; an initial pose.
   add_rostest(test/rostest/localizer_services.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
   add_rostest(test/rostest/localizer_initialpose.test ARGS ${TEST_MAP} bag:=${TEST_DATA}/query_rainy.bag)
+  # The adapter from drivers' traces: every input type, malformed input; the bridge launch
+  # file (adapter and localizer in one manager) end to end.
+  add_rostest(test/rostest/trace_adapter.test)
+  add_rostest(test/rostest/gpr_driver_bridge.test ARGS ${TEST_MAP})
 
   # make bench: the localizer's per-sweep cost with a 1M-entry map, on the rostest data.
   if(benchmark_FOUND)

@@ -8,4 +8,13 @@
       publishes Localization, the pose, a NavSatFix, tf and /diagnostics (docs/localizer.md).
     </description>
   </class>
+  <class name="edenet_localization/TraceAdapterNodelet"
+         type="edenet::node::TraceAdapterNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      Bridge from GPR drivers: turns Float32MultiArray, Int16MultiArray or Header + float32[]
+      trace messages (e.g. GPRTrace) into GprScan; drops malformed input, counted on
+      /diagnostics (docs/trace_adapter.md).
+    </description>
+  </class>
 </library>

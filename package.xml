@@ -32,6 +32,7 @@
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>std_srvs</depend>  <!-- ~reset, ~global_localization -->
+  <depend>topic_tools</depend>  <!-- ShapeShifter: the trace adapter reads any driver's type -->
   <depend>eigen</depend>
   <depend>boost</depend>  <!-- program_options: the tools' command lines -->
   <depend>libflann-dev</depend>

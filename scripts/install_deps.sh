@@ -16,7 +16,7 @@ PACKAGES=(
   ros-message-generation ros-message-runtime
   ros-std-msgs ros-geometry-msgs ros-sensor-msgs ros-nav-msgs ros-diagnostic-msgs
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev
-  libdiagnostic-msgs-dev libdiagnostic-updater-dev libstd-srvs-dev ros-std-srvs
+  libdiagnostic-msgs-dev libdiagnostic-updater-dev libstd-srvs-dev ros-std-srvs libtopic-tools-dev
   # ROS 1 tools: launch, test, bags, introspection
   python3-roslaunch python3-rostest librostest-dev rosbash python3-rosbag
   python3-rospy python3-rostopic python3-rosnode python3-rosmsg python3-rosparam

@@ -25,7 +25,7 @@ LIBRARIES = ["edenet_util", "edenet_core", "edenet_geo", "edenet_map", "edenet_m
              "edenet_localize", "edenet_ros", "edenet_offline", "edenet_localization_nodelet"]
 CPP_TOOLS = ["build_map", "localize_bag", "export_windows", "import_gpr", "export_gpr", "gpr_simulate",
              "edenet_forward"]
-EXECUTABLES = CPP_TOOLS + ["localizer_node"]
+EXECUTABLES = CPP_TOOLS + ["localizer_node", "trace_adapter_node"]
 # scripts/ that are for the source tree only (make soak, run_tests.sh), not installed.
 SOURCE_TREE_SCRIPTS = {"soak.py", "summarize_test_results.py"}
 PYTHON_TOOLS = sorted(p.name for p in (ROOT / "scripts").glob("*.py") if p.name not in SOURCE_TREE_SCRIPTS)

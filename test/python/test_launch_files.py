@@ -10,8 +10,10 @@ EXPECTED = {
     "localizer.launch": {"/gpr_manager", "/localizer"},
     "simulator.launch": {"/gpr_simulate"},
     "build_map.launch": {"/build_map"},
+    "gpr_driver_bridge.launch": {"/gpr_manager", "/trace_adapter", "/localizer"},
 }
-REQUIRED_ARGS = {"localizer.launch": ["map:=/maps/any.h5"]}  # arguments without a default
+REQUIRED_ARGS = {"localizer.launch": ["map:=/maps/any.h5"],  # arguments without a default
+                 "gpr_driver_bridge.launch": ["map:=/maps/any.h5", "sample_interval_ns:=0.1"]}
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))
@@ -76,3 +78,28 @@ def test_overlay_replaces_only_its_keys():
         assert base[f"/localizer/{key}"] != value, f"{key}: the overlay repeats the default"
     untouched = {k for k in base if k.rsplit("/", 1)[-1] not in wanted}
     assert untouched and all(cmu[k] == base[k] for k in untouched)
+
+
+def test_bridge_feeds_the_adapter_into_the_localizer_in_one_manager():
+    import roslaunch.config
+    launch = os.path.join(ROOT, "launch", "gpr_driver_bridge.launch")
+    argv = ["traces_topic:=/noggin/traces", "scan_topic:=bridge/scan", "channels:=2", "channel_spacing_m:=0.1",
+            *REQUIRED_ARGS["gpr_driver_bridge.launch"]]
+    config = roslaunch.config.load_config_default([(launch, argv)], None)
+    nodes = {n.name: n for n in config.nodes}
+    adapter, localizer = nodes["trace_adapter"], nodes["localizer"]
+    assert adapter.args.split()[:3] == ["load", "edenet_localization/TraceAdapterNodelet", "gpr_manager"]
+    assert localizer.args.split()[:3] == ["load", "edenet_localization/LocalizerNodelet", "gpr_manager"]
+    assert ["traces", "/noggin/traces"] in adapter.remap_args
+    assert ["gpr/scan", "bridge/scan"] in adapter.remap_args and ["gpr/scan", "bridge/scan"] in localizer.remap_args
+    params = {k: v.value for k, v in config.params.items()}
+    assert params["/trace_adapter/sample_interval_ns"] == 0.1
+    assert params["/trace_adapter/channels"] == 2 and params["/trace_adapter/channel_spacing_m"] == 0.1
+    assert params["/trace_adapter/frame_id"] == "gpr_array" and params["/localizer/map"] == "/maps/any.h5"
+    assert {"/trace_adapter/", "/localizer/"} <= set(config.clear_params)
+
+
+def test_bridge_without_a_sample_interval_is_refused_by_name():
+    r = subprocess.run(["roslaunch", "--nodes", os.path.join(ROOT, "launch", "gpr_driver_bridge.launch"),
+                        "map:=/maps/any.h5"], capture_output=True, text=True)
+    assert r.returncode != 0 and "sample_interval_ns" in r.stderr + r.stdout

@@ -11,8 +11,8 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 PKG = "edenet_localization"
 ROS_PACKAGES = {"roscpp", "roslib", "nodelet", "pluginlib", "rosbag", "std_msgs", "geometry_msgs", "sensor_msgs",
                 "nav_msgs", "diagnostic_msgs", "diagnostic_updater", "tf2", "tf2_ros", "tf2_geometry_msgs",
-                "tf2_msgs", "std_srvs", "rospy", "rostest", "roslaunch", "message_generation", "message_runtime",
-                "catkin"}
+                "tf2_msgs", "std_srvs", "topic_tools", "rospy", "rostest", "roslaunch", "message_generation",
+                "message_runtime", "catkin"}
 
 # What each use is provided by: include path or its first folder, Python module, CMake package.
 CPP_INCLUDES = {"ros/package.h": "roslib", "ros": "roscpp", "Eigen": "eigen", "boost": "boost",

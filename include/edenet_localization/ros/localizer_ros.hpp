@@ -36,6 +36,7 @@
 
 #include "edenet_localization/GprScan.h"
 #include "edenet_localization/core/odometry_check.hpp"
+#include "edenet_localization/core/rate_meter.hpp"
 #include "edenet_localization/localize/localizer_input.hpp"
 #include "edenet_localization/localize/localizer.hpp"
 #include "edenet_localization/localize/localizer_config.hpp"
@@ -113,19 +114,7 @@ class LocalizerRos {
   std::atomic<double> window_fill_{0.0};
   std::atomic<double> confidence_{0.0};
   std::atomic<int> status_{0};
-  // A counter's rate between two diagnostics updates (only the diagnostics timer uses it).
-  struct RateMeter {
-    uint64_t last_count = 0;
-    double last_wall = 0.0;
-    double update(uint64_t count, double now) {
-      const double elapsed = now - last_wall;
-      const double rate = elapsed > 0 ? (count - last_count) / elapsed : 0.0;
-      last_count = count;
-      last_wall = now;
-      return rate;
-    }
-  };
-  RateMeter input_rate_, output_rate_;
+  edenet::RateMeter input_rate_, output_rate_;  // only the diagnostics timer uses them
   // Totals at the previous diagnostics update (diagnostics timer only): faults are judged
   // on what happened since then, so one rejected sweep at start does not WARN for good.
   uint64_t reported_rejected_ = 0, reported_odom_rejected_ = 0;

@@ -22,11 +22,7 @@ std::unique_ptr<edenet::Localizer> makeLocalizer(const edenet::LocalizerConfig& 
 }  // namespace
 
 edenet::LocalizerConfig readLocalizerParams(const ros::NodeHandle& private_nh) {
-  const RosParamSource source(private_nh);
-  edenet::ParamReader p(source);
-  edenet::LocalizerConfig c = edenet::readLocalizerConfig(p);
-  p.accept("diagnostic_period");  // read by diagnostic_updater itself
-  p.rejectUnknownKeys();
+  edenet::LocalizerConfig c = readNodeParams(private_nh, edenet::readLocalizerConfig);
   resolvePackageUrls(&c);
   return c;
 }

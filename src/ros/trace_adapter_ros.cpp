@@ -32,12 +32,7 @@ bool isType(const topic_tools::ShapeShifter& msg) {
 }  // namespace
 
 edenet::TraceConfig readTraceAdapterParams(const ros::NodeHandle& private_nh) {
-  const RosParamSource source(private_nh);
-  edenet::ParamReader p(source);
-  edenet::TraceConfig c = edenet::readTraceConfig(p);
-  p.accept("diagnostic_period");  // read by diagnostic_updater itself
-  p.rejectUnknownKeys();
-  return c;
+  return readNodeParams(private_nh, edenet::readTraceConfig);
 }
 
 TraceAdapterRos::TraceAdapterRos(ros::NodeHandle nh, ros::NodeHandle private_nh, const std::string& name)

@@ -74,7 +74,8 @@ TEST(TraceLayout, RowStrideAndOffsetSkipPadding) {
   EXPECT_EQ(s.data, (std::vector<float>{1, 2, 3, 4, 5, 6}));
   // The last row's padding may be left out.
   const std::vector<float> short_pad(v.begin(), v.end() - 1);
-  ASSERT_TRUE(edenet::traceToSweep(short_pad.data(), short_pad.size(), twoDims(2, 3, 4, 2), config(2, 0.1), 0, &s).ok());
+  ASSERT_TRUE(
+      edenet::traceToSweep(short_pad.data(), short_pad.size(), twoDims(2, 3, 4, 2), config(2, 0.1), 0, &s).ok());
   EXPECT_EQ(s.data, (std::vector<float>{1, 2, 3, 4, 5, 6}));
 }
 

@@ -94,12 +94,14 @@ class TraceAdapterTest(unittest.TestCase):
             rospy.sleep(0.1)
         self.fail(f"{node}: diagnostics never matched; last {status}")
 
-    def publisher(self, topic, cls):
+    def publisher(self, topic, cls, out):
+        """A publisher of `cls` on `topic` once the adapter listens there and `out` listens to it."""
         pub = rospy.Publisher(topic, cls, queue_size=10)
         deadline = rospy.Time.now() + rospy.Duration(15.0)
-        while pub.get_num_connections() == 0 and rospy.Time.now() < deadline:
+        while (pub.get_num_connections() == 0 or out.sub.get_num_connections() == 0) and rospy.Time.now() < deadline:
             rospy.sleep(0.05)
         self.assertGreater(pub.get_num_connections(), 0, f"no adapter subscribed to {topic}")
+        self.assertGreater(out.sub.get_num_connections(), 0, f"no adapter publishes {out.sub.resolved_name}")
         return pub
 
     def assertScan(self, m, channels, samples, interval, spacing, frame, data):
@@ -111,7 +113,7 @@ class TraceAdapterTest(unittest.TestCase):
 
     def test_float32_two_dims_with_offset_and_stride(self):
         out = Collector("/grid/scan")
-        pub = self.publisher("/grid/traces", Float32MultiArray)
+        pub = self.publisher("/grid/traces", Float32MultiArray, out)
         msg = Float32MultiArray()
         # offset 1, 2 channels x 3 samples in rows of 4 (one padding value each)
         msg.layout.dim = dims(("channels", 2, 8), ("samples", 3, 4))
@@ -128,7 +130,7 @@ class TraceAdapterTest(unittest.TestCase):
 
     def test_float32_flat_malformed_then_good(self):
         out = Collector("/flat/scan")
-        pub = self.publisher("/flat/traces", Float32MultiArray)
+        pub = self.publisher("/flat/traces", Float32MultiArray, out)
         good = [float(i) for i in range(6)]
         for bad in ([1.0, 2.0, 3.0, 4.0, 5.0],                # 5 values do not divide into 3 channels
                     [1.0, 2.0, 3.0],                          # 1 sample per channel
@@ -149,7 +151,7 @@ class TraceAdapterTest(unittest.TestCase):
 
     def test_int16_counts_are_scaled(self):
         out = Collector("/counts/scan")
-        pub = self.publisher("/counts/traces", Int16MultiArray)
+        pub = self.publisher("/counts/traces", Int16MultiArray, out)
         pub.publish(Int16MultiArray(data=[-32768, -4, 0, 3, 32767]))
         scans = out.wait(1)
         self.assertEqual(len(scans), 1)
@@ -157,7 +159,7 @@ class TraceAdapterTest(unittest.TestCase):
 
     def test_header_trace_keeps_its_stamp_and_frame(self):
         out = Collector("/noggin/scan")
-        pub = self.publisher("/noggin/traces", GPRTrace)
+        pub = self.publisher("/noggin/traces", GPRTrace, out)
         stamp = rospy.Time(1700000000, 123456789)
         pub.publish(GPRTrace(Header(stamp=stamp, frame_id="noggin_link"), [0.5, -0.25, 1.5, 2.0]))
         pub.publish(GPRTrace(raw=struct.pack("<4I", 1, 2, 3, 1000) + b"abc"))  # frame_id past the end
@@ -176,7 +178,7 @@ class TraceAdapterTest(unittest.TestCase):
 
     def test_unsupported_type_is_an_error_and_nothing_is_published(self):
         out = Collector("/wrong/scan")
-        pub = self.publisher("/wrong/traces", String)
+        pub = self.publisher("/wrong/traces", String, out)
         for _ in range(3):
             pub.publish(String(data="not a trace"))
         level, message, values = self.diagnostics("wrong_adapter", lambda l, m, v: v.get("received") == "3")

@@ -46,11 +46,14 @@ enum class SweepFault : uint8_t {
 /// Short machine-friendly name of a fault ("size_mismatch", ...).
 const char* faultName(SweepFault fault);
 
-struct SweepCheck {
-  SweepFault fault = SweepFault::kNone;
+/// A check's verdict: the fault (kNone when fine) and what it was.
+template <typename Fault>
+struct FaultCheck {
+  Fault fault = Fault::kNone;
   std::string message;  ///< human-readable, names the field and the values
-  bool ok() const { return fault == SweepFault::kNone; }
+  bool ok() const { return fault == Fault::kNone; }
 };
+using SweepCheck = FaultCheck<SweepFault>;
 
 /// Checks sizes, finiteness and the physical fields. Never throws.
 SweepCheck validateSweep(const Sweep& sweep);

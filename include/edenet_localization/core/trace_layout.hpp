@@ -43,11 +43,7 @@ enum class TraceFault : uint8_t {
 /// Short machine-friendly name ("size_mismatch", ...).
 const char* traceFaultName(TraceFault fault);
 
-struct TraceResult {
-  TraceFault fault = TraceFault::kNone;
-  std::string message;  ///< human-readable, names the field and the values
-  bool ok() const { return fault == TraceFault::kNone; }
-};
+using TraceResult = FaultCheck<TraceFault>;
 
 /// Fills `out` (stamp, shape, config's sample interval and spacing, values x config.scale;
 /// reusing its buffer) from `count` values laid out as `layout`. On a fault `out` is

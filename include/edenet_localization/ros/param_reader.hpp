@@ -32,6 +32,18 @@ class RosParamSource : public edenet::ParamSource {
   ros::NodeHandle nh_;
 };
 
+/// A node's private namespace read by `read(ParamReader&)` (one of the core's readers),
+/// with diagnostic_updater's own key accepted and every other unread key refused.
+template <typename Read>
+auto readNodeParams(const ros::NodeHandle& private_nh, Read read) {
+  const RosParamSource source(private_nh);
+  edenet::ParamReader p(source);
+  auto config = read(p);
+  p.accept("diagnostic_period");  // read by diagnostic_updater itself
+  p.rejectUnknownKeys();
+  return config;
+}
+
 /// `package://<package>/<path>` (the ROS resource convention of URDF meshes and
 /// camera_info_url) as a file path in that package; any other text unchanged. Throws
 /// ConfigError naming `what` when the package is not found.

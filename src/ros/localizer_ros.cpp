@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "edenet_localization/ros/conversions.hpp"
+#include "edenet_localization/ros/fault_counts.hpp"
 #include "edenet_localization/ros/param_reader.hpp"
 
 namespace edenet::node {
@@ -168,24 +169,15 @@ void LocalizerRos::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& st
   const uint64_t received = received_;
   const double rate = input_rate_.update(received, now);
 
-  uint64_t rejected_total = 0;
-  for (size_t f = 1; f < rejected_.size(); ++f) {
-    const uint64_t n = rejected_[f];
-    rejected_total += n;
-    status.add(std::string("rejected ") + edenet::faultName(static_cast<edenet::SweepFault>(f)), n);
-  }
+  const uint64_t rejected_total = addFaultCounts(status, "rejected ", rejected_, edenet::faultName);
   status.add("received", received);
   status.add("accepted", static_cast<uint64_t>(accepted_));
   status.add("rejected", rejected_total);
   status.add("input rate (Hz)", rate);
   status.add("expected rate (Hz)", params_.expected_rate_hz);
   status.add("odometry messages", static_cast<uint64_t>(odom_received_));
-  uint64_t odom_rejected_total = 0;
-  for (size_t f = 1; f < odom_rejected_.size(); ++f) {
-    const uint64_t n = odom_rejected_[f];
-    odom_rejected_total += n;
-    status.add(std::string("odometry rejected ") + edenet::odometryFaultName(static_cast<edenet::OdometryFault>(f)), n);
-  }
+  const uint64_t odom_rejected_total =
+      addFaultCounts(status, "odometry rejected ", odom_rejected_, edenet::odometryFaultName);
   const double odom_age = last_odom_wall_ > 0 ? now - last_odom_wall_ : INFINITY;
   if (localizer_->pipeline().distanceMode()) status.add("seconds since usable odometry", odom_age);
   const double fix_age = last_fix_wall_ > 0 ? now - last_fix_wall_ : INFINITY;

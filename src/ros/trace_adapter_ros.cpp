@@ -8,6 +8,7 @@
 
 #include "edenet_localization/GprScan.h"
 #include "edenet_localization/ros/conversions.hpp"
+#include "edenet_localization/ros/fault_counts.hpp"
 #include "edenet_localization/ros/param_reader.hpp"
 
 namespace edenet::node {
@@ -150,12 +151,7 @@ edenet::TraceResult TraceAdapterRos::convert(const topic_tools::ShapeShifter& ms
 void TraceAdapterRos::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   const double now = ros::WallTime::now().toSec();
   const uint64_t received = received_, published = published_, unsupported = unsupported_;
-  uint64_t rejected = 0;
-  for (size_t f = 1; f < rejected_.size(); ++f) {
-    const uint64_t n = rejected_[f];
-    rejected += n;
-    status.add(std::string("rejected ") + edenet::traceFaultName(static_cast<edenet::TraceFault>(f)), n);
-  }
+  const uint64_t rejected = addFaultCounts(status, "rejected ", rejected_, edenet::traceFaultName);
   status.add("received", received);
   status.add("published", published);
   status.add("rejected", rejected);

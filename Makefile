@@ -65,13 +65,13 @@ clean:
 # weights with their overlay (config/localizer_cmu.yaml: that model's confidence calibration).
 .PHONY: eval
 eval: build
-	$(PY) scripts/generate_suite.py config/suites/grounded_v1.yaml --cache ~/.cache/edenet/suites --sets test
+	$(ENV) $(PY) scripts/generate_suite.py config/suites/grounded_v1.yaml --cache ~/.cache/edenet/suites --sets test
 	$(ENV) $(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --out docs/results/grounded_v1 \
 	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --utm-zone 19N \
 	  --methods ncc,dec,edenet,edenet_conv,edenet_nodaa \
 	  --weights edenet_conv=config/weights/edenet_grounded_conv_v1.edenet \
 	  --weights edenet_nodaa=config/weights/edenet_grounded_nodaa_v1.edenet
-	$(PY) scripts/generate_suite.py config/suites/cmu_v1.yaml --cache ~/.cache/edenet/suites --sets test
+	$(ENV) $(PY) scripts/generate_suite.py config/suites/cmu_v1.yaml --cache ~/.cache/edenet/suites --sets test
 	$(ENV) $(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/cmu_v1 --out docs/results/cmu_v1 \
 	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --utm-zone 19N \
 	  --methods ncc,dec,edenet --weights edenet=config/weights/edenet_cmu_v1.edenet \
@@ -84,7 +84,7 @@ eval: build
 # -> docs/results/grounded_v1_nodelet/, to set beside localize_bag's in docs/results/grounded_v1.
 .PHONY: eval-nodelet
 eval-nodelet: build
-	$(PY) scripts/generate_suite.py config/suites/grounded_v1.yaml --cache ~/.cache/edenet/suites --sets test
+	$(ENV) $(PY) scripts/generate_suite.py config/suites/grounded_v1.yaml --cache ~/.cache/edenet/suites --sets test
 	$(ENV) $(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --worlds 101 --out docs/results/grounded_v1_nodelet \
 	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --utm-zone 19N \
 	  --methods edenet --online nodelet

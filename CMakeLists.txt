@@ -31,6 +31,9 @@ find_package(flann REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)  # the tools' command lines
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256
+find_package(yaml-cpp REQUIRED)                   # the offline tools' config files
+find_package(nlohmann_json 3 REQUIRED)            # the weights-file header
 
 # The Python package src/edenet_localization (setup.py). Before generate_messages: the devel
 # space's edenet_localization/__init__.py then relays to src/, beside the generated .msg module.
@@ -52,12 +55,15 @@ catkin_package(
 # is put (DESTDIR staging, a copied tree).
 set(CMAKE_INSTALL_RPATH "$ORIGIN:$ORIGIN/..")
 
-# ---- ROS-free utilities: SHA-256, atomic outputs, progress bar ------------------------
+# ---- ROS-free utilities: SHA-256 (OpenSSL), atomic outputs, progress bar -------------
+# OpenSSL, yaml-cpp and nlohmann-json are private to the libraries that use them: no
+# public header includes them.
 add_library(edenet_util
   src/util/sha256.cpp
   src/util/progress.cpp
   src/util/atomic_file.cpp)
 target_include_directories(edenet_util PUBLIC include)
+target_link_libraries(edenet_util PRIVATE OpenSSL::Crypto)
 
 # ---- ROS-free core: the scan pipeline and its configuration (STL, Eigen) --------------
 add_library(edenet_core
@@ -69,9 +75,10 @@ add_library(edenet_core
   src/core/pose_history.cpp
   src/core/odometry_check.cpp
   src/core/params.cpp
+  src/core/yaml_scalar.cpp
   src/core/flat_yaml.cpp)
 target_include_directories(edenet_core PUBLIC include ${EIGEN3_INCLUDE_DIRS})
-target_link_libraries(edenet_core edenet_util)
+target_link_libraries(edenet_core PUBLIC edenet_util PRIVATE yaml-cpp)
 
 # ---- ROS-free geography: UTM <-> lat/lon (GeographicLib), route geometry -------------
 add_library(edenet_geo

@@ -37,6 +37,9 @@
   <depend>libflann-dev</depend>
   <depend>libgeographic-dev</depend>
   <depend>libhdf5-dev</depend>
+  <depend>libssl-dev</depend>  <!-- libcrypto: SHA-256 of maps, bags, weights -->
+  <depend>yaml-cpp</depend>  <!-- the offline tools' config files -->
+  <build_depend>nlohmann-json-dev</build_depend>  <!-- header-only: the weights-file header -->
 
   <!-- The Python package and tools, and the launch files. PyTorch (training, the parity
        tests) has no rosdep key: install it from the distribution (Debian: python3-torch,

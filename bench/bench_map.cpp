@@ -19,14 +19,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "edenet_localization/util/sha256.hpp"
 #include "edenet_localization/map/file_seal.hpp"
 #include "edenet_localization/map/map_file.hpp"
+#include "edenet_localization/util/sha256.hpp"
+#include "sha256_handwritten.hpp"
 
 namespace {
 
@@ -151,23 +154,31 @@ void benchSynthetic(const Options& o) {
   const edenet::DescriptorIndex separate(plain.descriptorData(), plain.size(), kDim, plain.meta.index,
                                          plain.index_blob);
   const double index_load_s = since(t0);
-  // SHA-256 of the descriptors in memory with the CPU's SHA extensions and without.
-  const double bytes = loaded.descriptorCount() * sizeof(float);
-  t0 = Clock::now();
-  (void)edenet::sha256(loaded.descriptorData(), loaded.descriptorCount() * sizeof(float));
-  const double sha_s = since(t0);
-  const bool accelerated = edenet::setSha256Acceleration(false);
-  t0 = Clock::now();
-  (void)edenet::sha256(loaded.descriptorData(), loaded.descriptorCount() * sizeof(float));
-  const double sha_portable_s = since(t0);
-  edenet::setSha256Acceleration(accelerated);
+  // SHA-256 of the descriptors in memory: OpenSSL (what the package uses) against the
+  // former hand-written code, SHA extensions and portable, on the same bytes.
+  const std::size_t n = loaded.descriptorCount() * sizeof(float);
+  const double bytes = static_cast<double>(n);
+  auto mbPerS = [&](const std::function<edenet::Sha256Digest()>& hash, edenet::Sha256Digest* digest) {
+    const Clock::time_point start = Clock::now();
+    *digest = hash();
+    return bytes / 1e6 / since(start);
+  };
+  edenet::Sha256Digest openssl_digest, ni_digest, portable_digest;
+  const double openssl_mbs = mbPerS([&] { return edenet::sha256(loaded.descriptorData(), n); }, &openssl_digest);
+  const double ni_mbs = mbPerS(
+      [&] { return edenet::bench::handwrittenSha256(loaded.descriptorData(), n, true); }, &ni_digest);
+  const double portable_mbs = mbPerS(
+      [&] { return edenet::bench::handwrittenSha256(loaded.descriptorData(), n, false); }, &portable_digest);
+  if (ni_digest != openssl_digest || portable_digest != openssl_digest)
+    throw std::runtime_error("the hand-written SHA-256 disagrees with OpenSSL's");
   std::remove(path.c_str());
   std::printf("map write: %.2f s; map load (seal checked, stored index loaded): %.2f s (target <= 2 s: %s); "
               "the parts alone: seal check %.2f s, read without the index %.2f s, stored index %.2f s\n"
-              "  SHA-256 of the descriptors in memory %.2f s (%.0f MB/s, %s), portable code %.2f s (%.0f MB/s)\n",
-              write_s, full_load_s, full_load_s <= 2.0 ? "met" : "MISSED", seal_s, read_s, index_load_s, sha_s,
-              bytes / 1e6 / sha_s, accelerated ? "SHA extensions" : "no SHA extensions", sha_portable_s,
-              bytes / 1e6 / sha_portable_s);
+              "  SHA-256 of the descriptors in memory: OpenSSL %.0f MB/s; the former hand-written code %.0f MB/s "
+              "(%s; OpenSSL %.2fx), portable %.0f MB/s (OpenSSL %.2fx)\n",
+              write_s, full_load_s, full_load_s <= 2.0 ? "met" : "MISSED", seal_s, read_s, index_load_s, openssl_mbs,
+              ni_mbs, edenet::bench::handwrittenShaNi() ? "SHA extensions" : "no SHA extensions: portable",
+              openssl_mbs / ni_mbs, portable_mbs, openssl_mbs / portable_mbs);
 
   // Queries: a fifth run over random places; the exact neighbour from the linear index.
   edenet::IndexConfig linear_config;

@@ -3,13 +3,12 @@
 # core targets and catkin_package().
 
 add_library(edenet_model
-  src/model/json.cpp
   src/model/weights_file.cpp
   src/model/gabor.cpp
   src/model/edenet.cpp
   src/model/edenet_layers.cpp
   src/model/file_forward.cpp)
-target_link_libraries(edenet_model edenet_core)
+target_link_libraries(edenet_model PUBLIC edenet_core PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(edenet_forward src/tools/edenet_forward.cpp)
 target_link_libraries(edenet_forward edenet_offline)  # the model, and the tools' one command-line helper

@@ -6,7 +6,7 @@ install(TARGETS build_map RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Scale: 1M synthetic entries (index build, write, load, k-NN, recall) and the real
 # pipeline on a simulator bag. Plain timings: the phases run once each.
-add_executable(bench_map EXCLUDE_FROM_ALL bench/bench_map.cpp)
+add_executable(bench_map EXCLUDE_FROM_ALL bench/bench_map.cpp bench/sha256_handwritten.cpp)
 target_link_libraries(bench_map edenet_map)
 target_compile_definitions(bench_map PRIVATE
   EDENET_GPR_SIMULATE="$<TARGET_FILE:gpr_simulate>" EDENET_BUILD_MAP="$<TARGET_FILE:build_map>"

@@ -22,8 +22,9 @@ PACKAGES=(
   python3-rospy python3-rostopic python3-rosnode python3-rosmsg python3-rosparam
   python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-sensor-msgs python3-diagnostic-msgs
   python3-tf2-msgs python3-rospkg python3-std-srvs
-  # core libraries
+  # core libraries; SHA-256 (OpenSSL), the config files (yaml-cpp), the weights header (JSON)
   libeigen3-dev libflann-dev libgeographiclib-dev libhdf5-dev libboost-program-options-dev
+  libssl-dev libyaml-cpp-dev nlohmann-json3-dev
   # tests and benchmarks; clang and its runtimes for make fuzz (libFuzzer)
   libgtest-dev libbenchmark-dev python3-pytest clang libclang-rt-14-dev
   # Python: training, analysis, plots

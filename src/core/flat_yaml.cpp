@@ -1,9 +1,9 @@
 #include "edenet_localization/core/flat_yaml.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cctype>
-#include <cerrno>
 #include <climits>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -21,6 +21,38 @@ bool validKey(const std::string& k) {
   return true;
 }
 
+// "<where>:<line>: <why>: '<the line>'", the line counted from 1 as editors do.
+class Locator {
+ public:
+  Locator(const std::string& text, const std::string& where) : where_(where) {
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines_.push_back(trim(line));
+  }
+  [[noreturn]] void fail(int line0, const std::string& why) const {
+    if (line0 < 0 || lines_.empty()) throw ConfigError(where_ + ": " + why);
+    const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(line0), lines_.size() - 1);
+    throw ConfigError(where_ + ":" + std::to_string(n + 1) + ": " + why + ": '" + lines_[n] + "'");
+  }
+
+ private:
+  std::string where_;
+  std::vector<std::string> lines_;
+};
+
+std::vector<YAML::Node> loadDocuments(const std::string& text, const Locator& at) {
+  try {
+    // yaml-cpp 0.7 takes a quote left open before the final line break as closed by the
+    // end of the input; a comment line after it makes the scalar run into the end of the
+    // input, where yaml-cpp reports it. Line numbers are unchanged.
+    return YAML::LoadAll(text + "\n#");
+  } catch (const YAML::ParserException& e) {
+    if (e.msg == YAML::ErrorMsg::EOF_IN_SCALAR) at.fail(-1, "unterminated quote: a quoted value runs to the end of the file");
+    at.fail(e.mark.line, e.msg);
+  } catch (const YAML::Exception& e) {
+    at.fail(e.mark.line, e.msg);
+  }
+}
+
 }  // namespace
 
 FlatYaml FlatYaml::load(const std::string& path) {
@@ -32,60 +64,44 @@ FlatYaml FlatYaml::load(const std::string& path) {
 }
 
 FlatYaml FlatYaml::parse(const std::string& text, const std::string& where) {
+  const Locator at(text, where);
+  const std::vector<YAML::Node> documents = loadDocuments(text, at);
+  if (documents.size() > 1) at.fail(documents[1].Mark().line, "more than one yaml document (flat key: value only)");
   FlatYaml y;
   y.where_ = where;
-  std::istringstream in(text);
-  int number = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++number;
-    auto fail = [&](const std::string& why) {
-      throw ConfigError(where + ":" + std::to_string(number) + ": " + why + ": '" + trim(line) + "'");
-    };
-    // Strip a comment: a '#' outside quotes.
-    bool in_quote = false;
-    char quote = 0;
-    size_t cut = line.size();
-    for (size_t i = 0; i < line.size(); ++i) {
-      const char c = line[i];
-      if (in_quote) {
-        if (c == quote) in_quote = false;
-      } else if (c == '"' || c == '\'') {
-        in_quote = true;
-        quote = c;
-      } else if (c == '#') {
-        cut = i;
-        break;
-      }
-    }
-    if (in_quote) fail("unterminated quote");
-    const std::string body = line.substr(0, cut);
-    if (trim(body).empty()) continue;
-    if (std::isspace(static_cast<unsigned char>(body[0]))) fail("nested values are not supported (flat key: value only)");
-    const size_t colon = body.find(':');
-    if (colon == std::string::npos) fail("expected 'key: value'");
-    const std::string key = trim(body.substr(0, colon));
-    std::string value = trim(body.substr(colon + 1));
-    if (!validKey(key)) fail("'" + key + "' is not a valid key");
-    if (value.empty()) fail("key '" + key + "' has no value (nested maps are not supported)");
-    if (value[0] == '[' || value[0] == '{' || (value[0] == '-' && value.size() > 1 && value[1] == ' ')) {
-      fail("lists and maps are not supported");
-    }
-    if (y.values_.count(key)) fail("duplicate key '" + key + "'");
-    Scalar s;
-    if ((value[0] == '"' || value[0] == '\'') && value.size() >= 2 && value.back() == value[0]) {
-      s.text = value.substr(1, value.size() - 2);
-      s.quoted = true;
-    } else {
-      s.text = value;
-    }
-    y.values_[key] = s;
+  if (documents.empty() || documents[0].IsNull()) return y;  // empty, or comments only
+  const YAML::Node& root = documents[0];
+  if (!root.IsMap()) at.fail(root.Mark().line, "expected 'key: value' lines, found a single value or a list");
+  for (const auto& entry : root) {
+    const int line = entry.first.Mark().line;
+    if (!entry.first.IsScalar()) at.fail(line, "a key must be a name");
+    const std::string key = entry.first.Scalar();
+    if (!validKey(key)) at.fail(line, "'" + key + "' is not a valid key");
+    // rosparam would get `on:` or `null:` as a boolean or a null, not a parameter name.
+    if (entry.first.Tag() == "?" && resolveYamlScalar(key, "?").type != YamlScalar::Type::kString)
+      at.fail(line, "key '" + key + "' is not a string to YAML 1.1 (rosparam): quote or rename it");
+    if (y.values_.count(key)) at.fail(line, "duplicate key '" + key + "'");
+    const YAML::Node& node = entry.second;
+    if (node.IsSequence() || node.IsMap())
+      at.fail(line, "key '" + key + "': lists and maps are not supported (flat key: value only)");
+    if (node.IsNull()) at.fail(line, "key '" + key + "' has no value");  // `a:`, `a: ~`, `a: null`
+    YamlScalar value = resolveYamlScalar(node.Scalar(), node.Tag());
+    if (value.type == YamlScalar::Type::kNull) at.fail(line, "key '" + key + "' has no value");
+    y.values_[key] = std::move(value);
   }
   return y;
 }
 
 void FlatYaml::set(const std::string& key, const std::string& value) {
   if (!validKey(key)) throw ConfigError("'" + key + "' is not a valid parameter name");
-  values_[key] = Scalar{trim(value), false};
+  const std::string text = trim(value);
+  if (text.empty()) {  // "--set map=": no map, as the empty string in a file says
+    values_[key] = resolveYamlScalar("", "!");
+    return;
+  }
+  if (text.find('\n') != std::string::npos) throw ConfigError("--set " + key + ": one line expected");
+  const FlatYaml one = parse(key + ": " + text, "--set " + key + "=" + text);
+  values_[key] = one.values_.at(key);
 }
 
 void FlatYaml::overlay(const FlatYaml& other) {
@@ -93,38 +109,41 @@ void FlatYaml::overlay(const FlatYaml& other) {
   where_ += " + " + other.where_;
 }
 
+// The getters as RosParamSource reads the parameter server: a number takes an integer, an
+// integer no float, a string only a string. Integers beyond 32 bits cannot reach the
+// server (XML-RPC refuses them), so they are no number here either.
+namespace {
+bool int32(const YamlScalar& s) {
+  return s.type == YamlScalar::Type::kInt && s.integer >= INT_MIN && s.integer <= INT_MAX;
+}
+}  // namespace
+
 bool FlatYaml::getBool(const std::string& key, bool* value) const {
-  const Scalar& s = values_.at(key);
-  if (s.quoted) return false;
-  if (s.text == "true" || s.text == "True" || s.text == "TRUE") return *value = true, true;
-  if (s.text == "false" || s.text == "False" || s.text == "FALSE") return *value = false, true;
-  return false;
+  const YamlScalar& s = values_.at(key);
+  if (s.type != YamlScalar::Type::kBool) return false;
+  *value = s.boolean;
+  return true;
 }
 
 bool FlatYaml::getInt(const std::string& key, int* value) const {
-  const Scalar& s = values_.at(key);
-  if (s.quoted || s.text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  const long v = std::strtol(s.text.c_str(), &end, 10);
-  if (*end != '\0' || errno == ERANGE || v < INT_MIN || v > INT_MAX) return false;
-  *value = static_cast<int>(v);
+  const YamlScalar& s = values_.at(key);
+  if (!int32(s)) return false;
+  *value = static_cast<int>(s.integer);
   return true;
 }
 
 bool FlatYaml::getDouble(const std::string& key, double* value) const {
-  const Scalar& s = values_.at(key);
-  if (s.quoted || s.text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.text.c_str(), &end);
-  if (*end != '\0' || errno == ERANGE) return false;
-  *value = v;
+  const YamlScalar& s = values_.at(key);
+  if (s.type == YamlScalar::Type::kFloat) *value = s.real;
+  else if (int32(s)) *value = static_cast<double>(s.integer);
+  else return false;
   return true;
 }
 
 bool FlatYaml::getString(const std::string& key, std::string* value) const {
-  *value = values_.at(key).text;
+  const YamlScalar& s = values_.at(key);
+  if (s.type != YamlScalar::Type::kString) return false;
+  *value = s.text;
   return true;
 }
 

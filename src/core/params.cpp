@@ -1,5 +1,6 @@
 #include "edenet_localization/core/params.hpp"
 
+#include <cstdlib>
 #include <sstream>
 
 namespace edenet {
@@ -7,6 +8,22 @@ namespace edenet {
 namespace {
 [[noreturn]] void wrongType(const ParamReader& p, const std::string& key, const char* type) {
   throw ConfigError("parameter " + p.name(key) + " must be " + type);
+}
+
+// A number that YAML 1.1 (rosparam's PyYAML) reads as a string: `1e-3` needs a dot and a
+// signed exponent (`1.0e-3`). Named in the error, since it looks like a number to people.
+[[noreturn]] void wrongNumber(const ParamSource& source, const ParamReader& p, const std::string& key, const char* type) {
+  std::string text;
+  if (source.getString(key, &text) && !text.empty()) {
+    char* end = nullptr;
+    std::strtod(text.c_str(), &end);
+    if (*end == '\0') {
+      throw ConfigError("parameter " + p.name(key) + " must be " + type + ": '" + text +
+                        "' is a string to YAML 1.1 (rosparam), not a number: quoted, or a float without a dot and a "
+                        "signed exponent (write 1.0e-3, not 1e-3)");
+    }
+  }
+  wrongType(p, key, type);
 }
 }  // namespace
 
@@ -22,7 +39,7 @@ int ParamReader::get(const std::string& key, int fallback) {
   read_.insert(key);
   defaults_[key] = {false, static_cast<double>(fallback), {}};
   if (!source_.has(key)) return fallback;
-  if (!source_.getInt(key, &fallback)) wrongType(*this, key, "an integer");
+  if (!source_.getInt(key, &fallback)) wrongNumber(source_, *this, key, "an integer");
   return fallback;
 }
 
@@ -30,7 +47,7 @@ double ParamReader::get(const std::string& key, double fallback) {
   read_.insert(key);
   defaults_[key] = {false, fallback, {}};
   if (!source_.has(key)) return fallback;
-  if (!source_.getDouble(key, &fallback)) wrongType(*this, key, "a number");
+  if (!source_.getDouble(key, &fallback)) wrongNumber(source_, *this, key, "a number");
   return fallback;
 }
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <exception>
 #include <thread>
 #include <vector>
 
@@ -48,9 +49,24 @@ Sha256Digest sealDigest(const std::uint8_t* data, std::size_t size) {
     }
   };
   if (chunks > 1) {
-    std::thread second(hash, 1);  // sha256 does not throw: the join is always reached
-    hash(0);
+    // OpenSSL can fail (out of memory): an exception is carried out of the helper thread
+    // and rethrown after the join, which every path reaches.
+    std::exception_ptr failed[2];
+    std::thread second([&] {
+      try {
+        hash(1);
+      } catch (...) {
+        failed[1] = std::current_exception();
+      }
+    });
+    try {
+      hash(0);
+    } catch (...) {
+      failed[0] = std::current_exception();
+    }
     second.join();
+    for (const std::exception_ptr& e : failed)
+      if (e) std::rethrow_exception(e);
   } else {
     hash(0);
   }

@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "edenet_localization/model/json.hpp"
+#include <nlohmann/json.hpp>
 
 namespace edenet {
 namespace {
@@ -23,39 +23,62 @@ std::uint32_t readU32(const std::uint8_t* p) {
          (std::uint32_t(p[3]) << 24);
 }
 
+using Json = nlohmann::json;
+
+constexpr int kMaxJsonDepth = 64;  // the header nests 3 deep; anything deeper is damage
+
+// The header as JSON (nlohmann-json), strictly: a duplicate key would let two readers of
+// one file see different values (nlohmann keeps the last), so it is refused, as is
+// nesting beyond kMaxJsonDepth. Any fault names the file.
+Json parseHeader(const std::string& path, const std::string& text) {
+  std::vector<std::set<std::string>> keys;  // of each object being parsed
+  const Json::parser_callback_t check = [&keys](int depth, Json::parse_event_t event, Json& parsed) {
+    if (depth > kMaxJsonDepth) throw std::runtime_error("nesting deeper than " + std::to_string(kMaxJsonDepth));
+    if (event == Json::parse_event_t::object_start) keys.emplace_back();
+    if (event == Json::parse_event_t::object_end) keys.pop_back();
+    if (event == Json::parse_event_t::key && !keys.back().insert(parsed.get<std::string>()).second)
+      throw std::runtime_error("duplicate key '" + parsed.get<std::string>() + "'");
+    return true;
+  };
+  try {
+    return Json::parse(text, check);
+  } catch (const std::exception& e) {
+    fail(path, std::string("corrupted header: ") + e.what());
+  }
+}
+
 // Typed accessors: a missing key or a wrong type names the key.
-const JsonValue& member(const std::string& path, const JsonValue& obj, const std::string& where,
-                        const std::string& key) {
-  const JsonValue* v = obj.find(key);
-  if (!v) fail(path, "header: " + where + " lacks key '" + key + "'");
-  return *v;
+const Json& member(const std::string& path, const Json& obj, const std::string& where, const std::string& key) {
+  const auto it = obj.find(key);  // end() when obj is no object
+  if (it == obj.end()) fail(path, "header: " + where + " lacks key '" + key + "'");
+  return *it;
 }
-int intOf(const std::string& path, const JsonValue& v, const std::string& key) {
-  if (!v.isNumber() || v.number != std::floor(v.number) || std::fabs(v.number) > 1e9)
+int intOf(const std::string& path, const Json& v, const std::string& key) {
+  if (!v.is_number() || v.get<double>() != std::floor(v.get<double>()) || std::fabs(v.get<double>()) > 1e9)
     fail(path, "header: '" + key + "' must be an integer");
-  return static_cast<int>(v.number);
+  return static_cast<int>(v.get<double>());
 }
-double numOf(const std::string& path, const JsonValue& v, const std::string& key) {
-  if (!v.isNumber()) fail(path, "header: '" + key + "' must be a number");
-  return v.number;
+double numOf(const std::string& path, const Json& v, const std::string& key) {
+  if (!v.is_number()) fail(path, "header: '" + key + "' must be a number");
+  return v.get<double>();
 }
-bool boolOf(const std::string& path, const JsonValue& v, const std::string& key) {
-  if (!v.isBool()) fail(path, "header: '" + key + "' must be true or false");
-  return v.boolean;
+bool boolOf(const std::string& path, const Json& v, const std::string& key) {
+  if (!v.is_boolean()) fail(path, "header: '" + key + "' must be true or false");
+  return v.get<bool>();
 }
-std::string strOf(const std::string& path, const JsonValue& v, const std::string& key) {
-  if (!v.isString()) fail(path, "header: '" + key + "' must be a string");
-  return v.string;
+std::string strOf(const std::string& path, const Json& v, const std::string& key) {
+  if (!v.is_string()) fail(path, "header: '" + key + "' must be a string");
+  return v.get<std::string>();
 }
 
-void rejectUnknown(const std::string& path, const JsonValue& obj, const std::string& where,
+void rejectUnknown(const std::string& path, const Json& obj, const std::string& where,
                    const std::set<std::string>& known) {
-  for (const auto& kv : obj.object)
-    if (!known.count(kv.first)) fail(path, "header: unknown key '" + kv.first + "' in " + where);
+  for (const auto& kv : obj.items())
+    if (!known.count(kv.key())) fail(path, "header: unknown key '" + kv.key() + "' in " + where);
 }
 
-EdenetArch parseArch(const std::string& path, const JsonValue& a) {
-  if (!a.isObject()) fail(path, "header: 'arch' must be an object");
+EdenetArch parseArch(const std::string& path, const Json& a) {
+  if (!a.is_object()) fail(path, "header: 'arch' must be an object");
   static const std::set<std::string> kKeys = {
       "channels", "depth_bins", "length", "pool_depth", "pool_time", "compressed_channels",
       "kernel_sizes", "directions", "filter", "daa", "daa_reduction", "daa_squeeze",
@@ -74,16 +97,16 @@ EdenetArch parseArch(const std::string& path, const JsonValue& a) {
   r.filter = strOf(path, member(path, a, "arch", "filter"), "filter");
   r.daa_squeeze = strOf(path, member(path, a, "arch", "daa_squeeze"), "daa_squeeze");
   r.daa = boolOf(path, member(path, a, "arch", "daa"), "daa");
-  const JsonValue& ks = member(path, a, "arch", "kernel_sizes");
-  if (!ks.isArray()) fail(path, "header: 'kernel_sizes' must be an array");
-  for (const JsonValue& k : ks.array) r.kernel_sizes.push_back(intOf(path, k, "kernel_sizes"));
+  const Json& ks = member(path, a, "arch", "kernel_sizes");
+  if (!ks.is_array()) fail(path, "header: 'kernel_sizes' must be an array");
+  for (const Json& k : ks) r.kernel_sizes.push_back(intOf(path, k, "kernel_sizes"));
   const std::string bad = r.validate();
   if (!bad.empty()) fail(path, "header: inconsistent architecture: " + bad);
   return r;
 }
 
-PreprocessConfig parsePreprocess(const std::string& path, const JsonValue& p) {
-  if (!p.isObject()) fail(path, "header: 'preprocess' must be an object");
+PreprocessConfig parsePreprocess(const std::string& path, const Json& p) {
+  if (!p.is_object()) fail(path, "header: 'preprocess' must be an object");
   static const std::set<std::string> kKeys = {
       "remove_dc", "dewow_window_ns", "time_zero_mode", "time_zero_ns", "first_break_threshold",
       "first_break_offset_ns", "crop_start_ns", "crop_end_ns", "depth_bins",
@@ -105,7 +128,8 @@ PreprocessConfig parsePreprocess(const std::string& path, const JsonValue& p) {
   c.gain_max = num("gain_max");
   // Files written before background removal existed lack the key: they were trained
   // without it, which is what PreprocessConfig's default (off) says.
-  if (const JsonValue* bg = p.find("background_window")) c.background_window = intOf(path, *bg, "background_window");
+  const auto bg = p.find("background_window");
+  if (bg != p.end()) c.background_window = intOf(path, *bg, "background_window");
   const std::string tz = strOf(path, member(path, p, "preprocess", "time_zero_mode"), "time_zero_mode");
   if (!parseTimeZeroMode(tz, &c.time_zero_mode)) fail(path, "header: time_zero_mode '" + tz + "' unknown");
   const std::string nm = strOf(path, member(path, p, "preprocess", "normalization"), "normalization");
@@ -210,20 +234,13 @@ WeightsFile parseWeightsFile(const std::string& path, const std::vector<std::uin
     fail(path, "truncated: header length " + std::to_string(header_len) + " runs past the end (" +
                    std::to_string(size) + " bytes)");
   w.header_json.assign(reinterpret_cast<const char*>(&bytes[kFixedHead]), header_len);
-  JsonValue h;
-  try {
-    h = parseJson(w.header_json);
-  } catch (const std::exception& e) {
-    fail(path, std::string("corrupted header: ") + e.what());
-  }
-  if (!h.isObject()) fail(path, "corrupted header: not a JSON object");
+  const Json h = parseHeader(path, w.header_json);
+  if (!h.is_object()) fail(path, "corrupted header: not a JSON object");
   w.arch = parseArch(path, member(path, h, "header", "arch"));
   w.preprocess = parsePreprocess(path, member(path, h, "header", "preprocess"));
-  const JsonValue& shape = member(path, h, "header", "input_shape");
-  if (!shape.isArray() || shape.array.size() != 3 ||
-      intOf(path, shape.array[0], "input_shape") != w.arch.channels ||
-      intOf(path, shape.array[1], "input_shape") != w.arch.depth_bins ||
-      intOf(path, shape.array[2], "input_shape") != w.arch.length)
+  const Json& shape = member(path, h, "header", "input_shape");
+  if (!shape.is_array() || shape.size() != 3 || intOf(path, shape[0], "input_shape") != w.arch.channels ||
+      intOf(path, shape[1], "input_shape") != w.arch.depth_bins || intOf(path, shape[2], "input_shape") != w.arch.length)
     fail(path, "header: input_shape disagrees with arch channels/depth_bins/length");
   if (w.preprocess.depth_bins != w.arch.depth_bins)
     fail(path, "header: preprocess depth_bins " + std::to_string(w.preprocess.depth_bins) +
@@ -231,22 +248,22 @@ WeightsFile parseWeightsFile(const std::string& path, const std::vector<std::uin
 
   // Tensor directory: names and shapes must be exactly what the architecture needs.
   const auto expected = expectedTensors(w.arch);
-  const JsonValue& list = member(path, h, "header", "tensors");
-  if (!list.isArray()) fail(path, "header: 'tensors' must be an array");
-  if (list.array.size() != expected.size())
-    fail(path, "header lists " + std::to_string(list.array.size()) + " tensors, the architecture needs " +
+  const Json& list = member(path, h, "header", "tensors");
+  if (!list.is_array()) fail(path, "header: 'tensors' must be an array");
+  if (list.size() != expected.size())
+    fail(path, "header lists " + std::to_string(list.size()) + " tensors, the architecture needs " +
                    std::to_string(expected.size()));
   std::uint64_t offset = kFixedHead + header_len;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> spans;  // offset, count
   for (std::size_t i = 0; i < expected.size(); ++i) {
-    const JsonValue& t = list.array[i];
+    const Json& t = list[i];
     const std::string name = strOf(path, member(path, t, "tensor", "name"), "name");
     if (name != expected[i].first)
       fail(path, "tensor " + std::to_string(i) + " is '" + name + "', expected '" + expected[i].first + "'");
-    const JsonValue& s = member(path, t, "tensor", "shape");
-    if (!s.isArray()) fail(path, "tensor '" + name + "': shape must be an array");
+    const Json& s = member(path, t, "tensor", "shape");
+    if (!s.is_array()) fail(path, "tensor '" + name + "': shape must be an array");
     std::vector<int> dims;
-    for (const JsonValue& d : s.array) dims.push_back(intOf(path, d, "shape"));
+    for (const Json& d : s) dims.push_back(intOf(path, d, "shape"));
     if (dims != expected[i].second) {
       std::string want, got;
       for (int d : expected[i].second) want += std::to_string(d) + " ";
@@ -298,18 +315,21 @@ WeightsFile readWeightsFile(const std::string& path) {
 }
 
 void checkTrainedSpacing(const WeightsFile& weights, double spacing_m) {
-  const JsonValue header = parseJson(weights.header_json);
-  const JsonValue* meta = header.find("meta");
-  const JsonValue* trained = meta ? meta->find("window_spacing_m") : nullptr;
-  if (!trained || !trained->isNumber() || std::fabs(trained->number - spacing_m) <= 1e-9) return;
+  // The header was verified when the file was read.
+  const Json header = Json::parse(weights.header_json, nullptr, /*allow_exceptions=*/false);
+  const Json meta = header.is_object() ? header.value("meta", Json()) : Json();
+  const Json spacing = meta.is_object() ? meta.value("window_spacing_m", Json()) : Json();
+  if (!spacing.is_number()) return;
+  const double trained = spacing.get<double>();
+  if (std::fabs(trained - spacing_m) <= 1e-9) return;
   auto text = [](double v) {
     std::ostringstream s;
     s << v;
     return s.str();
   };
   throw WeightsFileError("window_spacing_m = " + text(spacing_m) + " but " + weights.path +
-                         " was trained with window_spacing_m = " + text(trained->number) +
-                         " (set window_spacing_m to " + text(trained->number) + ")");
+                         " was trained with window_spacing_m = " + text(trained) +
+                         " (set window_spacing_m to " + text(trained) + ")");
 }
 
 }  // namespace edenet

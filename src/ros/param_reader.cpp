@@ -6,6 +6,13 @@
 
 namespace edenet::node {
 
+bool RosParamSource::getInt(const std::string& key, int* value) const {
+  XmlRpc::XmlRpcValue v;
+  if (!nh_.getParam(key, v) || v.getType() != XmlRpc::XmlRpcValue::TypeInt) return false;
+  *value = static_cast<int>(v);
+  return true;
+}
+
 std::vector<std::string> RosParamSource::keys() const {
   std::vector<std::string> names;
   ros::NodeHandle(nh_).getParamNames(names);

@@ -2,8 +2,12 @@
 // of mistake is named with its file, line or key.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <utility>
 
 #include "edenet_localization/core/flat_yaml.hpp"
 #include "edenet_localization/localize/localizer_config.hpp"
@@ -103,12 +107,18 @@ TEST(FlatYaml, ParsesScalarsCommentsAndQuotes) {
 }
 
 TEST(FlatYaml, RejectsWhatItCannotRepresentNamingTheLine) {
-  EXPECT_NE(parseError("a: 1\n  b: 2\n").find("test.yaml:2: nested"), std::string::npos);
+  EXPECT_NE(parseError("a: 1\n  b: 2\n").find("test.yaml:2: illegal map value: 'b: 2'"), std::string::npos)
+      << parseError("a: 1\n  b: 2\n");
+  EXPECT_NE(parseError("a:\n  b: 2\n").find("test.yaml:1: key 'a': lists and maps are not supported"),
+            std::string::npos);
   EXPECT_NE(parseError("a: 1\na: 2\n").find("test.yaml:2: duplicate key 'a'"), std::string::npos);
   EXPECT_NE(parseError("a: 'open\n").find("unterminated quote"), std::string::npos);
   EXPECT_NE(parseError("a: [1, 2]\n").find("lists and maps"), std::string::npos);
   EXPECT_NE(parseError("just words\n").find("expected 'key: value'"), std::string::npos);
   EXPECT_NE(parseError("a:\n").find("has no value"), std::string::npos);
+  EXPECT_NE(parseError("b: 1\na: ~\n").find("test.yaml:2: key 'a' has no value"), std::string::npos);
+  EXPECT_NE(parseError("a: 1\n---\nb: 2\n").find("more than one yaml document"), std::string::npos);
+  EXPECT_NE(parseError("on: 1\n").find("key 'on' is not a string to YAML 1.1"), std::string::npos);
   EXPECT_THROW(FlatYaml::load("/nonexistent/config.yaml"), ConfigError);
 }
 
@@ -120,6 +130,99 @@ TEST(ParamReader, NamesWrongTypesBadValuesAndUnknownKeys) {
   const std::string typo = readError("dewow_windw_ns: 3\n");
   EXPECT_NE(typo.find("unknown parameter(s) in test.yaml: dewow_windw_ns"), std::string::npos) << typo;
   EXPECT_EQ(readError("depth_bins: 32\nwindow_length: 50\n"), "");
+  // A float for an integer is refused (roscpp alone would round it), a string for a number too.
+  EXPECT_NE(readError("depth_bins: 64.0\n").find("depth_bins must be an integer"), std::string::npos);
+  EXPECT_NE(readError("gain_max: '100'\n").find("gain_max must be a number"), std::string::npos);
+}
+
+// What rosparam (PyYAML, YAML 1.1) reads as a string though it looks like a number is
+// named as such, with the spelling that is a number.
+TEST(ParamReader, AnExponentWithoutADotIsNamedAsAString) {
+  const std::string e = readError("first_break_threshold: 1e-3\n");
+  EXPECT_NE(e.find("first_break_threshold must be a number: '1e-3' is a string to YAML 1.1"), std::string::npos) << e;
+  EXPECT_NE(e.find("1.0e-3"), std::string::npos) << e;
+  EXPECT_EQ(readError("first_break_threshold: 1.0e-3\n"), "");
+}
+
+// The booleans of YAML 1.1, which rosparam gives the node: the offline reader takes them too.
+TEST(FlatYaml, GpsPriorYesOnTrueAreTrueAsOnTheNode) {
+  const std::string shipped = std::string(EDENET_SOURCE_DIR) + "/config/localizer.yaml";
+  for (const char* word : {"yes", "Yes", "YES", "on", "On", "ON", "true", "True", "TRUE"}) {
+    FlatYaml y = FlatYaml::load(shipped);
+    y.overlay(FlatYaml::parse(std::string("gps_prior: ") + word + "\n", "overlay.yaml"));
+    ParamReader p(y);
+    EXPECT_TRUE(edenet::readLocalizerConfig(p).gps_prior.enabled) << word;
+    p.rejectUnknownKeys();
+  }
+  for (const char* word : {"no", "No", "NO", "off", "Off", "OFF", "false", "False", "FALSE"}) {
+    bool value = true;
+    EXPECT_TRUE(FlatYaml::parse(std::string("gps_prior: ") + word + "\n", "t").getBool("gps_prior", &value)) << word;
+    EXPECT_FALSE(value) << word;
+  }
+  // Not booleans to YAML 1.1: single letters (YAML 1.0) and quoted words are strings.
+  EXPECT_NE(readError("remove_dc: y\n").find("remove_dc must be a boolean"), std::string::npos);
+  EXPECT_NE(readError("remove_dc: \"on\"\n").find("remove_dc must be a boolean"), std::string::npos);
+}
+
+// Plain scalars typed as PyYAML's SafeLoader types them (values checked against PyYAML 6).
+TEST(FlatYaml, NumbersAndStringsAsYaml11) {
+  const FlatYaml y = FlatYaml::parse(
+      "octal: 017\nhex: 0x1F\nbinary: -0b101\nunderscores: 1_000\nsexagesimal: 1:30\nzero: 0\n"
+      "leading_dot: .5\ntrailing_dot: 5.\nexponent: 1.5e+3\nfloat_sexagesimal: 1:30.5\ninfinity: -.inf\n"
+      "no_dot: 1e-3\nunsigned_exponent: 1.5e3\nsigned_dot: -.5\nnot_octal: 09\npython_octal: 0o17\n"
+      "none_word: None\ndate: 2024-01-31\nquoted: '017'\ntagged: !!str 017\ntagged_float: !!float 3\n"
+      "big: 3000000000\nlist_in_text: '[1, 2]'\nalias_source: &n 7\nalias: *n\n",
+      "t");
+  const std::pair<const char*, int> ints[] = {{"octal", 15},      {"hex", 31}, {"binary", -5}, {"underscores", 1000},
+                                              {"sexagesimal", 90}, {"zero", 0}, {"alias", 7}};
+  for (const auto& [key, expected] : ints) {
+    int v = -1;
+    EXPECT_TRUE(y.getInt(key, &v)) << key;
+    EXPECT_EQ(v, expected) << key;
+  }
+  const std::pair<const char*, double> reals[] = {{"leading_dot", 0.5},        {"trailing_dot", 5.0},
+                                                  {"exponent", 1500.0},        {"float_sexagesimal", 90.5},
+                                                  {"infinity", -HUGE_VAL},     {"tagged_float", 3.0},
+                                                  {"octal", 15.0}};
+  for (const auto& [key, expected] : reals) {
+    double v = 0;
+    EXPECT_TRUE(y.getDouble(key, &v)) << key;
+    EXPECT_EQ(v, expected) << key;
+  }
+  int i = 0;
+  EXPECT_FALSE(y.getInt("leading_dot", &i));  // a float is no integer
+  for (const char* key : {"no_dot", "unsigned_exponent", "signed_dot", "not_octal", "python_octal", "none_word",
+                          "quoted", "tagged", "list_in_text"}) {
+    std::string text;
+    double v = 0;
+    EXPECT_TRUE(y.getString(key, &text)) << key;
+    EXPECT_FALSE(y.getDouble(key, &v)) << key;
+  }
+  std::string text;
+  double v = 0;
+  EXPECT_FALSE(y.getString("date", &text));  // a timestamp: no string, no number
+  EXPECT_FALSE(y.getDouble("date", &v));
+  EXPECT_FALSE(y.getDouble("big", &v));  // beyond XML-RPC's 32-bit integers: the server refuses it
+  EXPECT_FALSE(y.getString("octal", &text));  // a number is no string (as on the parameter server)
+}
+
+// A malformed file names itself and the line, whatever the fault.
+TEST(FlatYaml, AMalformedFileIsNamedWithItsLine) {
+  const std::string path = testing::TempDir() + "/edenet_malformed.yaml";
+  std::ofstream(path) << "depth_bins: 64\nwindow_length: [100\ngain_max: 100.0\n";
+  try {
+    FlatYaml::load(path);
+    FAIL() << "malformed yaml accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ":", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("end of sequence flow not found"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+  EXPECT_NE(parseError("a: 1\nb: {c\n").find("test.yaml:2: end of map flow not found: 'b: {c'"), std::string::npos)
+      << parseError("a: 1\nb: {c\n");
+  EXPECT_NE(parseError("a: 1\nb: x: y\n").find("test.yaml:2: illegal map value: 'b: x: y'"), std::string::npos)
+      << parseError("a: 1\nb: x: y\n");
+  EXPECT_NE(parseError("a: 1\n\tb: 2\n").find("test.yaml:2:"), std::string::npos);
 }
 
 TEST(FlatYaml, SetOverridesAValue) {
@@ -131,6 +234,18 @@ TEST(FlatYaml, SetOverridesAValue) {
   EXPECT_EQ(pre.depth_bins, 32);
   EXPECT_DOUBLE_EQ(pre.crop_end_ns, 20.0);
   EXPECT_THROW(y.set("bad key", "1"), ConfigError);
+  // Typed as `rosparam set` types its value; an empty value is the empty string.
+  bool on = false;
+  std::string text = "x";
+  y.set("gps_prior", "on");
+  EXPECT_TRUE(y.getBool("gps_prior", &on) && on);
+  y.set("map", "");
+  EXPECT_TRUE(y.getString("map", &text));
+  EXPECT_EQ(text, "");
+  y.set("map", "'on'");
+  EXPECT_TRUE(y.getString("map", &text));
+  EXPECT_EQ(text, "on");
+  EXPECT_THROW(y.set("map", "[1, 2]"), ConfigError);
 }
 
 TEST(FlatYaml, OverlayReplacesItsKeysOnlyAndNamesBothFiles) {

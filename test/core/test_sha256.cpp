@@ -1,6 +1,6 @@
-// SHA-256 against published FIPS 180-4 vectors and hashlib values at the padding
-// boundaries (55/56 bytes: one or two final blocks; 64, 119/120), and the SHA-extensions
-// path against the portable one.
+// SHA-256 (OpenSSL behind edenet::Sha256) against the published FIPS 180-4 vectors and
+// hashlib values at the padding boundaries (55/56 bytes: one or two final blocks; 64,
+// 119/120), and the streaming API fed in pieces of every size against the one-shot digest.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -66,51 +66,30 @@ TEST(Sha256, IncrementalAndFileEqualOneShot) {
   EXPECT_THROW(edenet::sha256File("/nonexistent/file"), std::runtime_error);
 }
 
-// The SHA-extensions path (where the CPU has it) against the portable code: random inputs
-// of every length around the block and padding boundaries, multi-block inputs, and the
-// incremental API fed in random pieces.
-TEST(Sha256, AcceleratedAndPortableAgree) {
-  const bool accelerated = edenet::sha256Accelerated();
-  if (!accelerated) std::printf("note: no SHA extensions on this CPU; both runs use the portable code\n");
+// Streaming: random piece sizes (empty pieces, pieces shorter and longer than a block,
+// unaligned starts) give the one-shot digest; a moved hasher goes on; a spent one refuses.
+TEST(Sha256, RandomPiecesEqualOneShot) {
   std::mt19937 rng(20240611);
   std::vector<uint8_t> data(300000);
   for (uint8_t& b : data) b = static_cast<uint8_t>(rng());
-  std::vector<size_t> lengths;
-  for (size_t n = 0; n <= 300; ++n) lengths.push_back(n);  // 0..4 blocks, every padding case
-  for (size_t n : {511, 512, 513, 1023, 1024, 4095, 4096, 4097, 65535, 65536, 65537, 299999, 300000}) {
-    lengths.push_back(n);
-  }
-  std::uniform_int_distribution<size_t> any(301, data.size());
-  for (int i = 0; i < 50; ++i) lengths.push_back(any(rng));
-  for (size_t n : lengths) {
-    const size_t start = n % 7;  // unaligned starts as well
-    const size_t len = std::min(n, data.size() - start);
-    edenet::setSha256Acceleration(true);
-    const edenet::Sha256Digest fast = edenet::sha256(data.data() + start, len);
-    edenet::setSha256Acceleration(false);
-    const edenet::Sha256Digest portable = edenet::sha256(data.data() + start, len);
-    ASSERT_EQ(fast, portable) << "length " << len << " from offset " << start;
-  }
-  // Incremental: random piece sizes, the two paths even alternating within one stream.
   std::uniform_int_distribution<size_t> piece(0, 300);
   for (int round = 0; round < 20; ++round) {
-    edenet::setSha256Acceleration(false);
-    const edenet::Sha256Digest expected = edenet::sha256(data.data(), data.size());
-    edenet::Sha256 fast, mixed;
-    edenet::setSha256Acceleration(true);
-    int turn = 0;
-    for (size_t at = 0; at < data.size();) {
-      const size_t n = std::min(round % 2 ? piece(rng) * 100 : piece(rng), data.size() - at);
-      edenet::setSha256Acceleration(true);
-      fast.update(data.data() + at, n);
-      edenet::setSha256Acceleration(++turn % 2 == 0);
-      mixed.update(data.data() + at, n);
+    const size_t start = round % 7, len = data.size() - start;
+    const edenet::Sha256Digest expected = edenet::sha256(data.data() + start, len);
+    edenet::Sha256 s;
+    for (size_t at = 0; at < len;) {
+      const size_t n = std::min(round % 2 ? piece(rng) * 100 : piece(rng), len - at);
+      s.update(data.data() + start + at, n);
       at += n;
+      if (at == len / 2) {
+        edenet::Sha256 moved = std::move(s);
+        s = std::move(moved);
+      }
     }
-    edenet::setSha256Acceleration(true);
-    EXPECT_EQ(fast.finish(), expected) << "round " << round;
-    EXPECT_EQ(mixed.finish(), expected) << "round " << round;
+    EXPECT_EQ(s.finish(), expected) << "round " << round;
   }
-  edenet::setSha256Acceleration(accelerated);
-  EXPECT_EQ(edenet::sha256Accelerated(), accelerated);
+  edenet::Sha256 spent;
+  spent.finish();
+  EXPECT_THROW(spent.update("a", 1), std::logic_error);
+  EXPECT_THROW(spent.finish(), std::logic_error);
 }

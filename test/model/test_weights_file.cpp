@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <functional>
+#include <string>
+#include <utility>
 
 #include "edenet_localization/model/edenet.hpp"
 #include "edenet_localization/model/random_weights.hpp"
@@ -124,6 +127,55 @@ TEST(WeightsFile, AbsurdWeightValuesAreRefused) {
   auto tensors = edenet::random_weights::randomTensors(a, 7);
   largest(tensors)->second.data[3] = 9e3f;  // large but possible
   EXPECT_EQ(errorOf(edenet::random_weights::encodeWeights(a, tensors)), "");
+}
+
+// The header rebuilt by `edit` (a string replacement, or any text): the rest of the file
+// as it was, so the header's own faults are what the reader meets first.
+std::vector<std::uint8_t> withHeader(const std::vector<std::uint8_t>& bytes,
+                                     const std::function<std::string(std::string)>& edit) {
+  const std::size_t len = bytes[12] | (bytes[13] << 8) | (bytes[14] << 16) | (bytes[15] << 24);
+  const std::string header = edit(std::string(bytes.begin() + 16, bytes.begin() + 16 + len));
+  std::vector<std::uint8_t> out(bytes.begin(), bytes.begin() + 12);
+  edenet::random_weights::putU32(out, static_cast<std::uint32_t>(header.size()));
+  out.insert(out.end(), header.begin(), header.end());
+  out.insert(out.end(), bytes.begin() + 16 + len, bytes.end());
+  return out;
+}
+
+std::function<std::string(std::string)> replace(const std::string& from, const std::string& to) {
+  return [from, to](std::string h) {
+    const std::size_t at = h.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? h : h.replace(at, from.size(), to);
+  };
+}
+
+// Malformed JSON, a duplicate key, wrong types and missing keys: one error naming the file
+// and the field (the header is parsed by nlohmann-json; nothing is used before it is checked).
+TEST(WeightsFile, HeaderFaultsNameTheFileAndTheField) {
+  const auto bytes = edenet::random_weights::randomWeightsBytes(fileArch(), 3);
+  const std::string file = std::string(kName) + ": ";
+  const std::pair<std::function<std::string(std::string)>, std::string> cases[] = {
+      {replace("\"channels\": 11", "\"channels\": tru"), "corrupted header: [json.exception.parse_error.101]"},
+      {replace("{\"format\"", "{\"arch\": 1, \"format\""), "corrupted header: duplicate key 'arch'"},
+      {[](std::string) { return std::string(100, '[') + std::string(100, ']'); }, "nesting deeper than 64"},
+      {[](std::string h) { return h + " x"; }, "corrupted header: [json.exception.parse_error.101]"},
+      {[](std::string) { return std::string("[1, 2]"); }, "corrupted header: not a JSON object"},
+      {replace("\"channels\": 11", "\"channels\": \"11\""), "header: 'channels' must be an integer"},
+      {replace("\"channels\": 11", "\"channels\": 11.5"), "header: 'channels' must be an integer"},
+      {replace("\"daa\": true", "\"daa\": 1"), "header: 'daa' must be true or false"},
+      {replace("\"gain_max\": 100.0", "\"gain_max\": null"), "header: 'gain_max' must be a number"},
+      {replace("\"filter\": \"gabor\"", "\"filter\": [\"gabor\"]"), "header: 'filter' must be a string"},
+      {replace(", \"descriptor_dim\": 8", ""), "header: arch lacks key 'descriptor_dim'"},
+      {replace("\"channels\": 11", "\"channels\": 11, \"colour\": 1"), "header: unknown key 'colour' in arch"},
+      {replace("\"kernel_sizes\": [15, 9, 5]", "\"kernel_sizes\": {\"a\": 15}"), "header: 'kernel_sizes' must be an array"},
+  };
+  for (const auto& [edit, expected] : cases) {
+    const std::string e = errorOf(withHeader(bytes, edit));
+    EXPECT_EQ(e.rfind(file, 0), 0u) << e;
+    EXPECT_TRUE(contains(e, expected)) << expected << ": " << e;
+  }
+  EXPECT_EQ(errorOf(withHeader(bytes, [](std::string h) { return h; })), "");
 }
 
 TEST(WeightsFile, MissingFileIsNamed) {

@@ -18,6 +18,7 @@ ROSDEP_TO_DEBIAN = {
     "tf2_geometry_msgs": "libtf2-geometry-msgs-dev", "std_srvs": "libstd-srvs-dev", "tf2_msgs": "python3-tf2-msgs", "eigen": "libeigen3-dev",
     "boost": "libboost-program-options-dev", "libflann-dev": "libflann-dev",
     "libgeographic-dev": "libgeographiclib-dev", "libhdf5-dev": "libhdf5-dev",
+    "libssl-dev": "libssl-dev", "yaml-cpp": "libyaml-cpp-dev", "nlohmann-json-dev": "nlohmann-json3-dev",
     "roslaunch": "python3-roslaunch", "rospy": "python3-rospy", "python3-rospkg": "python3-rospkg",
     "python3-yaml": "python3-yaml", "python3-numpy": "python3-numpy", "python3-matplotlib": "python3-matplotlib",
     "python3-h5py": "python3-h5py",

@@ -17,11 +17,12 @@ ROS_PACKAGES = {"roscpp", "roslib", "nodelet", "pluginlib", "rosbag", "std_msgs"
 # What each use is provided by: include path or its first folder, Python module, CMake package.
 CPP_INCLUDES = {"ros/package.h": "roslib", "ros": "roscpp", "Eigen": "eigen", "boost": "boost",
                 "flann": "libflann-dev", "GeographicLib": "libgeographic-dev", "hdf5.h": "libhdf5-dev",
-                "gtest": "gtest"}
+                "gtest": "gtest", "openssl": "libssl-dev", "yaml-cpp": "yaml-cpp", "nlohmann": "nlohmann-json-dev"}
 PYTHON_MODULES = {"rospkg": "python3-rospkg", "yaml": "python3-yaml", "numpy": "python3-numpy",
                   "matplotlib": "python3-matplotlib", "h5py": "python3-h5py", "pytest": "python3-pytest"}
 CMAKE_PACKAGES = {"Eigen3": "eigen", "Boost": "boost", "flann": "libflann-dev", "GeographicLib": "libgeographic-dev",
-                  "HDF5": "libhdf5-dev"}
+                  "HDF5": "libhdf5-dev", "OpenSSL": "libssl-dev", "yaml-cpp": "yaml-cpp",
+                  "nlohmann_json": "nlohmann-json-dev"}
 # Uses that are no dependency to declare, and why.
 NOT_DECLARED = {
     "torch": "PyTorch has no rosdep key (package.xml says how to install it)",
@@ -70,7 +71,7 @@ def python_uses():
 
 def cmake_uses():
     text = "\n".join(p.read_text() for p in [ROOT / "CMakeLists.txt", *ROOT.glob("cmake/*.cmake")])
-    uses = {(key_of(name, CMAKE_PACKAGES), "find_package") for name in re.findall(r"find_package\((\w+)", text)}
+    uses = {(key_of(name, CMAKE_PACKAGES), "find_package") for name in re.findall(r"find_package\(([\w-]+)", text)}
     for block in re.findall(r"set\(CATKIN_DEPS(.*?)\)", text, re.S) + re.findall(r"CATKIN_DEPENDS(.*?)\n\s*DEPENDS", text, re.S):
         uses |= {(key_of(name, {}), "CMakeLists.txt catkin packages") for name in block.split()}
     return uses

@@ -1,7 +1,9 @@
 // The shipped configuration files (config/*.yaml) are flat `key: value` maps with
-// comments. Offline tools (map builder, window export, evaluation) read them with this
-// small parser, the nodes through the ROS parameter server: both feed the same
-// ParamReader, so one list of keys and one set of errors serve every path.
+// comments. Offline tools (map builder, window export, evaluation) read them with
+// yaml-cpp, the nodes through the ROS parameter server (rosparam: PyYAML): both feed the
+// same ParamReader, so one list of keys and one set of errors serve every path. Values
+// are typed as rosparam types them (YAML 1.1, core/yaml_scalar.hpp), so a file means the
+// same on both paths: `gps_prior: yes` is true to both, `1e-3` a string to both.
 #pragma once
 
 #include <map>
@@ -9,19 +11,21 @@
 #include <vector>
 
 #include "edenet_localization/core/params.hpp"
+#include "edenet_localization/core/yaml_scalar.hpp"
 
 namespace edenet {
 
 class FlatYaml : public ParamSource {
  public:
-  /// Parses `path`; throws ConfigError naming the file and line of anything that is not
-  /// a flat `key: scalar` line (nesting, lists, duplicate keys, unterminated quotes).
+  /// Parses `path`; throws ConfigError naming the file and line of malformed yaml and of
+  /// anything no parameter can hold: a top level that is not a map, nesting, lists,
+  /// duplicate keys, a key without a value, more than one document.
   static FlatYaml load(const std::string& path);
   /// Parses text; `where` names it in messages.
   static FlatYaml parse(const std::string& text, const std::string& where);
 
-  /// Overrides or adds `key` with `value` (typed as a yaml scalar would be), e.g. from a
-  /// command-line `--set key=value`.
+  /// Overrides or adds `key` with `value`, typed as `rosparam set` types it (one yaml
+  /// scalar; an empty value is the empty string), e.g. from a command-line `--set key=value`.
   void set(const std::string& key, const std::string& value);
   /// Every key of `other` replaces or adds the same key here (a sensor's overlay file on
   /// the shipped defaults); where() then names both files.
@@ -36,12 +40,8 @@ class FlatYaml : public ParamSource {
   std::string where() const override { return where_; }
 
  private:
-  struct Scalar {
-    std::string text;
-    bool quoted = false;
-  };
   std::string where_;
-  std::map<std::string, Scalar> values_;
+  std::map<std::string, YamlScalar> values_;
 };
 
 }  // namespace edenet

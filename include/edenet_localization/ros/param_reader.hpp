@@ -21,7 +21,9 @@ class RosParamSource : public edenet::ParamSource {
 
   bool has(const std::string& key) const override { return nh_.hasParam(key); }
   bool getBool(const std::string& key, bool* value) const override { return nh_.getParam(key, *value); }
-  bool getInt(const std::string& key, int* value) const override { return nh_.getParam(key, *value); }
+  /// An integer only: NodeHandle::getParam(int) rounds a float (64.5 -> 65), which the
+  /// offline reader (FlatYaml) refuses; here both refuse it.
+  bool getInt(const std::string& key, int* value) const override;
   // getParam(double) accepts integers too, so `gain_max: 100` works.
   bool getDouble(const std::string& key, double* value) const override { return nh_.getParam(key, *value); }
   bool getString(const std::string& key, std::string* value) const override { return nh_.getParam(key, *value); }

@@ -3,11 +3,13 @@
 // incremental update per new column (p50 / p99 over 3000 pushes), their ratio, MACs and
 // the GMAC/s they imply. Run: make bench (or build_x/devel/lib/edenet_localization/bench_edenet).
 // EDENET_BENCH_WEIGHTS=path benchmarks that weights file instead (e.g. the trained default).
+// BM_ParseWeightsFile: the weights-file reader on the default-size random weights.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <ctime>
 #include <random>
@@ -76,6 +78,15 @@ void BM_IncrementalPush(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_IncrementalPush)->Unit(benchmark::kMicrosecond);
+
+// The weights load as the localizer does it (header JSON, SHA-256 fingerprint, every
+// tensor checked), from bytes in memory: the reader's own cost, not the disk's.
+void BM_ParseWeightsFile(benchmark::State& state) {
+  static const std::vector<std::uint8_t> bytes = edenet::random_weights::randomWeightsBytes(defaultArch(), 1);
+  for (auto _ : state) benchmark::DoNotOptimize(edenet::parseWeightsFile("bench", bytes));
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes.size()));
+}
+BENCHMARK(BM_ParseWeightsFile)->Unit(benchmark::kMillisecond);
 
 double nowUs() {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now().time_since_epoch()).count();

@@ -1,5 +1,6 @@
 #include "edenet_localization/core/flat_yaml.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
@@ -39,12 +40,48 @@ class Locator {
   std::vector<std::string> lines_;
 };
 
-std::vector<YAML::Node> loadDocuments(const std::string& text, const Locator& at) {
+// Where the second document starts, if there is one. yaml-cpp 0.7's LoadAll never returns
+// on some malformed files (a ',' before the first key is never consumed: every call yields
+// one more empty document), so the documents are counted here, two at the most.
+class SecondDocument : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  YAML::Mark at = YAML::Mark::null_mark();
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents == 2) at = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { note(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { note(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { note(mark); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void note(const YAML::Mark& mark) {
+    if (documents == 2 && at.is_null()) at = mark;
+  }
+};
+
+YAML::Node loadDocument(const std::string& text, const Locator& at) {
+  // yaml-cpp 0.7 takes a quote left open before the final line break as closed by the
+  // end of the input; a comment line after it makes the scalar run into the end of the
+  // input, where yaml-cpp reports it. Line numbers are unchanged.
+  const std::string input = text + "\n#";
   try {
-    // yaml-cpp 0.7 takes a quote left open before the final line break as closed by the
-    // end of the input; a comment line after it makes the scalar run into the end of the
-    // input, where yaml-cpp reports it. Line numbers are unchanged.
-    return YAML::LoadAll(text + "\n#");
+    std::istringstream in(input);
+    YAML::Parser parser(in);
+    SecondDocument count;
+    if (parser.HandleNextDocument(count) && parser.HandleNextDocument(count)) {
+      at.fail(count.at.line, "more than one yaml document, or text outside the 'key: value' lines");
+    }
+    return YAML::Load(input);
   } catch (const YAML::ParserException& e) {
     if (e.msg == YAML::ErrorMsg::EOF_IN_SCALAR) at.fail(-1, "unterminated quote: a quoted value runs to the end of the file");
     at.fail(e.mark.line, e.msg);
@@ -65,12 +102,10 @@ FlatYaml FlatYaml::load(const std::string& path) {
 
 FlatYaml FlatYaml::parse(const std::string& text, const std::string& where) {
   const Locator at(text, where);
-  const std::vector<YAML::Node> documents = loadDocuments(text, at);
-  if (documents.size() > 1) at.fail(documents[1].Mark().line, "more than one yaml document (flat key: value only)");
+  const YAML::Node root = loadDocument(text, at);
   FlatYaml y;
   y.where_ = where;
-  if (documents.empty() || documents[0].IsNull()) return y;  // empty, or comments only
-  const YAML::Node& root = documents[0];
+  if (root.IsNull()) return y;  // empty, or comments only
   if (!root.IsMap()) at.fail(root.Mark().line, "expected 'key: value' lines, found a single value or a list");
   for (const auto& entry : root) {
     const int line = entry.first.Mark().line;

@@ -117,7 +117,10 @@ TEST(FlatYaml, RejectsWhatItCannotRepresentNamingTheLine) {
   EXPECT_NE(parseError("just words\n").find("expected 'key: value'"), std::string::npos);
   EXPECT_NE(parseError("a:\n").find("has no value"), std::string::npos);
   EXPECT_NE(parseError("b: 1\na: ~\n").find("test.yaml:2: key 'a' has no value"), std::string::npos);
-  EXPECT_NE(parseError("a: 1\n---\nb: 2\n").find("more than one yaml document"), std::string::npos);
+  EXPECT_NE(parseError("a: 1\n---\nb: 2\n").find("test.yaml:2: more than one yaml document"), std::string::npos);
+  // yaml-cpp's LoadAll never returned on these (a ',' it never consumes): refused instead.
+  EXPECT_NE(parseError(",a\n").find("test.yaml:1:"), std::string::npos) << parseError(",a\n");
+  EXPECT_NE(parseError("# c\n\"a\", b: 1\n").find("test.yaml:2:"), std::string::npos) << parseError("# c\n\"a\", b: 1\n");
   EXPECT_NE(parseError("on: 1\n").find("key 'on' is not a string to YAML 1.1"), std::string::npos);
   EXPECT_THROW(FlatYaml::load("/nonexistent/config.yaml"), ConfigError);
 }

@@ -1,7 +1,6 @@
 #include "edenet_localization/core/yaml_scalar.hpp"
 
 #include <cctype>
-#include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <vector>

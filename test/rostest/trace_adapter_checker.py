@@ -13,6 +13,7 @@ import subprocess
 import threading
 import unittest
 
+import roslib.packages
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
@@ -189,7 +190,10 @@ class TraceAdapterTest(unittest.TestCase):
 
     def test_missing_sample_interval_is_fatal_by_name(self):
         env = dict(os.environ)
-        r = subprocess.run(["rosrun", "edenet_localization", "trace_adapter_node", "__name:=no_interval_adapter"],
+        # The node as roslaunch finds it (the devel space first): rosrun also searches the
+        # source folder and refuses when a second build tree there holds another copy.
+        node = roslib.packages.find_node("edenet_localization", "trace_adapter_node")[0]
+        r = subprocess.run([node, "__name:=no_interval_adapter"],
                            env=env, capture_output=True, text=True, timeout=60)
         self.assertEqual(r.returncode, 1, r.stdout + r.stderr)
         self.assertIn("sample_interval_ns is required", r.stdout + r.stderr)

@@ -121,17 +121,16 @@ def test_two_builds_and_two_replays_give_identical_outputs(survey):
     assert outputs[0] == outputs[1] == outputs[2]
 
 
-def test_the_running_nodelet_and_localize_bag_give_the_same_outputs(survey):
-    """One bag played at its recorded rate into the shipped launch file (the nodelet in its
-    manager, on a private master) and read by localize_bag: both feed the localizer through
-    the same input adapter (odometry -> distance, sweeps that wait for the odometry
-    covering them), so every output is the same, row for row."""
+def node_and_bag_outputs(survey, name, sets):
+    """The query replayed at its recorded rate into the shipped launch file (the nodelet in
+    its manager, on a private master) and read by localize_bag, both with `sets`: the rows
+    of each, stamp as a number, the other columns as printed."""
     config = os.path.join(ROOT, "config", "localizer.yaml")
-    node_csv, bag_csv = survey / "node.csv", survey / "bag.csv"
+    node_csv, bag_csv = survey / f"{name}_node.csv", survey / f"{name}_bag.csv"
     nodelet_replay.localize(os.path.join(ROOT, "build"), str(survey / "map.h5"), WEIGHTS, str(survey / "query.bag"),
-                            str(node_csv), config, [])
+                            str(node_csv), config, sets)
     r = run("localize_bag", "--map", str(survey / "map.h5"), "--bag", str(survey / "query.bag"), "--out", str(bag_csv),
-            "--quiet")
+            "--quiet", *[a for s in sets for a in ("--set", s)])
     assert r.returncode == 0, r.stderr
     # The stamp to the microsecond (the node's passes through ros::Time's nanoseconds and
     # may print one microsecond off: compared as numbers, not rounded, which would split
@@ -139,6 +138,14 @@ def test_the_running_nodelet_and_localize_bag_give_the_same_outputs(survey):
     same = ("status", "easting", "northing", "confidence", "stddev_m", "map_entry")
     node = [(float(row["stamp"]),) + tuple(row[k] for k in same) for row in csv.DictReader(open(node_csv))]
     bag = [(float(row["stamp"]),) + tuple(row[k] for k in same) for row in csv.DictReader(open(bag_csv))]
+    return node, bag
+
+
+def test_the_running_nodelet_and_localize_bag_give_the_same_outputs(survey):
+    """Both feed the localizer through the same input adapter (odometry -> distance, sweeps
+    that wait for the odometry covering them, the array's mounting from /tf_static), so
+    every output is the same, row for row."""
+    node, bag = node_and_bag_outputs(survey, "plain", [])
     assert len(bag) > 1000 and len(node) == len(bag), (len(node), len(bag))
     differ = [(i, a, b) for i, (a, b) in enumerate(zip(node, bag)) if abs(a[0] - b[0]) > 1.5e-6 or a[1:] != b[1:]]
     assert not differ, differ[0]
@@ -219,3 +226,21 @@ def test_without_the_mounting_the_outputs_are_the_arrays_places(survey):
         along[name] = statistics.median(
             along_track_errors([row for row in csv.DictReader(open(out)) if row["status"] == "tracking"]))
     assert abs(along["unmounted"] - along["mounted"] - QUERY_MOUNT_X) < 0.1, along
+
+
+def test_the_gps_prior_works_in_the_running_node(survey):
+    """gps_prior: true in the running nodelet: it subscribes to the bag's fixes, and each
+    sweep waits (bounded) for a fix stamped at or after it, so it is weighed by the same fix
+    whichever topic's message arrived first: the outputs are localize_bag's, row for row,
+    and differ from those without the prior."""
+    node, bag = node_and_bag_outputs(survey, "prior", ["gps_prior=true"])
+    assert len(bag) > 1000 and len(node) == len(bag), (len(node), len(bag))
+    differ = [(i, a, b) for i, (a, b) in enumerate(zip(node, bag)) if abs(a[0] - b[0]) > 1.5e-6 or a[1:] != b[1:]]
+    assert not differ, differ[0]
+    out = survey / "no_prior.csv"
+    r = run("localize_bag", "--map", str(survey / "map.h5"), "--bag", str(survey / "query.bag"), "--out", str(out),
+            "--quiet")
+    assert r.returncode == 0, r.stderr
+    plain = [(row["easting"], row["northing"]) for row in csv.DictReader(open(out))]
+    changed = sum(1 for a, p in zip(node, plain) if (a[2], a[3]) != p)
+    assert changed > 0.5 * len(plain), changed  # the prior reached the node's filter

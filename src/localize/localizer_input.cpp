@@ -29,7 +29,7 @@ OdometryFault LocalizerInput::addOdometry(const PlanarPose& odom, const Sink& si
   return OdometryFault::kNone;
 }
 
-FixUse LocalizerInput::addFix(const geo::GpsFix& fix, const Sink& sink) {
+FixUse LocalizerInput::addFix(const geo::GpsFix& fix) {
   if (!geo::usable(fix)) return FixUse::kNoFix;
   const DescriptorMap& map = localizer_->map();
   geo::Utm utm;
@@ -45,15 +45,14 @@ FixUse LocalizerInput::addFix(const geo::GpsFix& fix, const Sink& sink) {
   while (fixes_.size() > 1 && fixes_[1].stamp <= fix.stamp - max_wait_s_ - localizer_->config().gps_prior.max_age_s) {
     fixes_.pop_front();
   }
-  release(false, sink);
   return FixUse::kUsed;
 }
 
 void LocalizerInput::addSweep(const Sweep& sweep, const Sink& sink) {
   // A malformed sweep is refused now: waiting would only delay its rejection (and its
   // report), and refusing it changes no state, so the order does not matter.
-  const bool waits = localizer_->pipeline().distanceMode() || localizer_->config().gps_prior.enabled;
-  if (!waits || (waiting_.empty() && covered(sweep.stamp)) || !validateSweep(sweep).ok()) {
+  if (!localizer_->pipeline().distanceMode() || (waiting_.empty() && covered(sweep.stamp)) ||
+      !validateSweep(sweep).ok()) {
     push(sweep, sink);
     return;
   }

@@ -65,7 +65,7 @@ ReplayStats replayBag(const edenet::LocalizerConfig& config, const std::string& 
   if (config.gps_prior.enabled) {  // as the node: it subscribes to fixes only then
     visit.fix = [&](const edenet::geo::GpsFix& fix) {
       ++stats.fixes;
-      if (input.addFix(fix, sink) == edenet::FixUse::kUsed) ++stats.fixes_used;
+      if (input.addFix(fix) == edenet::FixUse::kUsed) ++stats.fixes_used;
     };
   }
   bag.forEachMessage(visit);

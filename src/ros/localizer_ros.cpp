@@ -189,7 +189,7 @@ void LocalizerRos::fixCallback(const sensor_msgs::NavSatFixConstPtr& msg) {
   edenet::FixUse use;
   {
     std::lock_guard<std::mutex> lock(input_mutex_);
-    use = input_.addFix(fromMsg(*msg), sink_);
+    use = input_.addFix(fromMsg(*msg));
   }
   if (use != edenet::FixUse::kUsed) {
     ++fixes_ignored_;  // no fix, or outside UTM / too far from the map's zone

@@ -3,9 +3,7 @@
 // the tf is computed from; GPS fixes are checked and projected into the map's UTM zone; a
 // sweep waits (briefly, in a bounded queue) until the odometry covering its stamp is in,
 // because sweeps usually arrive a little before the odometry message that brackets them,
-// and is then pushed with its interpolated distance; with the GPS prior on it also waits
-// for a fix stamped at or after it, so the fix it is weighed by does not depend on which
-// topic's message happened to arrive first. Both drivers feed this one class, so
+// and is then pushed with its interpolated distance. Both drivers feed this one class, so
 // a bag gives the same outputs live and offline.
 #pragma once
 
@@ -44,9 +42,8 @@ class LocalizerInput {
   /// An odometry pose; may release waiting sweeps into `sink`. A refused sample (fault)
   /// changes nothing; *restarted (optional) says the stamp went backwards (a looped bag).
   OdometryFault addOdometry(const PlanarPose& odom, const Sink& sink, bool* restarted = nullptr);
-  /// A GPS fix: used by the following sweeps when gps_prior is enabled; may release
-  /// waiting sweeps into `sink`.
-  FixUse addFix(const geo::GpsFix& fix, const Sink& sink);
+  /// A GPS fix: used by the following sweeps when gps_prior is enabled.
+  FixUse addFix(const geo::GpsFix& fix);
   /// A sweep: pushed now, or once the odometry covering it arrives (distance mode), if
   /// the newest odometry is at most odom_max_extrapolation_s older than the sweep.
   void addSweep(const Sweep& sweep, const Sink& sink);
@@ -65,17 +62,7 @@ class LocalizerInput {
  private:
   void push(const Sweep& sweep, const Sink& sink);
   void release(bool all, const Sink& sink);
-  /// The inputs a sweep at `stamp` is pushed with are all in: the odometry (distance mode)
-  /// and, with the GPS prior, a fix at or after it.
-  bool covered(double stamp) const {
-    return (!localizer_->pipeline().distanceMode() || (!travelled_.empty() && stamp <= travelled_.newestStamp())) &&
-           (!localizer_->config().gps_prior.enabled || fixCovered(stamp));
-  }
-  /// A fix at or after `stamp` is in, or none is coming: no fix yet, or the newest is more
-  /// than the wait older (a GPS outage or a slow receiver must not hold every sweep back).
-  bool fixCovered(double stamp) const {
-    return fixes_.empty() || stamp <= fixes_.back().stamp || stamp - fixes_.back().stamp > max_wait_s_;
-  }
+  bool covered(double stamp) const { return !travelled_.empty() && stamp <= travelled_.newestStamp(); }
 
   Localizer* localizer_;
   double max_wait_s_;

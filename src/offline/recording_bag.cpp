@@ -16,6 +16,7 @@
 
 #include "edenet_localization/offline/atomic_bag.hpp"
 #include "edenet_localization/ros/conversions.hpp"
+#include "edenet_localization/ros/mounting_lookup.hpp"
 
 namespace edenet::offline {
 
@@ -41,14 +42,10 @@ void writeAll(edenet::offline::AtomicBag& bag, const GprRecording& rec, const st
   bag.write(kInfoTopic, ros::Time(rec.sweeps.front().stamp), info);
   // A recording's positions are the antenna's own: the vehicle frame is the array's
   // (identity mounting), said on /tf_static so the frames of the bag are connected.
-  geometry_msgs::TransformStamped mount;
-  mount.header.stamp = ros::Time(rec.sweeps.front().stamp);
-  mount.header.frame_id = "base_link";
-  mount.child_frame_id = frame_id;
-  mount.transform.rotation.w = 1.0;
+  const ros::Time first(rec.sweeps.front().stamp);
   tf2_msgs::TFMessage tf;
-  tf.transforms.push_back(mount);
-  if (frame_id != mount.header.frame_id) bag.writeLatched("/tf_static", mount.header.stamp, tf);
+  tf.transforms.push_back(edenet::node::mountingTransform({}, "base_link", frame_id, first));
+  if (frame_id != "base_link") bag.writeLatched("/tf_static", first, tf);
   for (size_t i = 0; i < rec.sweeps.size(); ++i) {
     const auto msg = edenet::node::toMsg(rec.sweeps[i], frame_id);
     bag.write(kScanTopic, msg->header.stamp, *msg);

@@ -17,6 +17,7 @@
 
 #include "edenet_localization/offline/atomic_bag.hpp"
 #include "edenet_localization/ros/conversions.hpp"
+#include "edenet_localization/ros/mounting_lookup.hpp"
 #include "edenet_localization/util/atomic_file.hpp"
 
 namespace edenet::offline {
@@ -46,15 +47,8 @@ struct Messages {
     return m;
   }
   tf2_msgs::TFMessage mounting(const ros::Time& stamp) const {
-    geometry_msgs::TransformStamped m;
-    m.header.stamp = stamp;
-    m.header.frame_id = t.base_frame;
-    m.child_frame_id = t.gpr_frame;
-    m.transform.translation.x = t.mount.x;
-    m.transform.translation.y = t.mount.y;
-    yawQuaternion(t.mount.yaw, &m.transform.rotation);
     tf2_msgs::TFMessage tf;
-    tf.transforms.push_back(m);
+    tf.transforms.push_back(edenet::node::mountingTransform(t.mount, t.base_frame, t.gpr_frame, stamp));
     return tf;
   }
   sensor_msgs::NavSatFix fix(const edenet::sim::GpsFix& f, const ros::Time& stamp) const {

@@ -1,5 +1,7 @@
 #include "edenet_localization/ros/mounting_lookup.hpp"
 
+#include <cmath>
+
 #include <tf2/exceptions.h>
 #include <tf2/utils.h>
 
@@ -24,6 +26,19 @@ std::string lookupMounting(const tf2::BufferCore& tf, const std::string& base_fr
   } catch (const tf2::TransformException& e) {
     return "no tf from " + base + " to the array frame " + sensor + " (" + e.what() + ")";
   }
+}
+
+geometry_msgs::TransformStamped mountingTransform(const Mounting& m, const std::string& base_frame,
+                                                  const std::string& sensor_frame, const ros::Time& stamp) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = base_frame;
+  t.child_frame_id = sensor_frame;
+  t.transform.translation.x = m.x;
+  t.transform.translation.y = m.y;
+  t.transform.rotation.z = std::sin(0.5 * m.yaw);
+  t.transform.rotation.w = std::cos(0.5 * m.yaw);
+  return t;
 }
 
 }  // namespace edenet::node

@@ -9,6 +9,7 @@
 #include "edenet_localization/GprScan.h"
 #include "edenet_localization/ros/conversions.hpp"
 #include "edenet_localization/ros/fault_counts.hpp"
+#include "edenet_localization/ros/mounting_lookup.hpp"
 #include "edenet_localization/ros/param_reader.hpp"
 
 namespace edenet::node {
@@ -44,16 +45,9 @@ TraceAdapterRos::TraceAdapterRos(ros::NodeHandle nh, ros::NodeHandle private_nh,
   scan_pub_ = nh.advertise<edenet_localization::GprScan>("gpr/scan", 200);
   trace_sub_ = nh.subscribe("traces", 200, &TraceAdapterRos::traceCallback, this);
   if (!config_.base_frame.empty()) {
-    geometry_msgs::TransformStamped t;
-    t.header.stamp = ros::Time::now();
-    t.header.frame_id = config_.base_frame;
-    t.child_frame_id = config_.frame_id;
-    t.transform.translation.x = config_.mount.x;
-    t.transform.translation.y = config_.mount.y;
-    t.transform.rotation.z = std::sin(0.5 * config_.mount.yaw);
-    t.transform.rotation.w = std::cos(0.5 * config_.mount.yaw);
     mount_tf_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
-    mount_tf_->sendTransform(t);
+    mount_tf_->sendTransform(
+        mountingTransform(config_.mount, config_.base_frame, config_.frame_id, ros::Time::now()));
   }
   double period = 1.0;
   private_nh.param("diagnostic_period", period, period);

@@ -164,17 +164,20 @@ TEST(PlaceFilter, GroundTheMapNeverSawIsReportedLost) {
   // hypothesis wins instead of the least-bad place.
   Scene scene;
   const Field elsewhere(99);
+  // 30 windows of that other road, 1 m apart, the same for each filter.
+  const auto drive_elsewhere = [&](PlaceFilter* f) {
+    std::mt19937 rng(5);
+    for (int i = 0; i < 30; ++i) {
+      f->predict(1.0);
+      const std::vector<float> q = elsewhere.at(10.0 * i, 0.35, &rng);
+      std::vector<Neighbor> nn;
+      scene.index->knn(q.data(), 10, &nn);
+      f->update(q.data(), nn);
+    }
+  };
   PlaceFilter filter(*scene.track, FilterConfig());
-  std::mt19937 rng(5);
-  FilterEstimate e;
-  for (int i = 0; i < 30; ++i) {
-    filter.predict(1.0);
-    const std::vector<float> q = elsewhere.at(10.0 * i, 0.35, &rng);
-    std::vector<Neighbor> nn;
-    scene.index->knn(q.data(), 10, &nn);
-    filter.update(q.data(), nn);
-    e = filter.estimate();
-  }
+  drive_elsewhere(&filter);
+  const FilterEstimate e = filter.estimate();
   EXPECT_EQ(e.status, FilterStatus::kLost) << "confidence " << e.confidence;
   EXPECT_GT(e.off_map, 0.5);
   // Without the off-map hypothesis the same evidence never grows off-map mass: the filter
@@ -182,14 +185,7 @@ TEST(PlaceFilter, GroundTheMapNeverSawIsReportedLost) {
   FilterConfig none;
   none.null_distance = 0.0;
   PlaceFilter plain(*scene.track, none);
-  std::mt19937 same_rng(5);
-  for (int i = 0; i < 30; ++i) {
-    plain.predict(1.0);
-    const std::vector<float> q = elsewhere.at(10.0 * i, 0.35, &same_rng);
-    std::vector<Neighbor> nn;
-    scene.index->knn(q.data(), 10, &nn);
-    plain.update(q.data(), nn);
-  }
+  drive_elsewhere(&plain);
   EXPECT_EQ(plain.offMapProbability(), 0.0);
   EXPECT_EQ(plain.estimate().off_map, 0.0);
   EXPECT_TRUE(plain.initialized());

@@ -1,11 +1,13 @@
-// The array's mounting from tf: the transform base_frame <- sensor frame (the GprScan
+// The array's mounting on tf: the transform base_frame <- sensor frame (the GprScan
 // frame_id), static as a vehicle's URDF or static_transform_publisher gives it. One lookup
 // for the node (its tf2_ros::Buffer) and the offline tools (a tf2::BufferCore filled from
-// a bag's /tf_static), so a map and a replay read the same mounting.
+// a bag's /tf_static), so a map and a replay read the same mounting; one message for the
+// writers (simulator and importer bags, the trace adapter).
 #pragma once
 
 #include <string>
 
+#include <geometry_msgs/TransformStamped.h>
 #include <tf2/buffer_core.h>
 
 #include "edenet_localization/core/mounting.hpp"
@@ -17,5 +19,9 @@ namespace edenet::node {
 /// frames (*out unchanged).
 std::string lookupMounting(const tf2::BufferCore& tf, const std::string& base_frame, const std::string& sensor_frame,
                            Mounting* out);
+
+/// The static transform base_frame -> sensor_frame that places the array at `m`.
+geometry_msgs::TransformStamped mountingTransform(const Mounting& m, const std::string& base_frame,
+                                                  const std::string& sensor_frame, const ros::Time& stamp);
 
 }  // namespace edenet::node

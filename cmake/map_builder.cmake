@@ -18,7 +18,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_map_builder
     test/map_builder/test_bag_validator.cpp
     test/map_builder/test_zone_crossing.cpp
-    test/map_builder/test_map_extension.cpp)
+    test/map_builder/test_map_extension.cpp
+    test/map_builder/test_reverse_pass.cpp)
   target_link_libraries(test_map_builder edenet_offline ${GeographicLib_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
 
   # A map from a real simulator bag, checked against the ground truth and against an

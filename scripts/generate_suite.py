@@ -21,6 +21,7 @@ from edenet_localization.atomic import atomic_open
 
 SUITE_KEYS = {"suite", "version", "sensor", "route_length_m", "test_worlds", "train_worlds", "runs"}
 RUN_KEYS = {"name", "role", "condition", "lane_offset_m", "speed_mps", "gps", "run_seed", "start_m", "length_m"}
+OPTIONAL_RUN_KEYS = {"reverse"}  # true: the stretch driven the other way (gpr_simulate --reverse)
 
 
 def load(path):
@@ -34,7 +35,7 @@ def load(path):
     if missing:
         errors.append("missing keys %s" % sorted(missing))
     for run in suite.get("runs", []):
-        bad = set(run) ^ RUN_KEYS
+        bad = (set(run) - OPTIONAL_RUN_KEYS) ^ RUN_KEYS
         if bad:
             errors.append("run %s: keys %s unknown or missing" % (run.get("name"), sorted(bad)))
     return suite, errors
@@ -70,6 +71,8 @@ def check(paths):
                 errors.append("%s: run %s: role %r: allowed map | query" % (path, r["name"], r["role"]))
             if r["condition"] not in ("sunny", "rainy", "snowy"):
                 errors.append("%s: run %s: condition %r" % (path, r["name"], r["condition"]))
+            if r.get("reverse") and r["role"] != "query":
+                errors.append("%s: run %s: only a query run may be reverse" % (path, r["name"]))
             if r["gps"] not in ("rtk", "consumer"):
                 errors.append("%s: run %s: gps %r" % (path, r["name"], r["gps"]))
             if r["start_m"] + r["length_m"] > suite["route_length_m"] - 20:
@@ -95,7 +98,8 @@ def command(exe, suite, world, run):
     return [exe, "--quiet", "--sensor", suite["sensor"], "--world-seed", str(world),
             "--route-length", str(suite["route_length_m"]), "--run-seed", str(world * 1000 + run["run_seed"]),
             "--condition", run["condition"], "--gps", run["gps"], "--lane-offset", str(run["lane_offset_m"]),
-            "--speed", str(run["speed_mps"]), "--start", str(run["start_m"]), "--length", str(run["length_m"])]
+            "--speed", str(run["speed_mps"]), "--start", str(run["start_m"]), "--length", str(run["length_m"])] + \
+        (["--reverse"] if run.get("reverse") else [])
 
 
 def md5(path):
@@ -131,6 +135,7 @@ def generate(path, cache, exe, sets, only_worlds):
                 f.write(args_text)
         manifest["bags"].append({"set": s, "world_seed": world, "run": run["name"], "role": run["role"],
                                  "condition": run["condition"], "lane_offset_m": run["lane_offset_m"],
+                                 "reverse": bool(run.get("reverse", False)),
                                  "path": os.path.relpath(bag, root), "bytes": os.path.getsize(bag), "md5": md5(bag)})
     with atomic_open(os.path.join(root, "manifest.yaml")) as f:
         yaml.safe_dump(manifest, f, sort_keys=False)

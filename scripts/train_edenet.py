@@ -80,6 +80,9 @@ def parse(argv=None):
     p.add_argument("--stride", type=float, default=0.5, help="m between training windows")
     p.add_argument("--refresh-steps", type=int, default=100, help="re-draw the mining pool every N steps")
     p.add_argument("--pool", type=int, default=3000, help="windows in the hard-negative pool")
+    p.add_argument("--flip-polarity", type=float, default=0.0, metavar="P",
+                   help="negate each training window with probability P (real data: days recorded "
+                        "with opposite polarity) [0]")
     p.add_argument("--filter", default="gabor", choices=["gabor", "conv"], help="ablation: conv")
     p.add_argument("--no-daa", action="store_true", help="ablation: no direction-aware attention")
     p.add_argument("--threads", type=int, default=2)
@@ -214,7 +217,7 @@ def main(argv=None):
                 far_idx, far_f = pool[far], table[far]
                 hard = far_idx[np.argpartition(((far_f - fa) ** 2).sum(1), a.negatives)[:a.negatives]]
                 batch += [i, p] + list(hard) + [rng.choice(far_idx)]
-            x = torch.from_numpy(np.stack([augment(train.window(j), rng) for j in batch]))
+            x = torch.from_numpy(np.stack([augment(train.window(j), rng, flip_polarity=a.flip_polarity) for j in batch]))
             loss = triplet_loss(model(x).view(a.batch, 2 + n_neg, -1), a.margin)
             opt.zero_grad()
             loss.backward()

@@ -13,3 +13,5 @@ runs:
   - {name: query_rainy,     role: query, condition: rainy, lane_offset_m: 0.05, speed_mps: 0.8, gps: consumer, run_seed: 3, start_m: 110, length_m: 2100}
   - {name: query_snowy,     role: query, condition: snowy, lane_offset_m: -0.1, speed_mps: 0.7, gps: consumer, run_seed: 4, start_m: 110, length_m: 2100}
   - {name: query_multilane, role: query, condition: sunny, lane_offset_m: 1.5,  speed_mps: 0.9, gps: consumer, run_seed: 5, start_m: 110, length_m: 2100}
+  # The other direction (gpr_simulate --reverse), against the map in both directions.
+  - {name: query_reverse,   role: query, condition: sunny, lane_offset_m: 0.1,  speed_mps: 1.0, gps: consumer, run_seed: 6, start_m: 110, length_m: 2100, reverse: true}

@@ -18,3 +18,7 @@ runs:
   - {name: query_rainy,       role: query, condition: rainy, lane_offset_m: 0.2, speed_mps: 8.0,  gps: consumer, run_seed: 3, start_m: 110, length_m: 2400}
   - {name: query_snowy,       role: query, condition: snowy, lane_offset_m: -0.2, speed_mps: 7.0, gps: consumer, run_seed: 4, start_m: 110, length_m: 2400}
   - {name: query_multilane,   role: query, condition: sunny, lane_offset_m: 3.5, speed_mps: 9.0,  gps: consumer, run_seed: 5, start_m: 110, length_m: 2400}
+  # The other direction: the sunny revisit's lane and speed, driven from the stretch's far
+  # end back (gpr_simulate --reverse); searched against the map run in both directions
+  # (build_map --both-directions). Added beside the runs above, which it leaves unchanged.
+  - {name: query_reverse,     role: query, condition: sunny, lane_offset_m: 0.3, speed_mps: 10.0, gps: consumer, run_seed: 6, start_m: 110, length_m: 2400, reverse: true}

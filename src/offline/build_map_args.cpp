@@ -67,7 +67,10 @@ BuildMapArgs parseBuildMapArgs(int argc, char** argv) {
       ("extend", po::value(&a.extend)->value_name("OLD.h5"), "append the bags as new runs to this map, keeping its entries")
       ("utm-zone", po::value(&a.utm_zone)->value_name("ZONE"),
        "the map's UTM zone, e.g. 19N (needed for poses from the pose topic; default: the first GPS bag's)")
-      ("stride", withDefault(&a.stride_m, "M"), "metres of travel between map entries");
+      ("stride", withDefault(&a.stride_m, "M"), "metres of travel between map entries")
+      ("both-directions", po::bool_switch(&a.both_directions),
+       "also map each bag driven the other way (a run '<bag> reversed': sweeps newest first, channels mirrored), "
+       "so a vehicle driving the road against the mapping run's direction is found");
   options.alias("stride-m", "stride", "M");
   options.addWeights(&a.common);
   options.add()

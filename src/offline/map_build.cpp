@@ -71,7 +71,8 @@ struct Builder {
   const edenet::WeightsFile& weights;
   edenet::EdenetEngine& engine;
 
-  void addRun(const std::string& path, const edenet::offline::UtmZone& zone, bool zone_given, edenet::DescriptorMap* map) {
+  void addRun(const std::string& path, const edenet::offline::UtmZone& zone, bool zone_given, bool reverse,
+              edenet::DescriptorMap* map) {
     const edenet::offline::SurveyTopics& topics = args.common.topics;
     const edenet::offline::SurveyBag bag(path, topics, zone);
     if (bag.utmZone() != 0) {  // poses from GPS: projected into `zone`, or the bag's own fixes' zone
@@ -103,6 +104,8 @@ struct Builder {
     bool have_last = false;
     edenet::PlanarPose last;  // pose of the previous entry: entries every stride_m of travel
     size_t entries = 0, unposed = 0;
+    SurveyDirection direction;
+    direction.reverse = reverse;
     const SurveyRunStats stats = pushSurvey(bag, pipeline, "build_map " + map->meta.runs.back(), args.common.quiet,
                                             [&](const edenet::Sweep& sweep, const edenet::PushResult& res) {
       if (res.reset != edenet::ResetReason::kNone) engine.reset();  // the window emptied
@@ -115,20 +118,23 @@ struct Builder {
         const int i = w.size() - k;
         if (!engine.pushColumn(w.column(i), descriptor.data())) continue;
         edenet::PlanarPose pose;
-        if (!bag.sensorPoseAt(w.stamp(i), mount, &pose)) {
+        if (!bag.sensorPoseAt(direction.recorded(w.stamp(i)), mount, &pose)) {
           ++unposed;
           continue;
         }
         if (have_last && std::hypot(pose.x - last.x, pose.y - last.y) < args.stride_m - 1e-6) continue;
-        map->add(descriptor.data(), pose.x, pose.y, static_cast<float>(pose.yaw), run_id, w.stamp(i));
+        // The pass's own stamp: a run's entries are ordered by stamp (MapTrack), and a
+        // reversed run's order is its drive's, newest recorded first.
+        map->add(descriptor.data(), pose.x, pose.y, static_cast<float>(direction.heading(pose.yaw)), run_id,
+                 w.stamp(i));
         ++entries;
         last = pose;
         have_last = true;
       }
-    });
-    std::printf("build_map: %s: %zu sweeps -> %zu entries (%zu rejected, %zu resets, %zu windows without a pose, "
+    }, &direction);
+    std::printf("build_map: %s%s: %zu sweeps -> %zu entries (%zu rejected, %zu resets, %zu windows without a pose, "
                 "%zu fixes skipped); places of %s (x %.3f y %.3f m, yaw %.3f rad in %s)\n",
-                path.c_str(), stats.sweeps, entries, stats.rejected, stats.resets, unposed, bag.fixesSkipped(),
+                path.c_str(), reverse ? " (reversed)" : "", stats.sweeps, entries, stats.rejected, stats.resets, unposed, bag.fixesSkipped(),
                 frame.c_str(), mount.x, mount.y, mount.yaw, config.output.base_frame.c_str());
   }
 };
@@ -182,7 +188,8 @@ int buildMap(const BuildMapArgs& args) {
     if (!already.empty()) throw std::runtime_error("bag " + path + " is already in the map (source " + already + ")");
     checksums.push_back(sha);
   }
-  if (map.meta.runs.size() + args.bags.size() > 65536) throw std::runtime_error("more than 65536 runs in one map");
+  const size_t passes = args.both_directions ? 2 : 1;
+  if (map.meta.runs.size() + passes * args.bags.size() > 65536) throw std::runtime_error("more than 65536 runs in one map");
 
   validateAll(args, options);  // throws on a fatal problem in any bag
 
@@ -191,7 +198,11 @@ int buildMap(const BuildMapArgs& args) {
     map.meta.sources.push_back(checksums[r] + " " + args.bags[r]);
     map.meta.runs.push_back(baseName(args.bags[r]));
     const edenet::offline::UtmZone zone{map.meta.utm_zone, map.meta.northern};  // zone 0 until a bag fixes it
-    builder.addRun(args.bags[r], zone, given.zone != 0, &map);
+    builder.addRun(args.bags[r], zone, given.zone != 0, false, &map);
+    if (args.both_directions) {
+      map.meta.runs.push_back(baseName(args.bags[r]) + " reversed");
+      builder.addRun(args.bags[r], {map.meta.utm_zone, map.meta.northern}, given.zone != 0, true, &map);
+    }
   }
   if (map.size() == old_entries) throw std::runtime_error("no map entry: no full window with a pose in any bag");
   const edenet::DescriptorIndex index(map.descriptorData(), map.size(), map.dim, map.meta.index);

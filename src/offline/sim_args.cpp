@@ -45,6 +45,7 @@ SimArgs parseSimArgs(int argc, char** argv) {
       ("speed-variation", withDefault(&m.speed_variation, "F"), "relative std of the speed changes")
       ("start", withDefault(&m.start_m, "M"), "arc length of the start (+-5 m jitter)")
       ("length", withDefault(&m.length_m, "M"), "distance driven, m")
+      ("reverse", po::bool_switch(&m.reverse), "drive the stretch [start, start + length] the other way (from its end back to its start; same lane offset)")
       ("epoch", withDefault(&a.run.epoch_s, "S"), "stamp of the first sweep, s")
       ("mount", po::value(&mount)->value_name("X,Y[,YAW]"), "the array's place on the vehicle (m, m, rad; x forward, y left): truth, GPS and odometry are the vehicle's, /tf_static says where the array is")
       ("no-noise", po::bool_switch(&no_noise), "no thermal noise, interference, ringing, drops, spikes")
@@ -105,6 +106,7 @@ std::string describe(const SimArgs& a, int zone, bool north, double speed_mps) {
     << "\ngps: " << a.run.gps << "\nlane_offset_m: " << a.run.motion.lane_offset_m
     << "\nspeed_mps: " << speed_mps << "\nspeed_variation: " << a.run.motion.speed_variation
     << "\nstart_m: " << a.run.motion.start_m << "\nlength_m: " << a.run.motion.length_m
+    << (a.run.motion.reverse ? "\ndirection: reverse" : "")
     << "\nepoch_s: " << a.run.epoch_s << "\nnoise: " << (a.run.noise.thermal ? "on" : "off")
     << "\nframe_gpr: " << a.frame_id << "\nframe_ground_truth: utm"
     << "\nmount: [" << a.run.mount.x << ", " << a.run.mount.y << ", " << a.run.mount.yaw << "]\n";

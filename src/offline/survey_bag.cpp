@@ -155,6 +155,38 @@ void SurveyBag::forEachSweep(const std::function<bool(const edenet::Sweep&)>& fn
   }
 }
 
+void SurveyBag::forEachSweepReversed(const std::function<bool(const edenet::Sweep&)>& fn) const {
+  const ros::Duration block(5.0);  // ~20 MB of an 11-channel array at 126 Hz
+  rosbag::Bag bag;
+  try {
+    bag.open(path_, rosbag::bagmode::Read);
+    rosbag::View all(bag, rosbag::TopicQuery(topics_.scan));
+    const ros::Time begin = all.getBeginTime();
+    std::vector<edenet::Sweep> sweeps;
+    for (ros::Time hi = all.getEndTime();;) {
+      const ros::Time lo = hi - begin > block ? hi - block : begin;
+      // A view holds [lo, hi]: a message at lo belongs to the next (older) block, unless
+      // this is the oldest one.
+      rosbag::View view(bag, rosbag::TopicQuery(topics_.scan), lo, hi);
+      sweeps.clear();
+      for (const rosbag::MessageInstance& m : view) {
+        if (m.getTime() == lo && lo != begin) continue;
+        const auto msg = m.instantiate<edenet_localization::GprScan>();
+        if (!msg) continue;  // type checked at open
+        sweeps.emplace_back();
+        fromMsg(*msg, &sweeps.back());
+      }
+      for (auto it = sweeps.rbegin(); it != sweeps.rend(); ++it) {
+        if (!fn(*it)) return;
+      }
+      if (lo == begin) return;
+      hi = lo;
+    }
+  } catch (const rosbag::BagException& e) {
+    throw SurveyBagError("bag " + path_ + ": unreadable while streaming scans (truncated?): " + e.what());
+  }
+}
+
 void SurveyBag::forEachMessage(const SurveyVisitor& visit) const {
   std::vector<std::string> topics;
   if (visit.sweep) topics.push_back(topics_.scan);

@@ -27,7 +27,7 @@ struct Columns {
 }  // namespace
 
 void exportWindows(const edenet::LocalizerConfig& config, const std::string& bag_path, const SurveyTopics& topics,
-                   const std::string& out_path, int references, bool quiet) {
+                   const std::string& out_path, int references, bool quiet, bool reverse) {
   const SurveyBag bag(bag_path, topics);
   edenet::Mounting mount;  // windows are the array's places, as map entries are
   const std::string no_mount = bag.mounting(config.output.base_frame, &mount);
@@ -40,6 +40,8 @@ void exportWindows(const edenet::LocalizerConfig& config, const std::string& bag
   size_t next_reference = reference_every;
   const int L = config.window.length, bins = config.preprocess.depth_bins;
 
+  SurveyDirection direction;
+  direction.reverse = reverse;
   const SurveyRunStats stats = pushSurvey(bag, pipeline, "export_windows", quiet,
                                           [&](const edenet::Sweep& sweep, const edenet::PushResult& r) {
     ++accepted;
@@ -58,11 +60,11 @@ void exportWindows(const edenet::LocalizerConfig& config, const std::string& bag
       out.distance.push_back(w.distance(i));
       out.segment.push_back(segment);
       edenet::PlanarPose pose;
-      const bool posed = bag.sensorPoseAt(w.stamp(i), mount, &pose);
+      const bool posed = bag.sensorPoseAt(direction.recorded(w.stamp(i)), mount, &pose);
       unposed += !posed;
       out.easting.push_back(posed ? pose.x : NAN);
       out.northing.push_back(posed ? pose.y : NAN);
-      out.heading.push_back(posed ? static_cast<float>(pose.yaw) : NAN);
+      out.heading.push_back(posed ? static_cast<float>(direction.heading(pose.yaw)) : NAN);
     }
     // Reference windows at the first new column after every reference_every sweeps.
     if (reference_every && accepted >= next_reference && pipeline.ready() && r.columns_added > 0 &&
@@ -73,7 +75,7 @@ void exportWindows(const edenet::LocalizerConfig& config, const std::string& bag
       out.reference_windows.resize(at + static_cast<size_t>(channels) * bins * L);
       pipeline.copyWindow(out.reference_windows.data() + at);
     }
-  });
+  }, &direction);
   if (out.stamp.empty()) throw std::runtime_error("no sweep of " + bag_path + " passed validation");
 
   edenet::H5Writer file(out_path);
@@ -96,6 +98,7 @@ void exportWindows(const edenet::LocalizerConfig& config, const std::string& bag
   file.attr("window_spacing_m", config.window.spacing_m);
   file.attr("window_sweep_stride", config.window.sweep_stride);
   file.attr("source_bag", bag_path);
+  file.attr("direction", reverse ? "reverse" : "forward");
   file.attr("pose_frame", bag.poseFrame());
   file.attr("sweeps", static_cast<double>(stats.sweeps));
   file.attr("rejected_sweeps", static_cast<double>(stats.rejected));

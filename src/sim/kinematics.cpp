@@ -13,7 +13,7 @@ VehicleMotion::VehicleMotion(const geo::Polyline& route, const MotionConfig& c, 
   Rng rng(run_seed, 302);
   s_start_ = std::clamp(c.start_m + rng.uniform(-c.start_jitter_m, c.start_jitter_m), 0.0, route.length() - 1.0);
   s_end_ = std::min(route.length() - 1.0, s_start_ + c.length_m);
-  state_ = make(0.0, s_start_);
+  state_ = make(0.0, c.reverse ? s_end_ : s_start_);
 }
 
 VehicleState VehicleMotion::make(double t, double s) const {
@@ -24,20 +24,23 @@ VehicleState VehicleMotion::make(double t, double s) const {
   v.p = route_.toWorld(s, v.l);
   const double dl = (wander_field_(s + 0.5, 0.0) - wander_field_(s - 0.5, 0.0));  // per metre
   v.heading = route_.at(s).heading + std::atan(dl);
+  if (cfg_.reverse) v.heading = std::atan2(-std::sin(v.heading), -std::cos(v.heading));  // + pi
   // Slow speed changes, never below 30 % of the mean (no stops: a stop would repeat sweeps).
   v.speed = cfg_.speed_mps * std::max(0.3, 1.0 + speed_field_(t, 0.0));
   return v;
 }
 
 void VehicleMotion::step(double dt) {
-  VehicleState next = make(state_.t + dt, std::min(s_end_, state_.s + state_.speed * dt));
+  const double s = cfg_.reverse ? std::max(s_start_, state_.s - state_.speed * dt)
+                                 : std::min(s_end_, state_.s + state_.speed * dt);
+  VehicleState next = make(state_.t + dt, s);
   double dh = next.heading - state_.heading;
   dh = std::atan2(std::sin(dh), std::cos(dh));
   next.yaw_rate = dh / dt;
   state_ = next;
 }
 
-bool VehicleMotion::finished() const { return state_.s >= s_end_; }
+bool VehicleMotion::finished() const { return cfg_.reverse ? state_.s <= s_start_ : state_.s >= s_end_; }
 
 bool gpsPreset(const std::string& name, GpsModel* out) {
   GpsModel m;

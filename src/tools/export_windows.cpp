@@ -21,6 +21,7 @@ struct Args {
   std::string bag, out;
   CommonArgs common;
   int references = 8;
+  bool reverse = false;
 };
 
 Args parse(int argc, char** argv) {
@@ -30,7 +31,8 @@ Args parse(int argc, char** argv) {
   options.add()
       ("bag", po::value(&a.bag)->value_name("BAG")->required(), "the survey bag to read")
       ("out", po::value(&a.out)->value_name("OUT.h5")->required(), "the file to write")
-      ("references", withDefault(&a.references, "N"), "complete windows stored as the C++ core normalises them");
+      ("references", withDefault(&a.references, "N"), "complete windows stored as the C++ core normalises them")
+      ("reverse", po::bool_switch(&a.reverse), "the run as if driven the other way (sweeps newest first, channels mirrored), as build_map --both-directions maps it");
   options.addCommon(&a.common);
   options.parse(argc, argv);
   return a;
@@ -41,7 +43,7 @@ Args parse(int argc, char** argv) {
 int main(int argc, char** argv) {
   const Args args = parse(argc, argv);
   return runTool("export_windows", [&] {
-    exportWindows(loadConfig(args.common), args.bag, args.common.topics, args.out, args.references, args.common.quiet);
+    exportWindows(loadConfig(args.common), args.bag, args.common.topics, args.out, args.references, args.common.quiet, args.reverse);
     return 0;
   });
 }

@@ -92,3 +92,39 @@ def test_online_numbers_from_the_real_nodelet_match_localize_bag(tmp_path):
     for run in (bag, node):
         assert run["fraction_localized"] > 0.5 and run["error_p50_m"] < 1.0, run
     assert node["latency_p50_ms"] > 0  # end to end, measured by the monitor
+
+
+def test_a_reverse_query_searches_the_reversed_pass_and_only_it_does(tmp_path):
+    """A map bag named with @reversed is its reversed pass (export_windows --reverse): the
+    reverse-direction query searches it beside the forward pass; the other queries keep the
+    forward map. NCC's known answer: the road driven back is found as well as the sunny
+    revisit on the two-way map (measured 0.93 vs 0.94 R@1 within 3 m) and near chance on the
+    one-way map (0.09, chance 0.03)."""
+    world = tmp_path / "world_11"
+    sim = [devel_tool("gpr_simulate"), "--quiet", "--world-seed", "11", "--route-length", "1000"]
+    os.makedirs(world)
+    subprocess.run(sim + ["--run-seed", "11001", "--start", "50", "--length", "200",
+                          "--out", str(world / "map_sunny.bag")], check=True)
+    for name, seed, extra in (("query_sunny", "11002", []), ("query_reverse", "11006", ["--reverse"])):
+        subprocess.run(sim + ["--run-seed", seed, "--start", "60", "--length", "180", "--lane-offset", "0.3",
+                              "--out", str(world / (name + ".bag"))] + extra, check=True)
+    groups = tmp_path / "groups.yaml"
+    groups.write_text(
+        "- {name: two_way, map: [world_11/map_sunny.bag, world_11/map_sunny.bag@reversed],\n"
+        "   queries: [{path: world_11/query_sunny.bag, condition: sunny/sunny},\n"
+        "             {path: world_11/query_reverse.bag, condition: reverse}]}\n"
+        "- {name: one_way, map: [world_11/map_sunny.bag], queries: [{path: world_11/query_reverse.bag, condition: reverse}]}\n")
+    out = tmp_path / "out"
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "evaluate.py"), "--groups", str(groups),
+                        "--methods", "ncc", "--out", str(out), "--cache", str(tmp_path / "cache"),
+                        "--set", "window_spacing_m=0.05", "--query-stride", "1.0", "--online", "off", "--threads", "1"],
+                       capture_output=True, text=True, timeout=300, env=dict(os.environ, PYTHONDONTWRITEBYTECODE="1"))
+    assert r.returncode == 0, r.stderr[-3000:]
+    rows = {(x["world"], x["query"]): x for x in json.load(open(str(out / "results.json")))["per_query_run"]}
+    forward = rows[("one_way", "query_reverse")]["map_windows"]
+    assert rows[("two_way", "query_sunny")]["map_windows"] == forward
+    assert abs(rows[("two_way", "query_reverse")]["map_windows"] - 2 * forward) <= 4
+    assert rows[("two_way", "query_reverse")]["r@1_3m"] >= 0.8
+    assert rows[("two_way", "query_reverse")]["r@1_3m"] >= rows[("two_way", "query_sunny")]["r@1_3m"] - 0.1
+    one_way = rows[("one_way", "query_reverse")]
+    assert one_way["r@1_3m"] <= one_way["chance_r@1_3m"] + 0.15

@@ -156,3 +156,21 @@ def test_init_reproduces_the_loaded_weights_descriptors_at_step_0(tmp_path):
         np.testing.assert_array_equal(tuned(x).numpy(), init(x).numpy())
     log = json.load(open(str(tmp_path / "tuned.json")))
     assert "chance_r@1_1m" in log["history"][0]["val"] and "r@5_0.5m" in log["history"][0]["val"]
+
+
+def test_polarity_flip_negates_the_window_and_is_off_by_default():
+    from edenet_localization.edenet.augment import augment
+    w = np.random.default_rng(1).normal(size=(3, 16, 20)).astype(np.float32)
+    # The same seed with and without the flip (no additive noise: strength 0): every other
+    # change draws the same numbers, so the flipped window is the negative of the other.
+    always = augment(w, np.random.default_rng(7), strength=0.0, flip_polarity=1.0)
+    rng = np.random.default_rng(7)
+    rng.random()  # the flip's own draw
+    never = augment(w, rng, strength=0.0)
+    np.testing.assert_allclose(always, -never, atol=1e-5)
+    # Off by default: the default draws nothing for it (the simulator recipe is unchanged).
+    a, b = augment(w, np.random.default_rng(3)), augment(w, np.random.default_rng(3), flip_polarity=0.0)
+    np.testing.assert_array_equal(a, b)
+    flips = [np.sign(np.sum(augment(w, np.random.default_rng(s), strength=0.0, flip_polarity=0.5) * w))
+             for s in range(200)]
+    assert 70 < sum(f < 0 for f in flips) < 130

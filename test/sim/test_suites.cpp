@@ -15,7 +15,10 @@ int runCheck(const std::string& files) {
   return std::system(cmd.c_str());
 }
 
-std::string writeSuite(const std::string& name, const std::string& worlds_line, double length) {
+// `extra_run`: one more run line (a yaml flow mapping), e.g. a reverse-direction run;
+// `map_fields`: more fields of the map run (", key: value").
+std::string writeSuite(const std::string& name, const std::string& worlds_line, double length,
+                       const std::string& extra_run = "", const std::string& map_fields = "") {
   char dir[] = "/tmp/edenet_suite_XXXXXX";
   const std::string path = std::string(mkdtemp(dir)) + "/" + name + ".yaml";
   std::ofstream f(path);
@@ -23,7 +26,9 @@ std::string writeSuite(const std::string& name, const std::string& worlds_line, 
   const char* runs[][3] = {{"m", "map", "sunny"}, {"a", "query", "sunny"}, {"b", "query", "rainy"}, {"c", "query", "snowy"}};
   for (auto& r : runs)
     f << "  - {name: " << r[0] << ", role: " << r[1] << ", condition: " << r[2] << ", lane_offset_m: "
-      << (r[0][0] == 'a' ? 3.5 : 0.0) << ", speed_mps: 8, gps: rtk, run_seed: 1, start_m: 100, length_m: " << length << "}\n";
+      << (r[0][0] == 'a' ? 3.5 : 0.0) << ", speed_mps: 8, gps: rtk, run_seed: 1, start_m: 100, length_m: " << length
+      << (r[1][0] == 'm' ? map_fields : "") << "}\n";
+  if (!extra_run.empty()) f << "  - " << extra_run << "\n";
   return path;
 }
 
@@ -49,4 +54,18 @@ TEST(Suites, CheckerRejectsOverlappingWorldsAndShortRuns) {
   const std::string leak = writeSuite("leak_v1", "test_worlds: [1]\ntrain_worlds: [101]", 2500);
   EXPECT_NE(runCheck(leak + " " EDENET_SOURCE_DIR "/config/suites/grounded_v1.yaml"), 0);
   for (const auto& p : {good, overlap, shortrun, leak}) removeSuite(p);
+}
+
+TEST(Suites, OnlyAQueryRunMayDriveTheOtherWay) {
+  const std::string fields = "condition: sunny, lane_offset_m: 0.3, speed_mps: 8, gps: rtk, run_seed: 6, "
+                             "start_m: 100, length_m: 2500, reverse: true}";
+  const std::string query = writeSuite("back_v1", "test_worlds: [1]\ntrain_worlds: [2]", 2500,
+                                       "{name: back, role: query, " + fields);
+  const std::string map = writeSuite("backmap_v1", "test_worlds: [1]\ntrain_worlds: [2]", 2500, "", ", reverse: true");
+  const std::string typo = writeSuite("typo_v1", "test_worlds: [1]\ntrain_worlds: [2]", 2500,
+                                      "{name: back, role: query, reversed: true, " + fields);
+  EXPECT_EQ(runCheck(query), 0);
+  EXPECT_NE(runCheck(map), 0);   // the map run reversed
+  EXPECT_NE(runCheck(typo), 0);  // an unknown key is named, not ignored
+  for (const auto& p : {query, map, typo}) removeSuite(p);
 }

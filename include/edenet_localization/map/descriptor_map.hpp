@@ -48,7 +48,7 @@ struct DescriptorMap {
   std::vector<double> easting, northing;
   std::vector<float> heading;        ///< ENU yaw (rad); NaN when unknown
   std::vector<uint16_t> run;         ///< index into meta.runs
-  std::vector<double> stamp;         ///< newest sweep of the window (s)
+  std::vector<double> stamp;         ///< newest sweep of the window (s; a reversed run: its mirrored stamps, see SurveyDirection)
   std::vector<uint8_t> index_blob;   ///< DescriptorIndex::serialize(), empty for linear
   /// The stored search index, loaded by readMapFile (MapExpectations::load_index) over this
   /// map's mapped descriptors, concurrently with their checksum; null otherwise, and reset

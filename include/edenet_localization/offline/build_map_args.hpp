@@ -17,6 +17,7 @@ struct BuildMapArgs {
   bool validate_only = false;  ///< print the validation report and exit
   CommonArgs common;           ///< with --weights (common.weights; empty: the config's)
   double stride_m = 0.5;
+  bool both_directions = false;  ///< also a reversed run of every bag (SurveyDirection)
   double max_scan_gap_s = -1.0;  ///< < 0: the config's window_max_gap_s
   double max_fix_gap_s = 1.0;
   /// --index-* flags given, by IndexConfig field name ("type", "trees", ...): applied over

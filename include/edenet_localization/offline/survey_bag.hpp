@@ -98,6 +98,10 @@ class SurveyBag {
 
   /// Streams every scan in time order; `fn` returns false to stop early.
   void forEachSweep(const std::function<bool(const edenet::Sweep&)>& fn) const;
+  /// Streams every scan newest first, as recorded (stamps and channels untouched; see
+  /// pushSurvey's reverse pass). Reads the bag in blocks of record time from its end, so
+  /// memory stays bounded by one block.
+  void forEachSweepReversed(const std::function<bool(const edenet::Sweep&)>& fn) const;
   /// Streams the scans, odometry and fixes in the bag's order (record time: the order
   /// `rosbag play` publishes them in), as the node would receive them.
   void forEachMessage(const SurveyVisitor& visit) const;

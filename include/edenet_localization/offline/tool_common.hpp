@@ -36,17 +36,35 @@ struct SurveyRunStats {
   std::map<std::string, size_t> why;  ///< "rejected <fault>" / "reset <reason>" -> count
 };
 
+/// Which way a survey is pushed. Reverse: the run as a vehicle driving the same lane the
+/// other way would have recorded it (a road mapped eastbound, driven westbound): the sweeps
+/// newest first, each with its channels mirrored (the array's left is the other side of the
+/// road), stamps and travelled distances mirrored so that both still increase. Places
+/// stay where they were; headings turn by pi.
+struct SurveyDirection {
+  bool reverse = false;
+  double mirror_stamp = 0.0;     ///< set while pushing: pushed stamp = mirror_stamp - recorded
+  double mirror_distance = 0.0;  ///< likewise for the travelled distance
+  /// The recorded stamp of a pushed one (to look up the pose of a window's column).
+  double recorded(double pushed_stamp) const { return reverse ? mirror_stamp - pushed_stamp : pushed_stamp; }
+  /// The heading of the pass at a place whose recorded heading is `yaw` (rad).
+  double heading(double yaw) const;
+};
+
 /// Pushes every sweep of `bag` into `pipeline` (with the travelled distance when it
 /// resamples by distance; throws when the bag has no odometry then) and calls `on_push`
-/// after each accepted push. A progress bar named `label` unless quiet.
+/// after each accepted push. A progress bar named `label` unless quiet. `direction`
+/// (nullptr: as recorded) picks the pass; on_push then sees the pushed (mirrored) sweeps.
 SurveyRunStats pushSurvey(const edenet::offline::SurveyBag& bag, edenet::ScanPipeline& pipeline, const std::string& label,
-                          bool quiet, const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push);
+                          bool quiet, const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push,
+                          SurveyDirection* direction = nullptr);
 
 /// The same loop for anything that pushes sweeps (e.g. the whole localizer): `push`
 /// gets each sweep with its travelled distance (NaN unless distance_mode).
 SurveyRunStats pushSurvey(const edenet::offline::SurveyBag& bag, bool distance_mode, const std::string& label, bool quiet,
                           const std::function<edenet::PushResult(const edenet::Sweep&, double)>& push,
-                          const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push);
+                          const std::function<void(const edenet::Sweep&, const edenet::PushResult&)>& on_push,
+                          SurveyDirection* direction = nullptr);
 
 /// A tool's main(): runs `body`, and on an exception prints "<tool>: <what>" and returns 1.
 int runTool(const char* tool, const std::function<int()>& body);

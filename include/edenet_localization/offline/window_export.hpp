@@ -12,8 +12,10 @@ namespace edenet::offline {
 
 /// Streams `bag_path` through the scan core of `config`; writes every column with its
 /// stamp, travelled distance, window segment and pose, and `references` complete windows
-/// as the C++ core normalises them, to `out_path` (atomically). Throws naming the fault.
+/// as the C++ core normalises them, to `out_path` (atomically). `reverse`: the run as if
+/// driven the other way (SurveyDirection; the poses stay the places', headings turn by pi,
+/// stamps are the pass's mirrored ones). Throws naming the fault.
 void exportWindows(const edenet::LocalizerConfig& config, const std::string& bag_path, const SurveyTopics& topics,
-                   const std::string& out_path, int references, bool quiet);
+                   const std::string& out_path, int references, bool quiet, bool reverse = false);
 
 }  // namespace edenet::offline

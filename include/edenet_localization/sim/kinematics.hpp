@@ -21,6 +21,10 @@ struct MotionConfig {
   double start_m = 50.0;           ///< arc length where the run starts ...
   double start_jitter_m = 5.0;     ///< ... +- uniform jitter
   double length_m = 2000.0;        ///< distance driven
+  /// Drive the stretch [start, start + length] the other way, from its far end back to its
+  /// start (a road mapped eastbound driven westbound). The lane offset stays in the route's
+  /// frame (left of the route's direction +), so the same lane is the same offset.
+  bool reverse = false;
 };
 
 /// True state of the array centre at one instant.

@@ -6,7 +6,10 @@ docs/edenet.md):
 - eps_r (moisture) -> stretch and shift the depth axis (echoes arrive later and spread);
 - attenuation      -> a depth-dependent gain (wet soil fades the deep echoes);
 - noise            -> additive Gaussian noise;
-- interference     -> a horizontal ringing band or a burst of noisy columns.
+- interference     -> a horizontal ringing band or a burst of noisy columns;
+- polarity         -> the window negated (off unless asked: real surveys recorded on
+                      different days can come with the antenna pair turned round, so every
+                      trace is the negative of the other day's; docs/evaluation.md, "Real grids").
 
 The window is z-scored again afterwards, as the C++ scan core delivers it.
 """
@@ -15,9 +18,12 @@ import numpy as np
 from .windows import normalize
 
 
-def augment(w, rng, strength=1.0):
-    """A randomly changed copy of window `w` [C, D, L] (float32)."""
+def augment(w, rng, strength=1.0, flip_polarity=0.0):
+    """A randomly changed copy of window `w` [C, D, L] (float32); negated with probability
+    `flip_polarity`."""
     w = w.astype(np.float32, copy=True)
+    if flip_polarity > 0.0 and rng.random() < flip_polarity:
+        w = -w
     c, d, _ = w.shape
     if c > 1 and rng.random() < 0.5:
         shift = rng.choice([-1, 1])

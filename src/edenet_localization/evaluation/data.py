@@ -12,7 +12,13 @@ import yaml
 TOOLS = os.path.join("devel", "lib", "edenet_localization")
 
 # Table columns, the paper's layout: map run sunny at the lane centre.
-CONDITIONS = ("sunny/sunny", "sunny/rainy", "sunny/snowy", "multi-lane")
+CONDITIONS = ("sunny/sunny", "sunny/rainy", "sunny/snowy", "multi-lane", "reverse")
+# The column of a query driven against the map run's direction. Its map holds every map
+# run twice, as recorded and reversed (build_map --both-directions); a map path with this
+# suffix names a bag's reversed pass (export_windows --reverse), which only these queries
+# search, so the other columns keep the forward map they were measured on.
+REVERSE = "reverse"
+REVERSED_SUFFIX = "@reversed"
 
 
 def tool(build, name):
@@ -28,11 +34,13 @@ def run_tool(build, name, args):
     return r.stdout
 
 
-def export_bag(bag, cache, build, config, sets, overlays=()):
-    """The window file of `bag` in `cache` (<cache>/<world folder>/<run>.h5), exported again
-    when the bag or the settings (config, overlays, --set values) are newer."""
+def export_bag(bag, cache, build, config, sets, overlays=(), reverse=False):
+    """The window file of `bag` in `cache` (<cache>/<world folder>/<run>.h5, or
+    <run>.reversed.h5 for its reversed pass), exported again when the bag or the settings
+    (config, overlays, --set values) are newer."""
     bag = os.path.abspath(bag)
-    out = os.path.join(cache, os.path.basename(os.path.dirname(bag)), os.path.basename(bag)[:-4] + ".h5")
+    out = os.path.join(cache, os.path.basename(os.path.dirname(bag)),
+                       os.path.basename(bag)[:-4] + (".reversed.h5" if reverse else ".h5"))
     stamp = out + ".settings"
     settings = f"config={os.path.abspath(config)} mtime={os.path.getmtime(config)} set={' '.join(sets)}"
     for o in overlays:
@@ -42,7 +50,7 @@ def export_bag(bag, cache, build, config, sets, overlays=()):
              and os.path.exists(stamp) and open(stamp).read() == settings)
     if not fresh:
         os.makedirs(os.path.dirname(out), exist_ok=True)
-        args = ["--bag", bag, "--out", out, "--config", config, "--quiet"]
+        args = ["--bag", bag, "--out", out, "--config", config, "--quiet"] + (["--reverse"] if reverse else [])
         for o in overlays:
             args += ["--overlay", o]
         for kv in sets:
@@ -53,7 +61,13 @@ def export_bag(bag, cache, build, config, sets, overlays=()):
     return out
 
 
+def is_reversed(path):
+    return path.endswith(REVERSED_SUFFIX)
+
+
 def windows_of(path, cache, build, config, sets, overlays=()):
+    if is_reversed(path):
+        return export_bag(path[:-len(REVERSED_SUFFIX)], cache, build, config, sets, overlays, reverse=True)
     return path if path.endswith(".h5") else export_bag(path, cache, build, config, sets, overlays)
 
 
@@ -68,6 +82,8 @@ def map_sources(map_file):
 def condition_of(run):
     """Table column of a query run (a manifest entry or a bare name)."""
     name = run.get("run", "")
+    if run.get("reverse") or "reverse" in name:
+        return REVERSE
     if abs(float(run.get("lane_offset_m", 0.0))) >= 1.5 or "multilane" in name:
         return "multi-lane"
     cond = run.get("condition") or next((c for c in ("sunny", "rainy", "snowy") if c in name), None)
@@ -106,5 +122,7 @@ def suite_groups(suite_dir, subset="test"):
     for w, bags in sorted(worlds.items()):
         maps = [os.path.join(suite_dir, b["path"]) for b in bags if b["role"] == "map"]
         queries = [(os.path.join(suite_dir, b["path"]), condition_of(b)) for b in bags if b["role"] == "query"]
+        if any(c == REVERSE for _, c in queries):
+            maps += [m + REVERSED_SUFFIX for m in maps]
         groups.append((f"world_{w}", maps, queries))
     return manifest, groups

@@ -205,9 +205,14 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
             raise ValueError(f"{p}: no full window with a position (window_resets "
                              f"{ws.files[r].attrs.get('window_resets')}; see export_windows' settings)")
     map_xy = ws.xy[map_idx]
-    # Per query run: the map rows it may retrieve (all, or all but its own run's).
+    # Per query run: the map rows it may retrieve (all, or all but its own run's; reversed
+    # passes only for the reverse-direction queries).
+    reversed_runs = [r for r, p in enumerate(maps) if data.is_reversed(p)]
     allowed = {r: (ws.run[map_idx] != q_runs[r]) if a.leave_own_run_out else np.ones(len(map_idx), bool)
                for r in range(len(queries))}
+    for r, (_, cond) in enumerate(queries):
+        if cond != data.REVERSE:
+            allowed[r] &= ~np.isin(ws.run[map_idx], reversed_runs)
     for r in allowed:
         if not allowed[r].any():
             raise ValueError(f"{qpaths[r]}: the map holds no other run to search (--leave-own-run-out)")
@@ -310,18 +315,26 @@ def run_online(a, groups, specs, progress):
     rows, series, errors = [], {}, []
     for world, maps, queries in groups:
         bags = [m for m in maps if m.endswith(".bag")]
-        if len(bags) != len(maps) or not all(q.endswith(".bag") for q, _ in queries):
+        both = any(data.is_reversed(m) for m in maps)
+        if len(bags) != len(maps) - sum(data.is_reversed(m) for m in maps) or \
+                not all(q.endswith(".bag") for q, _ in queries):
             progress(f"{world}: online skipped (needs bags, not window files)", force=True)
             continue
-        map_file = os.path.join(a.cache, "maps", world, os.path.basename(weights) + ".map.h5")
-        progress(f"{world}: build_map", force=True)
+        # The reverse-direction queries run on a map of both directions, the others on the
+        # forward map (as in the retrieval columns).
+        map_files = {}
         try:
-            online.build_map(a.build, bags, weights, map_file, a.config, a.sets, a.utm_zone, a.overlay)
+            for two_way in ([False, True] if both else [False]):
+                name = os.path.basename(weights) + (".both.map.h5" if two_way else ".map.h5")
+                progress(f"{world}: build_map{' --both-directions' if two_way else ''}", force=True)
+                map_files[two_way] = online.build_map(a.build, bags, weights, os.path.join(a.cache, "maps", world, name),
+                                                      a.config, a.sets, a.utm_zone, a.overlay, both_directions=two_way)
         except RuntimeError as e:  # recorded; the offline results still get written
             errors.append(f"{world}: {e}")
             progress(f"{world}: online skipped: {str(e).splitlines()[0]}", force=True)
             continue
         for i, (q, cond) in enumerate(queries):
+            map_file = map_files[cond == data.REVERSE]
             progress(f"{world}: {a.online if a.online == 'nodelet' else 'localize_bag'} {os.path.basename(q)}",
                      i, len(queries), force=True)
             try:

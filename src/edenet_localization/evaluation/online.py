@@ -19,13 +19,15 @@ def _common(config, sets, overlays=()):
     return args + ["--quiet"]
 
 
-def build_map(build, bags, weights, out, config, sets, utm_zone=None, overlays=()):
+def build_map(build, bags, weights, out, config, sets, utm_zone=None, overlays=(), both_directions=False):
     if os.path.exists(out) and all(os.path.getmtime(out) > os.path.getmtime(p) for p in list(bags) + [weights]):
         return out
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     args = sum((["--bag", b] for b in bags), []) + ["--weights", weights, "--out", out]
     if utm_zone:
         args += ["--utm-zone", utm_zone]
+    if both_directions:
+        args += ["--both-directions"]
     run_tool(build, "build_map", args + _common(config, sets, overlays))
     return out
 

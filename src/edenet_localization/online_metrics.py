@@ -9,6 +9,12 @@ Definitions:
 - correct: within correct_m of the truth (2 m: what the calibrated confidence claims);
 - confident false fix: a confident output with a position more than false_fix_m off;
 - errors "while tracking" are over the outputs with status TRACKING and a truth;
+- NEES (normalised estimation error squared) of a TRACKING output: its x/y error against
+  the covariance it was published with, error^2 / max(stddev_m^2, 0.01) (the node publishes
+  max(stddev_m^2, 0.01 m^2) on both axes). A consistent estimator's NEES follows chi^2(2):
+  mean 2, above 5.99 one time in twenty; the mean of N such values lies in the 95 % band of
+  chi^2(2N) / N. Outputs come at the sweep rate and overlap in evidence, so the band (with
+  N = the outputs) is a strict test;
 - a kidnap: the truth jumps by more than JUMP_M between consecutive poses; the filter
   doubts at the first output after it that is not TRACKING, not confident or correct again,
   and has relocalized at the first correct TRACKING output (metres driven after the jump,
@@ -35,6 +41,8 @@ CONFIDENT = 0.5
 FALSE_FIX_M = 5.0
 CORRECT_M = 2.0
 JUMP_M = 20.0
+POSITION_VARIANCE_FLOOR_M2 = 0.01  # the published x/y variance: max(stddev_m^2, this)
+CHI2_2_P95 = -2.0 * math.log(0.05)  # 5.99: the 95 % quantile of chi^2(2)
 
 
 def write_csv(path, rows):
@@ -80,6 +88,30 @@ def _number(v):
         return float("nan")
 
 
+def chi2_quantile(k, z):
+    """The quantile of chi^2(k) at standard-normal z (Wilson-Hilferty: within 1 % for k >= 10,
+    0.1 % for k >= 100)."""
+    a = 2.0 / (9.0 * k)
+    return k * (1.0 - a + z * math.sqrt(a)) ** 3
+
+
+def nees(cols):
+    """NEES of the TRACKING outputs with a truth: mean, median, the fraction above CHI2_2_P95,
+    the 95 % band of the mean and whether the mean lies in it (None where nothing tracked)."""
+    err, sd = cols["error_m"], cols["stddev_m"]
+    sel = (cols["status"] == TRACKING) & np.isfinite(err) & np.isfinite(sd)
+    n = int(sel.sum())
+    if not n:
+        return {"nees_outputs": 0, "nees_mean": None, "nees_p50": None, "nees_above_p95": None,
+                "nees_band": None, "nees_consistent": None}
+    v = err[sel] ** 2 / np.maximum(sd[sel] ** 2, POSITION_VARIANCE_FLOOR_M2)
+    band = [chi2_quantile(2 * n, -1.96) / n, chi2_quantile(2 * n, 1.96) / n]
+    mean = float(v.mean())
+    return {"nees_outputs": n, "nees_mean": mean, "nees_p50": float(np.median(v)),
+            "nees_above_p95": float((v > CHI2_2_P95).mean()), "nees_band": band,
+            "nees_consistent": bool(band[0] <= mean <= band[1])}
+
+
 def percentile(x, q):
     x = np.asarray(x, dtype=np.float64)
     return float(np.percentile(x, q)) if len(x) else float("nan")
@@ -115,6 +147,7 @@ def summarize(cols, confident=CONFIDENT, false_fix_m=FALSE_FIX_M, correct_m=CORR
         "latency_p50_ms": percentile(lat, 50), "latency_p99_ms": percentile(lat, 99),
     }
     out.update(calibration(conf[scored], err[scored] <= correct_m, bins))
+    out.update(nees(cols))
     out.update(kidnap(cols, confident, correct_m, truth))
     return out
 
@@ -181,6 +214,9 @@ def report(s):
                  s["confident_false_fix_rate"], s["calibration_correct_m"],
                  m(s["correct_when_confident"], "%.1f", 100.0),
                  m(s["expected_calibration_error"])),
+             "x/y NEES while tracking: mean %s (95 %% band %s), p50 %s, above %.2f %s%% (consistent: 2, band, 5 %%)" % (
+                 m(s.get("nees_mean")), "-" if not s.get("nees_band") else "%.2f-%.2f" % tuple(s["nees_band"]),
+                 m(s.get("nees_p50")), CHI2_2_P95, m(s.get("nees_above_p95"), "%.1f", 100.0)),
              "latency per output: p50 %s ms, p99 %s ms" % (m(s["latency_p50_ms"], "%.3f"),
                                                          m(s["latency_p99_ms"], "%.3f"))]
     if s.get("kidnap"):

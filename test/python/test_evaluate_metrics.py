@@ -133,8 +133,36 @@ def test_online_table_layout():
          "latency_p50_ms": 0.5, "latency_p99_ms": 1.5}
     t = report.online_table({"multi-lane": m, "sunny/sunny": m}).splitlines()
     assert t[0] == "| online | sunny/sunny | multi-lane |"
-    assert t[3] == "| error p50 / p95 / p99 (m) | 1.00 / 2.00 / 3.00 | 1.00 / 2.00 / 3.00 |"
+    assert t[3] == "| error p50 / p95 / p99 (m, worst run) | 1.00 / 2.00 / 3.00 | 1.00 / 2.00 / 3.00 |"
+    assert t[2] == "| fraction of outputs TRACKING (all runs / worst run) | 0.50 / – | 0.50 / – |"
     assert t[4] == "| time to first fix (s, from the first output) | – | – |"
+
+
+def test_pooled_online_merges_calibration_bins_and_names_the_worst_run():
+    """Two runs of one condition, each 10 outputs in the 0.9-1.0 bin at mean confidence 0.95:
+    one right 85 % of the time (gap 0.10), one 100 % (gap 0.05). Pooled, the bin is right
+    92.5 % of the time: the condition's ECE is 0.025 (averaging the runs' ECEs would say
+    0.075); the worst run's is 0.10. NEES pools over the tracked outputs."""
+    from edenet_localization.evaluation import harness
+
+    def run(world, frac, tracking, nees_mean, outputs=10):
+        return {"world": world, "condition": "sunny/sunny", "outputs": outputs, "fraction_localized": tracking,
+                "confident_false_fixes": 1 if world == "a" else 0,
+                "confident_false_fix_rate": (1 if world == "a" else 0) / outputs,
+                "calibration": [{"bin": [0.9, 1.0], "count": 10, "mean_confidence": 0.95, "fraction_within_m": frac}],
+                "expected_calibration_error": abs(frac - 0.95), "nees_outputs": int(tracking * outputs),
+                "nees_mean": nees_mean, "nees_above_p95": 0.1, "nees_consistent": nees_mean < 3,
+                "first_status": "TRACKING" if world == "b" else "RELOCALIZING",
+                "error_p50_m": 0.5, "error_p95_m": 2.0 if world == "a" else 1.0, "error_p99_m": 3.0,
+                "time_to_first_fix_s": 1.0, "latency_p50_ms": 0.5, "latency_p99_ms": 1.0}
+    p = harness.pooled_online([run("a", 0.85, 0.4, 8.0), run("b", 1.0, 0.8, 2.0)])["sunny/sunny"]
+    assert p["expected_calibration_error"] == pytest.approx(0.025)
+    assert p["worst_expected_calibration_error"] == pytest.approx(0.10)
+    assert p["fraction_localized"] == pytest.approx(0.6) and p["worst_fraction_localized"] == pytest.approx(0.4)
+    assert p["confident_false_fix_rate"] == pytest.approx(0.05) and p["worst_confident_false_fix_rate"] == 0.1
+    assert p["nees_mean"] == pytest.approx((4 * 8.0 + 8 * 2.0) / 12) and p["worst_nees_mean"] == 8.0
+    assert p["nees_consistent_runs"] == 1 and p["first_output_tracking_runs"] == 1
+    assert p["error_p95_m"] == 2.0
 
 
 def test_leave_own_run_out_searches_only_the_other_runs_and_pools_them():

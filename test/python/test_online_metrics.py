@@ -97,3 +97,22 @@ def test_a_ground_truth_track_counts_the_travel_without_outputs():
     assert live["kidnap_stamp"] == 10.0
     assert live["kidnap_doubt_after_m"] == 3.0 and live["kidnap_relocalized_after_m"] == 3.0
     assert online_metrics.kidnap(cols)["kidnap_doubt_after_m"] == 0.0
+
+
+def test_nees_against_the_published_covariance():
+    """TRACKING outputs 0/1/2/3 m off with stddev 1 m: NEES 0, 1, 4, 9 (mean 3.5, one of
+    four above 5.99); an output 0.1 m off with stddev 0.05 m is scored against the published
+    floor of 0.01 m^2 (NEES 1, not 4); other statuses do not count. The band of a mean of
+    N = 5 chi^2(2) values is chi^2(10)'s 2.5 / 97.5 % quantiles (3.247, 20.483) over 5."""
+    rows = [{"stamp": i, "status": st, "error_m": e, "stddev_m": sd, "confidence": 0.9}
+            for i, (st, e, sd) in enumerate([("tracking", 0, 1), ("tracking", 1, 1), ("tracking", 2, 1),
+                                              ("tracking", 3, 1), ("tracking", 0.1, 0.05), ("lost", 50, 1)])]
+    n = online_metrics.nees(online_metrics.columns(rows))
+    assert n["nees_outputs"] == 5
+    assert n["nees_mean"] == pytest.approx((0 + 1 + 4 + 9 + 1) / 5)
+    assert n["nees_p50"] == pytest.approx(1.0) and n["nees_above_p95"] == pytest.approx(0.2)
+    assert n["nees_band"] == pytest.approx([3.247 / 5, 20.483 / 5], rel=1e-2)
+    assert n["nees_consistent"] is True
+    far = online_metrics.nees(online_metrics.columns([dict(rows[0], error_m=10.0)] * 50))
+    assert far["nees_mean"] == pytest.approx(100.0) and far["nees_consistent"] is False
+    assert online_metrics.nees(online_metrics.columns(rows[-1:]))["nees_mean"] is None

@@ -91,11 +91,18 @@ def table(pooled_rows, radius, labels=None):
     return "\n".join(lines)
 
 
-ONLINE_ROWS = (("fraction of outputs TRACKING", "fraction_localized", "{:.2f}"),
-               ("error p50 / p95 / p99 (m)", ("error_p50_m", "error_p95_m", "error_p99_m"), "{:.2f}"),
+ONLINE_ROWS = (("fraction of outputs TRACKING (all runs / worst run)", ("fraction_localized", "worst_fraction_localized"),
+                "{:.2f}"),
+               ("error p50 / p95 / p99 (m, worst run)", ("error_p50_m", "error_p95_m", "error_p99_m"), "{:.2f}"),
                ("time to first fix (s, from the first output)", "time_to_first_fix_s", "{:.1f}"),
-               ("confident false fixes (> 5 m), rate", "confident_false_fix_rate", "{:.3f}"),
-               ("expected calibration error", "expected_calibration_error", "{:.2f}"),
+               ("confident false fixes (> 5 m), rate (all / worst run)",
+                ("confident_false_fix_rate", "worst_confident_false_fix_rate"), "{:.3f}"),
+               ("expected calibration error (all / worst run)",
+                ("expected_calibration_error", "worst_expected_calibration_error"), "{:.2f}"),
+               ("x/y NEES while tracking: mean (all / worst run), fraction > 5.99",
+                ("nees_mean", "worst_nees_mean", "nees_above_p95"), "{:.2f}"),
+               ("runs: NEES mean in its 95 % band / first output TRACKING",
+                ("nees_consistent_runs", "first_output_tracking_runs"), "{:d}"),
                ("latency p50 / p99 (ms)", ("latency_p50_ms", "latency_p99_ms"), "{:.2f}"))
 
 

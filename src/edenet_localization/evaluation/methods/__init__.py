@@ -50,21 +50,22 @@ def retrieve(method, ws, map_features, query_idx, k=25, chunk=512, progress=None
     """[Q, k] indices into the map's feature rows (best first) and their scores, chunked
     over the queries so a method with wide features (NCC: every value of the window)
     fits in memory. `allowed` (bool per map row, default all) limits the search to those
-    rows (e.g. every run but the query's own)."""
+    rows (e.g. every run but the query's own); only those rows are compared (a two-way map's
+    reversed half costs a one-way query nothing)."""
     allowed = np.ones(len(map_features), bool) if allowed is None else np.asarray(allowed, bool)
-    k = min(k, int(allowed.sum()))
-    similarity = Similarity(map_features)
+    rows = np.flatnonzero(allowed)
+    k = min(k, len(rows))
+    similarity = Similarity(map_features if len(rows) == len(map_features) else map_features[rows])
     top = np.zeros((len(query_idx), k), dtype=np.int64)
     score = np.zeros((len(query_idx), k), dtype=np.float32)
     for s in range(0, len(query_idx), chunk):
         sim = similarity(method.features(ws, query_idx[s:s + chunk]))
         if getattr(method, "absolute", False):  # polarity-blind (ncc_abs)
             sim = np.abs(sim)
-        sim[:, ~allowed] = -np.inf
         part = np.argpartition(-sim, k - 1, axis=1)[:, :k]
         ps = np.take_along_axis(sim, part, axis=1)
         order = np.argsort(-ps, axis=1, kind="stable")
-        top[s:s + chunk] = np.take_along_axis(part, order, axis=1)
+        top[s:s + chunk] = rows[np.take_along_axis(part, order, axis=1)]
         score[s:s + chunk] = np.take_along_axis(ps, order, axis=1)
         if progress:
             progress(min(s + chunk, len(query_idx)))

@@ -89,7 +89,7 @@ std::string Localizer::setInitialPose(double easting, double northing, double ya
   } else {
     sigma = std::hypot(sigma, mounting_.offset());  // the array is somewhere on a circle around the vehicle
   }
-  const std::string refused = filter_.seedAround(array.x, array.y, sigma);
+  const std::string refused = filter_.seedAround(array.x, array.y, sigma, std::isfinite(yaw) ? array.yaw : NAN);
   if (!refused.empty()) return refused;
   since_global_ = 0;
   forgetWinner();

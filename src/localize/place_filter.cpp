@@ -205,7 +205,7 @@ void PlaceFilter::applyPrior(double easting, double northing, double sigma_m, do
   normalize();
 }
 
-std::string PlaceFilter::seedAround(double easting, double northing, double sigma_m) {
+std::string PlaceFilter::seedAround(double easting, double northing, double sigma_m, double yaw) {
   std::ostringstream why;
   why << std::fixed << std::setprecision(2) << "initial pose (" << easting << ", " << northing << ") sigma "
       << sigma_m << " m: ";
@@ -219,13 +219,19 @@ std::string PlaceFilter::seedAround(double easting, double northing, double sigm
   std::vector<uint32_t> entries;
   std::vector<double> weights;
   double nearest2 = INFINITY;
-  for (uint32_t i = 0; i < map.size(); ++i) {
-    const double dx = map.easting[i] - easting, dy = map.northing[i] - northing;
-    const double d2 = dx * dx + dy * dy;
-    nearest2 = std::min(nearest2, d2);
-    if (d2 > r2) continue;
-    entries.push_back(i);
-    weights.push_back(std::exp(-d2 / two_s2));
+  // With a yaw, the entries heading its way first; none near (a one-way map driven the
+  // other way, a careless arrow): all of them, and the evidence decides.
+  for (const bool directed : {std::isfinite(yaw), false}) {
+    for (uint32_t i = 0; i < map.size(); ++i) {
+      if (directed && std::isfinite(map.heading[i]) && std::cos(map.heading[i] - yaw) < 0.0) continue;
+      const double dx = map.easting[i] - easting, dy = map.northing[i] - northing;
+      const double d2 = dx * dx + dy * dy;
+      nearest2 = std::min(nearest2, d2);
+      if (d2 > r2) continue;
+      entries.push_back(i);
+      weights.push_back(std::exp(-d2 / two_s2));
+    }
+    if (!entries.empty() || !std::isfinite(yaw)) break;
   }
   if (entries.empty()) {
     why << "no map entry within " << std::setprecision(0) << kSeedSigmas << " sigma (" << std::setprecision(2)

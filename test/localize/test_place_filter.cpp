@@ -405,3 +405,41 @@ TEST(PlaceFilter, WrongSeedIsCorrectedByTheEvidence) {
   ASSERT_GE(recovered_after, 0) << "never found the true place";
   EXPECT_LE(recovered_after, 15);
 }
+
+TEST(PlaceFilter, SeedWithAYawTakesTheRunDrivenThatWay) {
+  // A road mapped both ways (build_map --both-directions): run 0 heads east, run 1 is the
+  // same places heading west. A pose with a yaw seeds only the run driven that way; without
+  // one, both; a yaw neither run has (north) falls back to both.
+  DescriptorMap m;
+  m.dim = 1;
+  m.meta.runs = {"east", "east reversed"};
+  const float d = 0;
+  for (int i = 0; i <= 100; ++i) m.add(&d, 300000.0 + i, 4700000.0, 0.0f, 0, i);
+  for (int i = 0; i <= 100; ++i) m.add(&d, 300100.0 - i, 4700000.0, static_cast<float>(M_PI), 1, i);
+  MapTrack track(m);
+  PlaceFilter filter(track, FilterConfig());
+  const auto runsSeeded = [&](double yaw) {
+    EXPECT_EQ(filter.seedAround(300050.0, 4700000.0, 2.0, yaw), "");
+    std::vector<PlaceFilter::ParticlePose> poses;
+    filter.particlePoses(&poses);
+    int east = 0, west = 0;
+    for (const auto& p : poses) (std::cos(p.heading) > 0 ? east : west)++;
+    return std::make_pair(east, west);
+  };
+  EXPECT_EQ(runsSeeded(0.3), std::make_pair(400, 0));
+  EXPECT_EQ(runsSeeded(M_PI - 0.3), std::make_pair(0, 400));
+  const auto both = runsSeeded(NAN);
+  EXPECT_GT(both.first, 120);
+  EXPECT_GT(both.second, 120);
+  const auto north = runsSeeded(M_PI / 2 + 0.01);  // a hair west of north: the westbound run
+  EXPECT_EQ(north.first, 0);
+  // A one-way map driven against its direction: the seed still lands (on the only run).
+  DescriptorMap one;
+  one.dim = 1;
+  one.meta.runs = {"east"};
+  for (int i = 0; i <= 100; ++i) one.add(&d, 300000.0 + i, 4700000.0, 0.0f, 0, i);
+  MapTrack one_track(one);
+  PlaceFilter one_filter(one_track, FilterConfig());
+  EXPECT_EQ(one_filter.seedAround(300050.0, 4700000.0, 2.0, M_PI), "");
+  EXPECT_TRUE(one_filter.initialized());
+}

@@ -16,6 +16,7 @@
 // and the filter says it is lost instead of confidently tracking the least-bad place.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -106,8 +107,11 @@ class PlaceFilter {
   /// replaced by map places within kSeedSigmas * sigma_m of (easting, northing), drawn
   /// with a Gaussian weight of their distance; the off-map hypothesis starts over as after
   /// reset(), so the evidence still decides. Empty when seeded; otherwise why not (a
-  /// non-finite value, sigma <= 0, no map entry that close), and nothing changed.
-  std::string seedAround(double easting, double northing, double sigma_m);
+  /// non-finite value, sigma <= 0, no map entry that close), and nothing changed. With a
+  /// finite `yaw` (rad) the entries heading within 90 degrees of it (or without a heading)
+  /// are seeded, if any is that close: on a map of both directions the pose says which way
+  /// the vehicle drives.
+  std::string seedAround(double easting, double northing, double sigma_m, double yaw = NAN);
   static constexpr double kSeedSigmas = 3.0;
   /// The current answer (computed on demand: O(particles^2)).
   FilterEstimate estimate() const;

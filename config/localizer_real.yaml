@@ -9,3 +9,20 @@
 crop_end_ns: 100.0     # 100 MHz: echoes of 1-4 m depth arrive 20-100 ns after time zero
 gain_max: 3.0          # the shipped gain curve, capped: deeper than ~40 ns GPR-O holds mostly
                        #   noise that a 100x gain would let dominate every window
+
+# The real-ground weights (config/weights/edenet_real_v1.edenet) run with this overlay too.
+# Chosen on the validation lines (GPR-O 12-14, flagogna 52-59, GPR_SEAL 21-24: never trained
+# on, never test lines; each line localized against the site's other validation lines,
+# training/edenet_real_v2/calibrate.sh). Good matches sit at descriptor distances of 0.22
+# (GPR-O) and 0.51 (flagogna), wrong ones at 0.84-0.91: with the simulator's scales the
+# off-map hypothesis beat every flagogna match (TRACKING 0 %). Outputs within 0.5 m, GPR-O /
+# flagogna / GPR_SEAL: the simulator's scales 0.87 / 0.94 (never TRACKING) / 0.34; these
+# 0.82 / 0.95 / 0.24, TRACKING 50 / 44 / 7 %, every TRACKING output on GPR-O and flagogna
+# within 0.5 m (sigma 0.4 / 0.5: GPR-O 0.77 / 0.61).
+filter_likelihood_sigma: 0.35
+filter_outlier_distance: 1.0
+filter_null_distance: 0.55
+# Survey grids: lines 0.2-0.25 m apart, 11-50 m long; the confidence means "within 0.5 m".
+filter_confidence_radius_m: 0.5
+# Raw -> calibrated confidence, scripts/calibrate_confidence.py --radius 0.5 on those replays.
+filter_confidence_calibration: "0.004:0.032 0.037:0.497 0.078:0.513 0.151:0.513 0.263:0.513 0.384:0.630 0.481:0.810 0.591:0.810 0.732:0.916 0.834:0.916 0.882:0.974 0.917:1.000"

@@ -1,6 +1,6 @@
-"""The committed weights (the default, the cmu sensor's, the two ablations): small, consistent
-with the shipped configuration, trained, and run by the C++ engine (full and incremental) to
-PyTorch's descriptors within 1e-4."""
+"""The committed weights (the default, the cmu sensor's, the two ablations, the real-ground
+ones): small, consistent with the shipped configuration (plus their overlay), trained, and run
+by the C++ engine (full and incremental) to PyTorch's descriptors within 1e-4."""
 import os
 import subprocess
 
@@ -16,9 +16,15 @@ from edenet_localization.defaults import PREPROCESS_KEYS
 from edenet_localization.edenet.weights_io import load_model
 from edenet_localization.edenet.windows import zscore_window
 
-# file -> input channels (grounded: the 11-channel array; cmu: one channel)
+# file -> input channels (grounded: the 11-channel array; cmu, real: one channel)
 COMMITTED = {"edenet_grounded_v1.edenet": 11, "edenet_cmu_v1.edenet": 1,
-             "edenet_grounded_conv_v1.edenet": 11, "edenet_grounded_nodaa_v1.edenet": 11}
+             "edenet_grounded_conv_v1.edenet": 11, "edenet_grounded_nodaa_v1.edenet": 11,
+             "edenet_real_v1.edenet": 1}
+# The overlay a file's preprocessing is the shipped one's plus (none: config/localizer.yaml alone).
+OVERLAY = {"edenet_real_v1.edenet": "localizer_real.yaml"}
+# What training bought, on each file's own validation: an untrained model scores ~0.04 at
+# r@1_3m (simulated worlds); the cmu weights, the real ones' start, scored 0.60 at r@1_0.5m.
+TRAINED = {"edenet_real_v1.edenet": ("r@1_0.5m", 0.8)}
 
 
 def test_every_committed_weights_file_is_checked():
@@ -33,12 +39,16 @@ def test_weights_are_small_trained_and_match_the_shipped_preprocessing(name):
     _, header = load_model(WEIGHTS)
     with open(os.path.join(ROOT, "config", "localizer.yaml")) as f:
         shipped = yaml.safe_load(f)
+    if name in OVERLAY:
+        with open(os.path.join(ROOT, "config", OVERLAY[name])) as f:
+            shipped.update(yaml.safe_load(f))
     for key in PREPROCESS_KEYS:
         assert header["preprocess"][key] == shipped[key], key
     assert header["input_shape"] == [COMMITTED[name], 64, shipped["window_length"]]
     assert header["meta"]["window_spacing_m"] == shipped["window_spacing_m"]
-    # Trained, not just initialised: an untrained model scores ~0.04 on the same validation.
-    assert header["meta"]["val"]["r@1_3m"] > 0.15
+    # Trained, not just initialised.
+    metric, floor = TRAINED.get(name, ("r@1_3m", 0.15))
+    assert header["meta"]["val"][metric] > floor
 
 
 @pytest.mark.parametrize("name", sorted(COMMITTED))

@@ -62,3 +62,29 @@ def test_an_impulseradar_line_counts_its_traces_from_the_header():
     assert os.path.getsize(header[:-1] + "b") == 834 * samples * bytes_per_sample
     positions = real_grids.line_positions(site, 2, header, REAL)
     assert len(positions) == 834 and positions[1] == (site["step_m"], 0.2)  # line 2 at y = 0.2 (k - 1)
+
+
+def test_the_real_weights_localize_a_gpr_o_line_between_its_neighbours(tmp_path):
+    """The shipped real-ground weights with their overlay, end to end on real data: GPR-O
+    validation line 13 (never trained on) localized by localize_bag on a map of lines 12 and
+    14 (0.2 m either side). Measured: 105 outputs, TRACKING 50 %, every TRACKING output within
+    0.5 m of the truth (the overlay's confidence radius), none more than 2 m off."""
+    import csv
+    import subprocess
+    from tools import devel_tool
+    need_real()
+    site = yaml.safe_load(open(SUITE))["sites"]["gpr-o"]
+    bags = real_grids.import_lines("gpr-o", site, [12, 13, 14], REAL, str(tmp_path), os.path.join(ROOT, "build"))
+    weights = os.path.join(ROOT, "config", "weights", "edenet_real_v1.edenet")
+    common = ["--weights", weights, "--overlay", os.path.join(ROOT, "config", "localizer_real.yaml"), "--quiet"]
+    r = subprocess.run([devel_tool("build_map"), "--bag", bags[12], "--bag", bags[14], "--utm-zone", "33N",
+                        "--out", str(tmp_path / "map.h5")] + common, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / "line13.csv"
+    r = subprocess.run([devel_tool("localize_bag"), "--map", str(tmp_path / "map.h5"), "--bag", bags[13],
+                        "--out", str(out)] + common, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.DictReader(open(out)))
+    tracking = [float(x["error_m"]) for x in rows if x["status"] == "tracking"]
+    assert len(rows) > 80 and len(tracking) >= 0.33 * len(rows)
+    assert sum(e <= 0.5 for e in tracking) >= 0.9 * len(tracking) and max(tracking) <= 2.0

@@ -90,3 +90,8 @@ methods:
   - {label: edenet_real, weights: training/edenet_real_v1/edenet_real_v1.edenet, config: real,
      sets: [window_spacing_m=0.05, window_length=100],
      site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+  # The same fine-tuned further with GPR_SEAL's train lines 1-20 added and polarity flips
+  # (docs/edenet.md, "Real grids").
+  - {label: edenet_real_v2, weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real,
+     sets: [window_spacing_m=0.05, window_length=100],
+     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}

@@ -74,7 +74,10 @@ def test_the_real_weights_localize_a_gpr_o_line_between_its_neighbours(tmp_path)
     from tools import devel_tool
     need_real()
     site = yaml.safe_load(open(SUITE))["sites"]["gpr-o"]
-    bags = real_grids.import_lines("gpr-o", site, [12, 13, 14], REAL, str(tmp_path), os.path.join(ROOT, "build"))
+    # The build folder of the devel space the test runs in (<build>-devel beside <build>).
+    devel = os.path.dirname(os.path.dirname(os.path.dirname(devel_tool("import_gpr"))))
+    build = devel[:-len("-devel")] if devel.endswith("-devel") else os.path.join(ROOT, "build")
+    bags = real_grids.import_lines("gpr-o", site, [12, 13, 14], REAL, str(tmp_path), build)
     weights = os.path.join(ROOT, "config", "weights", "edenet_real_v1.edenet")
     common = ["--weights", weights, "--overlay", os.path.join(ROOT, "config", "localizer_real.yaml"), "--quiet"]
     r = subprocess.run([devel_tool("build_map"), "--bag", bags[12], "--bag", bags[14], "--utm-zone", "33N",

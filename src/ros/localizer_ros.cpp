@@ -18,6 +18,10 @@ constexpr double kStampFarFromNowS = 10.0;
 // A missing mounting transform is looked up again this often (a tf lookup per sweep at
 // 126 Hz would cost more than the sweep).
 constexpr double kMountLookupPeriodS = 1.0;
+// The first sweep of a new array frame waits this long (wall) for its static transform: the
+// tf listener's thread may not have handled a /tf_static published a moment before the
+// first sweep (a bag replay's latched one). 0.5 s of sweeps fits the subscriber's queue.
+constexpr double kMountFirstWaitS = 0.5;
 
 std::unique_ptr<edenet::Localizer> makeLocalizer(const edenet::LocalizerConfig& params, std::string* weights_id) {
   edenet::LocalizerModel model = edenet::loadLocalizerModel(params);
@@ -86,7 +90,12 @@ void LocalizerRos::updateMounting(const std::string& frame) {
   const bool new_frame = frame != mount_frame_;
   mount_frame_ = frame;
   edenet::Mounting m;
-  const std::string why = lookupMounting(tf_buffer_, params_.output.base_frame, frame, &m);
+  std::string why = lookupMounting(tf_buffer_, params_.output.base_frame, frame, &m);
+  for (const double until = ros::WallTime::now().toSec() + kMountFirstWaitS;
+       new_frame && !why.empty() && ros::WallTime::now().toSec() < until;) {
+    ros::WallDuration(0.005).sleep();
+    why = lookupMounting(tf_buffer_, params_.output.base_frame, frame, &m);
+  }
   mount_known_ = why.empty();
   mount_missing_ = !mount_known_;
   if (!mount_known_) {

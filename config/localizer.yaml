@@ -50,6 +50,11 @@ filter_evidence_length_m: 1.0     # travel (m) that makes one independent observ
                                    #   likelihood is tempered by moved / this (windows overlap)
 filter_null_distance: 0.32         # off-map hypothesis: as likely as a match this far; the
                                    #   filter only trusts places that match better (0 = none)
+filter_null_alternative_weight: 0.0  # off-map distance = (1 - w) null_distance + w x the best
+                                   #   retrieval farther than the radius below from the leading
+                                   #   place: 0 = the fixed distance; 0.5 trades tracking for
+                                   #   fewer false fixes (docs/localizer.md)
+filter_null_alternative_radius_m: 10.0
 filter_null_transition: 0.05       # per observation: chance of driving onto / off the map
 filter_motion_noise: 0.05          # 1-sigma odometry scale error (fraction of distance)
 filter_motion_noise_floor_m: 0.02  # 1-sigma diffusion per update (m)

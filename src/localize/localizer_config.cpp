@@ -25,6 +25,8 @@ FilterConfig readFilterConfig(ParamReader& p) {
   c.outlier_distance = p.get("filter_outlier_distance", c.outlier_distance);
   c.evidence_length_m = p.get("filter_evidence_length_m", c.evidence_length_m);
   c.null_distance = p.get("filter_null_distance", c.null_distance);
+  c.null_alternative_weight = p.get("filter_null_alternative_weight", c.null_alternative_weight);
+  c.null_alternative_radius_m = p.get("filter_null_alternative_radius_m", c.null_alternative_radius_m);
   c.null_transition = p.get("filter_null_transition", c.null_transition);
   c.motion_noise = p.get("filter_motion_noise", c.motion_noise);
   c.motion_noise_floor_m = p.get("filter_motion_noise_floor_m", c.motion_noise_floor_m);

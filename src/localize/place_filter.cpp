@@ -20,6 +20,10 @@ std::string FilterConfig::validate() const {
   if (!(outlier_distance > 0)) return bad("filter_outlier_distance", outlier_distance, "must be > 0");
   if (!(evidence_length_m > 0)) return bad("filter_evidence_length_m", evidence_length_m, "must be > 0");
   if (!(null_distance >= 0)) return bad("filter_null_distance", null_distance, "must be >= 0 (0: no off-map hypothesis)");
+  if (!(null_alternative_weight >= 0 && null_alternative_weight <= 1))
+    return bad("filter_null_alternative_weight", null_alternative_weight, "must be in [0, 1]");
+  if (!(null_alternative_radius_m > 0))
+    return bad("filter_null_alternative_radius_m", null_alternative_radius_m, "must be > 0");
   if (!(null_transition >= 0 && null_transition < 0.5))
     return bad("filter_null_transition", null_transition, "must be in [0, 0.5)");
   if (!(motion_noise >= 0 && motion_noise < 1)) return bad("filter_motion_noise", motion_noise, "must be in [0, 1)");
@@ -167,6 +171,30 @@ void PlaceFilter::resampleIfDegenerate() {
   particles_.swap(out);
 }
 
+double PlaceFilter::nullSquaredDistance(const std::vector<Neighbor>& retrieved) const {
+  const double fixed = config_.null_distance;
+  const double w = config_.null_alternative_weight;
+  if (w <= 0 || particles_.empty() || retrieved.empty()) return fixed * fixed;
+  // The leading place (the heaviest particle) and the best retrieval away from it: off the
+  // map, the place the filter follows matches no better than somewhere else does.
+  const Particle* lead = &particles_[0];
+  for (const Particle& p : particles_) {
+    if (p.weight > lead->weight) lead = &p;
+  }
+  double x = 0.0, y = 0.0;
+  track_.positionAt(lead->run, lead->arc, &x, &y);
+  const DescriptorMap& map = track_.map();
+  double alternative = retrieved.back().distance;  // every retrieval near the lead: farther ones are worse
+  for (const Neighbor& n : retrieved) {  // best first
+    if (std::hypot(map.easting[n.index] - x, map.northing[n.index] - y) > config_.null_alternative_radius_m) {
+      alternative = n.distance;
+      break;
+    }
+  }
+  const double d = (1.0 - w) * fixed + w * alternative;
+  return d * d;
+}
+
 void PlaceFilter::update(const float* query, const std::vector<Neighbor>& retrieved, double evidence) {
   if (particles_.empty()) {
     // First evidence: every particle starts at a retrieval.
@@ -178,12 +206,13 @@ void PlaceFilter::update(const float* query, const std::vector<Neighbor>& retrie
   if (particles_.empty()) return;
   if (config_.null_distance > 0) {
     // Transition first (the vehicle may have driven onto or off the mapped road), then
-    // the off-map hypothesis is weighed like a match at null_distance.
+    // the off-map hypothesis is weighed like a match at null_distance (blended with the
+    // best alternative's distance by null_alternative_weight).
     const double a = config_.null_transition * evidence;
     const double moved = null_weight_ * (1.0 - a) + (1.0 - null_weight_) * a;
     const double scale = (1.0 - moved) / std::max(1e-12, 1.0 - null_weight_);
     for (Particle& p : particles_) p.weight *= scale;
-    null_weight_ = moved * matchLikelihood(config_.null_distance * config_.null_distance, evidence);
+    null_weight_ = moved * matchLikelihood(nullSquaredDistance(retrieved), evidence);
   }
   for (Particle& p : particles_) p.weight *= likelihood(query, p, evidence);
   normalize();

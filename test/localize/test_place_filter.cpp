@@ -191,6 +191,51 @@ TEST(PlaceFilter, GroundTheMapNeverSawIsReportedLost) {
   EXPECT_TRUE(plain.initialized());
 }
 
+TEST(PlaceFilter, OffTheMapIsSeenAgainstTheGroundElsewhereWithoutAHandSetDistance) {
+  // The fixed off-map distance (0.32) fits one noise level: a noisier sensor's true
+  // matches are farther than that, and the filter calls the mapped road off the map. With
+  // the off-map distance taken from the best retrieval away from the leading place, a
+  // place must match better than the ground elsewhere does, at any noise: the mapped road
+  // is tracked, and a road the map never drove whose every window looks like some mapped
+  // place, a different one each metre (the unmapped lane's look-alikes), is off the map.
+  Scene scene;
+  FilterConfig fixed;
+  FilterConfig alternative;
+  alternative.null_alternative_weight = 1.0;
+  std::mt19937 places(11);
+  std::uniform_real_distribution<double> anywhere(0.0, kLength);
+  std::vector<double> jumble;
+  for (int i = 0; i < 40; ++i) jumble.push_back(anywhere(places));
+  const auto drive = [&](const FilterConfig& c, bool on_map, double noise) {
+    PlaceFilter f(*scene.track, c);
+    std::mt19937 rng(5);
+    FilterEstimate e;
+    for (int i = 0; i < 40; ++i) {
+      f.predict(1.0);
+      const std::vector<float> q = scene.field.at(on_map ? 300.0 + i : jumble[i], noise, &rng);
+      std::vector<Neighbor> nn;
+      scene.index->knn(q.data(), 10, &nn);
+      f.update(q.data(), nn);
+      e = f.estimate();
+    }
+    return e;
+  };
+  for (double noise : {0.35, 0.5, 0.7}) {
+    const FilterEstimate on = drive(alternative, true, noise), off = drive(alternative, false, noise);
+    EXPECT_EQ(on.status, FilterStatus::kTracking) << "noise " << noise << " confidence " << on.confidence;
+    EXPECT_LT(errorTo(scene, on, 339.0), 1.5) << "noise " << noise;
+    EXPECT_LT(on.off_map, 0.1) << "noise " << noise;
+    EXPECT_EQ(off.status, FilterStatus::kLost) << "noise " << noise << " confidence " << off.confidence;
+    EXPECT_GT(off.off_map, 0.9) << "noise " << noise;
+  }
+  // The fixed distance: right at the noise it was set for, the mapped road lost at 0.5.
+  EXPECT_EQ(drive(fixed, true, 0.35).status, FilterStatus::kTracking);
+  EXPECT_EQ(drive(fixed, false, 0.35).status, FilterStatus::kLost);
+  const FilterEstimate noisy = drive(fixed, true, 0.5);
+  EXPECT_EQ(noisy.status, FilterStatus::kLost);
+  EXPECT_GT(noisy.off_map, 0.5);
+}
+
 TEST(PlaceFilter, EvidenceTemperingSlowsConvergence) {
   // The same single window weighed as a full observation and as 1/20 of one: tempered,
   // the posterior stays broader (lower confidence) after one update.
@@ -258,6 +303,14 @@ TEST(PlaceFilter, EntriesNearCoverTheHypotheses) {
 }
 
 TEST(FilterConfig, ValidateNamesTheParameter) {
+  {
+    FilterConfig c;
+    c.null_alternative_weight = 1.5;
+    EXPECT_NE(c.validate().find("filter_null_alternative_weight = 1.5"), std::string::npos) << c.validate();
+    c.null_alternative_weight = 0.5;
+    c.null_alternative_radius_m = 0.0;
+    EXPECT_NE(c.validate().find("filter_null_alternative_radius_m = 0"), std::string::npos) << c.validate();
+  }
   FilterConfig c;
   EXPECT_EQ(c.validate(), "");
   c.particles = 3;

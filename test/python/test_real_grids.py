@@ -91,3 +91,16 @@ def test_the_real_weights_localize_a_gpr_o_line_between_its_neighbours(tmp_path)
     tracking = [float(x["error_m"]) for x in rows if x["status"] == "tracking"]
     assert len(rows) > 80 and len(tracking) >= 0.33 * len(rows)
     assert sum(e <= 0.5 for e in tracking) >= 0.9 * len(tracking) and max(tracking) <= 2.0
+
+
+def test_a_leave_one_site_out_row_takes_each_sites_own_weights():
+    rows = {r["label"]: r for r in yaml.safe_load(open(SUITE))["methods"]}
+    loso = rows["edenet_loso"]
+    for site in ("gpr-o", "gpr-seal", "flagogna"):
+        assert real_grids.runs_on(loso, site)
+        assert real_grids.row_weights(loso, site).endswith(f"edenet_real_without_{site}.edenet")
+    assert not real_grids.runs_on(loso, "another-site")
+    # a row with one file (or none) runs on every site with it
+    assert real_grids.runs_on(rows["edenet_cmu"], "another-site")
+    assert real_grids.row_weights(rows["edenet_cmu"], "gpr-o") == "config/weights/edenet_cmu_v1.edenet"
+    assert real_grids.row_weights(rows["ncc"], "gpr-o") is None

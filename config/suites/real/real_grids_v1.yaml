@@ -95,3 +95,13 @@ methods:
   - {label: edenet_real_v2, weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real,
      sets: [window_spacing_m=0.05, window_length=100],
      site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+  # Leave-one-site-out: a user with a new site has no training lines from it. Each site's
+  # column comes from weights fine-tuned (from the cmu weights) on the train lines of the
+  # two other sites only, validated on their validation lines (docs/edenet.md, "Real
+  # grids"); `weights` names one file per site. Skipped while a file is absent.
+  - {label: edenet_loso, config: real,
+     weights: {gpr-o: training/edenet_real_loso/edenet_real_without_gpr-o.edenet,
+               gpr-seal: training/edenet_real_loso/edenet_real_without_gpr-seal.edenet,
+               flagogna: training/edenet_real_loso/edenet_real_without_flagogna.edenet},
+     sets: [window_spacing_m=0.05, window_length=100],
+     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}

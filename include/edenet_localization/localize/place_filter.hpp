@@ -44,6 +44,12 @@ struct FilterConfig {
   double outlier_distance = 0.75;     ///< matches worse than this all count the same
   double evidence_length_m = 1.0;     ///< travel that makes one independent observation
   double null_distance = 0.32;        ///< off-map hypothesis: likelihood of a match this far; 0 = none
+  /// The off-map hypothesis' distance is (1 - w) null_distance + w d_alt, d_alt the best
+  /// retrieval more than null_alternative_radius_m from the leading place (or the k-th
+  /// retrieval's when all are near it): a place must match better than the ground
+  /// elsewhere does, not only better than a fixed distance. 0: the fixed distance alone.
+  double null_alternative_weight = 0.0;
+  double null_alternative_radius_m = 10.0;
   double null_transition = 0.05;      ///< per observation: chance of driving onto / off the map
   double motion_noise = 0.05;         ///< 1-sigma odometry scale error (fraction of distance)
   double motion_noise_floor_m = 0.02; ///< 1-sigma diffusion per prediction
@@ -141,6 +147,8 @@ class PlaceFilter {
   };
   double likelihood(const float* query, const Particle& p, double evidence) const;
   double matchLikelihood(double squared_distance, double evidence) const;
+  /// The off-map hypothesis' squared match distance for this update (FilterConfig).
+  double nullSquaredDistance(const std::vector<Neighbor>& retrieved) const;
   void inject(const std::vector<Neighbor>& retrieved, double weight, size_t count);
   void normalize();
   void resampleIfDegenerate();

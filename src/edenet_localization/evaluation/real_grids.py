@@ -179,6 +179,18 @@ def _reference(name, lines, radius):
             "output": r.stdout.strip()} if m else {"error": (r.stderr or r.stdout)[-500:]}
 
 
+def runs_on(row, site):
+    """A row with one weights file per site (leave-one-site-out) runs only on those sites."""
+    return not isinstance(row.get("weights"), dict) or site in row["weights"]
+
+
+def row_weights(row, site):
+    """The weights file of a row on a site: its `weights`, or that site's entry when the row
+    names one file per site; None for a method without weights."""
+    weights = row.get("weights")
+    return weights.get(site) if isinstance(weights, dict) else weights
+
+
 def main(argv=None):
     a = parse(argv)
     with open(a.suite) as f:
@@ -209,7 +221,9 @@ def main(argv=None):
             yaml.safe_dump(groups(name, site, bags, a.subset, data_dir), f)
         for row in rows:
             label = row["label"]
-            weights = row.get("weights")
+            if not runs_on(row, name):
+                continue
+            weights = row_weights(row, name)
             if weights and not os.path.exists(os.path.join(ROOT, weights)):
                 results["skipped"].append(f"{label}: {weights} does not exist")
                 continue

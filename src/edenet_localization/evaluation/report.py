@@ -16,6 +16,7 @@ LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)", "edenet":
           "edenet_nodaa": "EDENet, no DAA (3600 steps)",
           "edenet_cmu": "EDENet, cmu weights (simulated 500 MHz)", "edenet_real": "EDENet, trained on real lines",
           "edenet_real_v2": "EDENet, trained on real lines incl. GPR_SEAL, polarity flips",
+          "edenet_loso": "EDENet, leave-one-site-out (trained on the two other sites)",
           "ncc_refwin": "NCC, the reference's windows", "ncc_abs": "NCC, polarity-blind (abs r)"}
 
 

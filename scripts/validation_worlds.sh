@@ -1,0 +1,50 @@
+#!/bin/bash
+# The localizer on the validation worlds (301-304): the worlds every filter setting and
+# every candidate's scales were chosen on; make eval's test worlds are never used for a
+# choice. Per world a 600 m sunny map run (RTK) and 450 m queries on the mapped stretch:
+# sunny 0.3 m off the map's lane, rainy, snowy, and a lane 3.5 m over that the map never
+# drove (multilane; the reverse drive is for retrieval, eval_retrieval.py). Simulates each
+# world once into DIR, builds its map with WEIGHTS (once per weights file and MAP_ARGS),
+# replays every query with localize_bag and scores each condition over the four worlds
+# (score_replay.py: per run, then pooled).
+#
+#   scripts/validation_worlds.sh DIR WEIGHTS TAG [localize_bag options, e.g. --set key=value]
+#   MAP_ARGS="--overlay FILE" scripts/validation_worlds.sh ...   # options for build_map too
+#
+# Replays land in DIR/replays/TAG/<world>_<condition>.csv, summaries in DIR/replays/TAG.json.
+set -euo pipefail
+[ $# -ge 3 ] || { sed -n 2,14p "$0"; exit 2; }
+DIR=$1; W=$(realpath "$2"); TAG=$3; shift 3
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+E=$ROOT/build/devel/env.sh; T=$ROOT/build/devel/lib/edenet_localization
+[ -f "$W" ] || { echo "validation_worlds: weights $W: no such file" >&2; exit 1; }
+WORLDS=${WORLDS:-301 302 303 304}
+CONDITIONS="sunny rainy snowy multilane"
+MAP_KEY=$(echo "$(sha256sum "$W" | cut -c1-16) ${MAP_ARGS:-}" | sha256sum | cut -c1-12)
+OUT=$DIR/replays/$TAG; mkdir -p "$OUT"
+for WORLD in $WORLDS; do
+  D=$DIR/w$WORLD; mkdir -p "$D"
+  S="$E $T/gpr_simulate --world-seed $WORLD --route-length 1000 --quiet"
+  # gpr_simulate writes each bag atomically: an interrupted run leaves no half bag to reuse
+  [ -f "$D/map.bag" ] || $S --run-seed 1 --condition sunny --lane-offset 0 --speed 8 --gps rtk --start 100 --length 600 --out "$D/map.bag"
+  [ -f "$D/sunny.bag" ] || $S --run-seed 2 --gps consumer --condition sunny --lane-offset 0.3 --speed 10 --start 150 --length 450 --out "$D/sunny.bag"
+  [ -f "$D/rainy.bag" ] || $S --run-seed 3 --gps consumer --condition rainy --lane-offset 0.2 --speed 8 --start 150 --length 450 --out "$D/rainy.bag"
+  [ -f "$D/snowy.bag" ] || $S --run-seed 4 --gps consumer --condition snowy --lane-offset -0.2 --speed 7 --start 150 --length 450 --out "$D/snowy.bag"
+  [ -f "$D/multilane.bag" ] || $S --run-seed 5 --gps consumer --condition sunny --lane-offset 3.5 --speed 9 --start 150 --length 450 --out "$D/multilane.bag"
+  [ -f "$D/reverse.bag" ] || $S --run-seed 6 --gps consumer --condition sunny --lane-offset 0.3 --speed 10 --start 150 --length 450 --reverse --out "$D/reverse.bag"
+  MAP=$D/map_$MAP_KEY.h5
+  # shellcheck disable=SC2086  # MAP_ARGS is a list of options
+  [ -f "$MAP" ] || $E $T/build_map --bag "$D/map.bag" --weights "$W" ${MAP_ARGS:-} --out "$MAP" --utm-zone 19N --quiet
+  PIDS=""
+  for Q in $CONDITIONS; do
+    $E $T/localize_bag --map "$MAP" --weights "$W" ${MAP_ARGS:-} --bag "$D/$Q.bag" --out "$OUT/${WORLD}_$Q.csv" \
+      --quiet "$@" > "$OUT/${WORLD}_$Q.log" 2>&1 &
+    PIDS="$PIDS $!"
+  done
+  for P in $PIDS; do wait "$P" || { echo "validation_worlds: a replay of world $WORLD failed (logs: $OUT/${WORLD}_*.log)" >&2; exit 1; }; done
+done
+for Q in $CONDITIONS; do
+  echo "=== $Q (worlds $WORLDS)"
+  $E /usr/bin/python3 "$ROOT/scripts/score_replay.py" $(for WORLD in $WORLDS; do echo "$OUT/${WORLD}_$Q.csv"; done) \
+    --json "$OUT/$Q.json" | sed -n '/^== pooled/,$p'
+done

@@ -190,6 +190,14 @@ def main(argv=None):
         model.load_state_dict(saved["model"])
         opt.load_state_dict(saved["opt"])
         state = saved["state"]
+        # Adam's saved state carries the old learning rate; --lr on a resume must win (to anneal
+        # a run: resume it with a lower --lr), not be silently replaced by the checkpoint's.
+        before = {g["lr"] for g in opt.param_groups}
+        for g in opt.param_groups:
+            g["lr"] = a.lr
+        if before != {a.lr}:
+            print(f"resumed at step {state['step']} with --lr {a.lr:g} (the checkpoint's: "
+                  f"{', '.join(f'{v:g}' for v in sorted(before))})", flush=True)
     print(f"train: {len(train)} windows in {len(train.files)} runs of {len(train.worlds)} worlds, "
           f"{len(anchors)} with a cross-run positive within {a.pos_radius} m; "
           f"val: {len(map_idx)} map / {len(query_idx)} query windows; model {origin} {cfg.to_dict()}", flush=True)

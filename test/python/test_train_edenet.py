@@ -174,3 +174,25 @@ def test_polarity_flip_negates_the_window_and_is_off_by_default():
     flips = [np.sign(np.sum(augment(w, np.random.default_rng(s), strength=0.0, flip_polarity=0.5) * w))
              for s in range(200)]
     assert 70 < sum(f < 0 for f in flips) < 130
+
+
+def test_a_resume_takes_the_new_learning_rate(tmp_path):
+    """Resuming with a lower --lr anneals the run: the optimizer runs at it (the checkpoint's
+    Adam state would otherwise bring back the old one) and says so."""
+    files = survey_windows(tmp_path, "world_5", ("a", "b"))
+    weights = str(tmp_path / "model.edenet")
+
+    def train(epochs, lr, *extra):
+        r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "train_edenet.py"),
+                            "--train", *files, "--val-map", files[0], "--val-query", files[1], "--out", weights,
+                            "--epochs", str(epochs), "--steps-per-epoch", "2", "--batch", "4", "--negatives", "1",
+                            "--pool", "40", "--stride", "0.25", "--threads", "1", "--lr", str(lr), *extra],
+                           capture_output=True, text=True, timeout=600)
+        assert r.returncode == 0, r.stderr[-2000:]
+        return r.stdout
+    train(1, 1e-3)
+    out = train(2, 1e-4, "--resume")
+    assert "resumed at step 2 with --lr 0.0001 (the checkpoint's: 0.001)" in out, out
+    saved = torch.load(weights + ".ckpt")
+    assert saved["state"]["step"] == 4 and saved["state"]["epoch"] == 2
+    assert [g["lr"] for g in saved["opt"]["param_groups"]] == [1e-4]

@@ -8,6 +8,8 @@ Definitions:
 - confident: confidence >= the threshold (the comparison the filter's TRACKING rule makes);
 - correct: within correct_m of the truth (2 m: what the calibrated confidence claims);
 - confident false fix: a confident output with a position more than false_fix_m off;
+- false TRACKING: a TRACKING output more than false_fix_m off, whatever its confidence
+  (what a consumer that trusts the status alone would take);
 - errors "while tracking" are over the outputs with status TRACKING and a truth;
 - NEES (normalised estimation error squared) of a TRACKING output: its x/y error against
   the covariance it was published with, error^2 / max(stddev_m^2, 0.01) (the node publishes
@@ -126,6 +128,7 @@ def summarize(cols, confident=CONFIDENT, false_fix_m=FALSE_FIX_M, correct_m=CORR
     scored = np.isfinite(err) & np.isfinite(conf)
     is_confident = scored & (conf >= confident)
     false_fix = is_confident & (err > false_fix_m)
+    false_tracking = tracking & np.isfinite(err) & (err > false_fix_m)
     first = np.flatnonzero(tracking)
     lat = cols["latency_ms"][np.isfinite(cols["latency_ms"])]
     out = {
@@ -142,6 +145,8 @@ def summarize(cols, confident=CONFIDENT, false_fix_m=FALSE_FIX_M, correct_m=CORR
         "confidence_threshold": confident, "false_fix_m": false_fix_m,
         "confident_false_fixes": int(false_fix.sum()),
         "confident_false_fix_rate": float(false_fix.sum() / n) if n else 0.0,
+        "false_tracking": int(false_tracking.sum()),
+        "false_tracking_rate": float(false_tracking.sum() / n) if n else 0.0,
         "calibration_correct_m": correct_m,
         "correct_when_confident": float((err[is_confident] <= correct_m).mean()) if is_confident.any() else None,
         "latency_p50_ms": percentile(lat, 50), "latency_p99_ms": percentile(lat, 99),
@@ -150,6 +155,48 @@ def summarize(cols, confident=CONFIDENT, false_fix_m=FALSE_FIX_M, correct_m=CORR
     out.update(nees(cols))
     out.update(kidnap(cols, confident, correct_m, truth))
     return out
+
+
+def pooled_ece(rs):
+    """The expected calibration error of every output of the runs together (their bins merged)."""
+    bins = {}
+    for r in rs:
+        for b in r.get("calibration") or []:
+            k = tuple(b["bin"])
+            n, conf, hit = bins.get(k, (0, 0.0, 0.0))
+            bins[k] = (n + b["count"], conf + b["count"] * b["mean_confidence"], hit + b["count"] * b["fraction_within_m"])
+    total = sum(n for n, _, _ in bins.values())
+    return sum(abs(hit - conf) for n, conf, hit in bins.values()) / total if total else None
+
+
+def pool(rs):
+    """Several runs' summaries (summarize()) as one: output-weighted fraction localized and
+    false-fix rates, the calibration error of all outputs together, x/y NEES over every
+    tracked output; percentiles, time to first fix and latency do not pool, so the worst
+    run's value is reported, and beside every pooled figure its worst run (worst_*)."""
+    def worst(key, pick=max):
+        return pick((r[key] for r in rs if r.get(key) is not None), default=None)
+
+    def tracked_mean(key):
+        return sum(r[key] * r["nees_outputs"] for r in rs if r.get("nees_outputs")) / tracked if tracked else None
+    n = max(sum(r["outputs"] for r in rs), 1)
+    tracked = sum(r.get("nees_outputs", 0) for r in rs)
+    return {"outputs": n, "query_runs": len(rs),
+            "fraction_localized": sum(r["fraction_localized"] * r["outputs"] for r in rs) / n,
+            "confident_false_fixes": sum(r["confident_false_fixes"] for r in rs),
+            "confident_false_fix_rate": sum(r["confident_false_fixes"] for r in rs) / n,
+            "false_tracking_rate": sum(r.get("false_tracking", 0) for r in rs) / n,
+            "expected_calibration_error": pooled_ece(rs),
+            "nees_mean": tracked_mean("nees_mean"), "nees_above_p95": tracked_mean("nees_above_p95"),
+            "nees_consistent_runs": sum(bool(r.get("nees_consistent")) for r in rs),
+            "first_output_tracking_runs": sum(r.get("first_status") == TRACKING for r in rs),
+            "worst_fraction_localized": worst("fraction_localized", min),
+            "worst_confident_false_fix_rate": worst("confident_false_fix_rate"),
+            "worst_false_tracking_rate": worst("false_tracking_rate"),
+            "worst_expected_calibration_error": worst("expected_calibration_error"),
+            "worst_nees_mean": worst("nees_mean"),
+            **{k: worst(k) for k in ("error_p50_m", "error_p95_m", "error_p99_m", "time_to_first_fix_s",
+                                     "latency_p50_ms", "latency_p99_ms")}}
 
 
 def calibration(conf, correct, bins=10):
@@ -214,6 +261,8 @@ def report(s):
                  s["confident_false_fix_rate"], s["calibration_correct_m"],
                  m(s["correct_when_confident"], "%.1f", 100.0),
                  m(s["expected_calibration_error"])),
+             "false TRACKING (> %g m off): %d (rate %.3f)" % (
+                 s["false_fix_m"], s.get("false_tracking", 0), s.get("false_tracking_rate", 0.0)),
              "x/y NEES while tracking: mean %s (95 %% band %s), p50 %s, above %.2f %s%% (consistent: 2, band, 5 %%)" % (
                  m(s.get("nees_mean")), "-" if not s.get("nees_band") else "%.2f-%.2f" % tuple(s["nees_band"]),
                  m(s.get("nees_p50")), CHI2_2_P95, m(s.get("nees_above_p95"), "%.1f", 100.0)),
@@ -223,3 +272,22 @@ def report(s):
         lines.append("kidnap: doubted after %s m, re-localized after %s m" % (
             m(s["kidnap_doubt_after_m"], "%.1f"), m(s["kidnap_relocalized_after_m"], "%.1f")))
     return "\n".join(lines)
+
+
+def pool_report(p):
+    """A pooled summary (pool()) as a few lines of text."""
+    def m(v, fmt="%.3f"):
+        return "-" if v is None else fmt % v
+    return "\n".join([
+        "%d outputs of %d runs: TRACKING %.1f%% (worst run %s)" % (
+            p["outputs"], p["query_runs"], 100 * p["fraction_localized"], m(p["worst_fraction_localized"])),
+        "error while tracking, worst run: p50 %s m, p95 %s m, p99 %s m" % (
+            m(p["error_p50_m"], "%.2f"), m(p["error_p95_m"], "%.2f"), m(p["error_p99_m"], "%.2f")),
+        "confident false fixes rate %.3f (worst run %s); false TRACKING rate %.3f (worst run %s)" % (
+            p["confident_false_fix_rate"], m(p["worst_confident_false_fix_rate"]), p["false_tracking_rate"],
+            m(p["worst_false_tracking_rate"])),
+        "expected calibration error %s (worst run %s); x/y NEES while tracking: mean %s, above %.2f %s%%, "
+        "runs in their band %d; runs starting TRACKING %d" % (
+            m(p["expected_calibration_error"]), m(p["worst_expected_calibration_error"]), m(p["nees_mean"], "%.2f"),
+            CHI2_2_P95, m(None if p["nees_above_p95"] is None else 100 * p["nees_above_p95"], "%.1f"),
+            p["nees_consistent_runs"], p["first_output_tracking_runs"])])

@@ -149,6 +149,7 @@ def test_pooled_online_merges_calibration_bins_and_names_the_worst_run():
         return {"world": world, "condition": "sunny/sunny", "outputs": outputs, "fraction_localized": tracking,
                 "confident_false_fixes": 1 if world == "a" else 0,
                 "confident_false_fix_rate": (1 if world == "a" else 0) / outputs,
+                "false_tracking": 2 if world == "b" else 0, "false_tracking_rate": (2 if world == "b" else 0) / outputs,
                 "calibration": [{"bin": [0.9, 1.0], "count": 10, "mean_confidence": 0.95, "fraction_within_m": frac}],
                 "expected_calibration_error": abs(frac - 0.95), "nees_outputs": int(tracking * outputs),
                 "nees_mean": nees_mean, "nees_above_p95": 0.1, "nees_consistent": nees_mean < 3,
@@ -160,6 +161,7 @@ def test_pooled_online_merges_calibration_bins_and_names_the_worst_run():
     assert p["worst_expected_calibration_error"] == pytest.approx(0.10)
     assert p["fraction_localized"] == pytest.approx(0.6) and p["worst_fraction_localized"] == pytest.approx(0.4)
     assert p["confident_false_fix_rate"] == pytest.approx(0.05) and p["worst_confident_false_fix_rate"] == 0.1
+    assert p["false_tracking_rate"] == pytest.approx(0.1) and p["worst_false_tracking_rate"] == 0.2
     assert p["nees_mean"] == pytest.approx((4 * 8.0 + 8 * 2.0) / 12) and p["worst_nees_mean"] == 8.0
     assert p["nees_consistent_runs"] == 1 and p["first_output_tracking_runs"] == 1
     assert p["error_p95_m"] == 2.0

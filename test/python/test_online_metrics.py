@@ -29,6 +29,8 @@ def test_the_threshold_itself_is_confident():
             row(2, "tracking", 1.0, 0.0, 0.5), row(3, "tracking", 3.0, 0.0, 0.9)]
     s = online_metrics.summarize(online_metrics.columns(rows), confident=0.5)
     assert s["confident_false_fixes"] == 1 and s["confident_false_fix_rate"] == 0.25
+    # false TRACKING ignores the confidence: the 6 m TRACKING output only (3 m is within 5 m)
+    assert s["false_tracking"] == 1 and s["false_tracking_rate"] == 0.25
     assert s["correct_when_confident"] == pytest.approx(1 / 3)  # of 6, 1, 3 m only 1 m is within 2 m
     assert s["fraction_localized"] == 0.75 and s["final_status"] == online_metrics.TRACKING
     assert s["final_error_m"] == 3.0
@@ -36,6 +38,7 @@ def test_the_threshold_itself_is_confident():
     assert not s["kidnap"]
     none = online_metrics.summarize(online_metrics.columns(rows), confident=0.95)
     assert none["confident_false_fixes"] == 0 and none["correct_when_confident"] is None
+    assert none["false_tracking"] == 1
 
 
 def test_kidnap_doubt_and_recovery_are_metres_driven_after_the_jump():
@@ -82,6 +85,31 @@ def test_score_replay_prints_and_writes_the_summary(tmp_path):
                        capture_output=True, text=True)
     assert r.returncode == 1 and "no.csv" in r.stderr
     assert np.isnan(online_metrics.percentile([], 50))
+
+
+def test_score_replay_pools_several_runs(tmp_path):
+    """Two runs: 10 outputs all TRACKING 0.5 m off, and 30 outputs with the last 10 TRACKING
+    8 m off (the first 20 RELOCALIZING). Pooled over 40 outputs: TRACKING 20/40, false
+    TRACKING 10/40 (worst run 10/30); the p95 reported is the worst run's (8 m)."""
+    good = [row(t, "tracking", t + 0.5, float(t), 0.8) for t in range(10)]
+    bad = [row(t, "relocalizing", t + 0.5, float(t), 0.3) for t in range(20)]
+    bad += [row(t, "tracking", t + 8.0, float(t), 0.3) for t in range(20, 30)]
+    paths = [str(tmp_path / "good.csv"), str(tmp_path / "bad.csv")]
+    online_metrics.write_csv(paths[0], good)
+    online_metrics.write_csv(paths[1], bad)
+    out = str(tmp_path / "pooled.json")
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "score_replay.py"), *paths, "--json", out],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "== pooled" in r.stdout and "40 outputs of 2 runs: TRACKING 50.0%" in r.stdout
+    s = json.load(open(out))
+    assert set(s["runs"]) == set(paths)
+    p = s["pooled"]
+    assert p["false_tracking_rate"] == pytest.approx(0.25) and p["worst_false_tracking_rate"] == pytest.approx(1 / 3)
+    assert p["confident_false_fix_rate"] == 0.0 and p["error_p95_m"] == pytest.approx(8.0)
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "score_replay.py"), *paths, "--png",
+                        str(tmp_path / "x.png")], capture_output=True, text=True)
+    assert r.returncode == 2 and "one CSV" in r.stderr
 
 
 def test_a_ground_truth_track_counts_the_travel_without_outputs():

@@ -353,48 +353,10 @@ def run_online(a, groups, specs, progress):
     return rows, series, errors
 
 
-def pooled_ece(rs):
-    """The expected calibration error of every output of the runs together (their bins merged)."""
-    bins = {}
-    for r in rs:
-        for b in r.get("calibration") or []:
-            k = tuple(b["bin"])
-            n, conf, hit = bins.get(k, (0, 0.0, 0.0))
-            bins[k] = (n + b["count"], conf + b["count"] * b["mean_confidence"], hit + b["count"] * b["fraction_within_m"])
-    total = sum(n for n, _, _ in bins.values())
-    return sum(abs(hit - conf) for n, conf, hit in bins.values()) / total if total else None
-
-
 def pooled_online(rows):
-    """Per condition over the worlds: output-weighted fraction localized, false-fix rate,
-    calibration error (of all outputs together) and x/y NEES; percentiles, time to first fix
-    and latency do not pool, so the worst query run's value is reported, and beside every
-    pooled figure its worst run (worst_*)."""
-    def worst(rs, key, pick=max):
-        return pick((r[key] for r in rs if r.get(key) is not None), default=None)
-    out = {}
-    for c in dict.fromkeys(r["condition"] for r in rows):
-        rs = [r for r in rows if r["condition"] == c]
-        n = max(sum(r["outputs"] for r in rs), 1)
-        tracked = sum(r.get("nees_outputs", 0) for r in rs)
-        out[c] = {"outputs": n, "query_runs": len(rs),
-                  "fraction_localized": sum(r["fraction_localized"] * r["outputs"] for r in rs) / n,
-                  "confident_false_fixes": sum(r["confident_false_fixes"] for r in rs),
-                  "confident_false_fix_rate": sum(r["confident_false_fixes"] for r in rs) / n,
-                  "expected_calibration_error": pooled_ece(rs),
-                  "nees_mean": (sum(r["nees_mean"] * r["nees_outputs"] for r in rs if r.get("nees_outputs"))
-                                / tracked) if tracked else None,
-                  "nees_above_p95": (sum(r["nees_above_p95"] * r["nees_outputs"] for r in rs if r.get("nees_outputs"))
-                                     / tracked) if tracked else None,
-                  "nees_consistent_runs": sum(bool(r.get("nees_consistent")) for r in rs),
-                  "first_output_tracking_runs": sum(r.get("first_status") == online_metrics.TRACKING for r in rs),
-                  "worst_fraction_localized": worst(rs, "fraction_localized", min),
-                  "worst_confident_false_fix_rate": worst(rs, "confident_false_fix_rate"),
-                  "worst_expected_calibration_error": worst(rs, "expected_calibration_error"),
-                  "worst_nees_mean": worst(rs, "nees_mean"),
-                  **{k: worst(rs, k) for k in ("error_p50_m", "error_p95_m", "error_p99_m", "time_to_first_fix_s",
-                                               "latency_p50_ms", "latency_p99_ms")}}
-    return out
+    """Per condition over the worlds: online_metrics.pool of that condition's query runs."""
+    return {c: online_metrics.pool([r for r in rows if r["condition"] == c])
+            for c in dict.fromkeys(r["condition"] for r in rows)}
 
 
 def make_plots(a, keep, online_series, pool_all=False):

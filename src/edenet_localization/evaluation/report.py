@@ -99,6 +99,8 @@ ONLINE_ROWS = (("fraction of outputs TRACKING (all runs / worst run)", ("fractio
                ("time to first fix (s, from the first output)", "time_to_first_fix_s", "{:.1f}"),
                ("confident false fixes (> 5 m), rate (all / worst run)",
                 ("confident_false_fix_rate", "worst_confident_false_fix_rate"), "{:.3f}"),
+               ("TRACKING outputs > 5 m off, rate (all / worst run)",
+                ("false_tracking_rate", "worst_false_tracking_rate"), "{:.3f}"),
                ("expected calibration error (all / worst run)",
                 ("expected_calibration_error", "worst_expected_calibration_error"), "{:.2f}"),
                ("x/y NEES while tracking: mean (all / worst run), fraction > 5.99",

@@ -41,12 +41,14 @@ sites:
     test: [25, 40]
     # Wheel-triggered: the file's own distance is the odometry.
     import: import_gpr --out {out} {input} --positions {positions} --trace-rate 10
-    map_stride_m: 0.037
-    # Chosen on the train lines (NCC R@1 at 0.5 m): 3 m windows (1 / 2 / 3 m: 0.45 / 0.59 /
-    # 0.71 with the overlay); this 300 MHz antenna wants the shipped depth gain back (cap 3x
-    # -> 100x: 0.71 -> 0.84), a 3 m mean-trace removal (0.87) and the crop at 60 ns of its
-    # 110 ns (0.88); dewow off 0.70, gain off 0.55, background 6 m 0.75.
-    sets: [window_spacing_m=0.02, window_length=150, gain_max=100, background_window=150, crop_end_ns=60]
+    map_stride_m: 0.05
+    # Chosen on the train lines (NCC R@1 at 0.5 m): with 3 m windows at 0.02 m (1 / 2 / 3 m:
+    # 0.45 / 0.59 / 0.71 with the overlay) this 300 MHz antenna wants the shipped depth gain
+    # back (cap 3x -> 100x: 0.71 -> 0.84), a 3 m mean-trace removal (0.87) and the crop at 60
+    # ns of its 110 ns (0.88); dewow off 0.70, gain off 0.55, background 6 m 0.75. Longer
+    # windows at 0.05 m then (background 150 columns): 4 / 5 / 6 m 0.94 / 0.97 / 0.98 (3 m
+    # background: 0.92 / 0.96 / 0.96); 5 m, the engine's 100-column window.
+    sets: [window_spacing_m=0.05, window_length=100, gain_max=100, background_window=150, crop_end_ns=60]
   flagogna:
     title: RGPR flagogna (pulseEKKO 100 MHz, 0.25 m lines, 0.25 m step, 3 days)
     file: emanuelhuber_RGPR_develop/flagogna_raw/XLINE{line:03d}.DT1
@@ -79,7 +81,7 @@ methods:
   - {label: ncc, config: real}
   # the same NCC with the reference's windows (2 m GPR-O, 5 m flagogna), to set beside it
   - {label: ncc_refwin, method: ncc, config: real,
-     site_sets: {gpr-o: [window_length=40], flagogna: [window_length=20], gpr-seal: [window_length=100]}}
+     site_sets: {gpr-o: [window_length=40], flagogna: [window_length=20], gpr-seal: [window_length=40]}}
   # |r|: cross-day neighbours on flagogna are polarity-inverted (docs/evaluation.md)
   - {label: ncc_abs, config: real}
   - {label: dec, config: real}
@@ -100,6 +102,20 @@ methods:
   # two other sites only, validated on their validation lines (docs/edenet.md, "Real
   # grids"); `weights` names one file per site. Skipped while a file is absent.
   - {label: edenet_loso, config: real,
+     weights: {gpr-o: training/edenet_real_loso/edenet_real_without_gpr-o.edenet,
+               gpr-seal: training/edenet_real_loso/edenet_real_without_gpr-seal.edenet,
+               flagogna: training/edenet_real_loso/edenet_real_without_flagogna.edenet},
+     sets: [window_spacing_m=0.05, window_length=100],
+     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+  # The real-ground weights' shortlist (their 10 best) ordered again by NCC of the same
+  # windows (evaluation.methods.rerank; evaluate.py's LABEL+ncc). Evaluation only: the
+  # localizer does not re-rank yet (its map stores no windows). Measured on the train lines
+  # with the leave-one-site-out weights (docs/evaluation.md, "Re-ranking").
+  - {label: edenet_real_v2_rerank, method: edenet_real_v2_rerank+ncc,
+     weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real,
+     sets: [window_spacing_m=0.05, window_length=100],
+     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+  - {label: edenet_loso_rerank, method: edenet_loso_rerank+ncc, config: real,
      weights: {gpr-o: training/edenet_real_loso/edenet_real_without_gpr-o.edenet,
                gpr-seal: training/edenet_real_loso/edenet_real_without_gpr-seal.edenet,
                flagogna: training/edenet_real_loso/edenet_real_without_flagogna.edenet},

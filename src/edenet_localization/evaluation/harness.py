@@ -28,7 +28,7 @@ from edenet_localization.defaults import default_weights, localizer_config, pack
 from edenet_localization.edenet.training_data import WindowSet, run_name
 
 from . import data, metrics, online, plots, report
-from .methods import make, retrieve
+from .methods import make, reranking, retrieve
 from .report import key as key_of
 from ..atomic import atomic_path
 
@@ -58,6 +58,8 @@ def parse(argv=None):
     p.add_argument("--stride", type=float, default=0.5, help="m between map windows [0.5]")
     p.add_argument("--query-stride", type=float, default=1.0, help="m between evaluated query windows [1]")
     p.add_argument("--top", type=int, default=25, help="recall@N curves up to this N")
+    p.add_argument("--rerank-shortlist", type=int, default=10,
+                   help="LABEL+ncc / LABEL+ncc_shift methods: how many of LABEL's best are ordered again [10]")
     p.add_argument("--cache", default=os.path.expanduser("~/.cache/edenet/eval_windows"), help="window exports")
     p.add_argument("--build", default=os.path.join(package_root(), "build"))
     p.add_argument("--config", default=localizer_config())
@@ -134,6 +136,8 @@ def method_specs(a):
             specs.append((name, name, None))
         elif name in weights:
             specs.append((name, "edenet", weights[name]))
+        elif reranking(name) and reranking(name)[0] in weights:  # its shortlist re-ranked
+            specs.append((name, "edenet+" + reranking(name)[1], weights[reranking(name)[0]]))
         else:
             raise SystemExit(f"method {name!r}: not ncc/dec and no --weights {name}=FILE")
     return specs
@@ -166,8 +170,9 @@ def window_digest(wf):
 
 def cache_key(a, label, weights, digests):
     """Identity of one method's retrievals for one query run: method, weights content,
-    window contents (map files + the query file), strides and N."""
-    h = hashlib.sha256(f"{label} {a.stride} {a.query_stride} {a.top} v2;{';'.join(digests)}".encode())
+    window contents (map files + the query file), strides, N and a re-ranking's shortlist."""
+    rerank = f" shortlist {a.rerank_shortlist}" if reranking(label) else ""
+    h = hashlib.sha256(f"{label} {a.stride} {a.query_stride} {a.top}{rerank} v2;{';'.join(digests)}".encode())
     if weights:
         h.update(open(weights, "rb").read())
     return h.hexdigest()
@@ -230,8 +235,8 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
         chance[r]["lateral_offset_p50_m"] = float(np.median(np.hypot(*(foot - ws.xy[q_idx]).T)))
         chance[r]["_foot"] = foot
     for label, kind, weights in specs:
-        method = make(kind, weights, a.threads)
-        if kind == "edenet":
+        method = make(kind, weights, a.threads, a.rerank_shortlist)
+        if kind.startswith("edenet"):
             method.check_input(ws)
         t0 = time.time()
         fm = None
@@ -248,7 +253,7 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
                 if fm is None:
                     progress(f"{world} {label}: map features ({len(map_idx)} windows)", force=True)
                     fm = method.features(ws, map_idx)
-                top, score = retrieve(method, ws, fm, q_idx, a.top, allowed=allowed[r],
+                top, score = retrieve(method, ws, fm, q_idx, a.top, allowed=allowed[r], map_idx=map_idx,
                                       progress=lambda d, n=len(q_idx), t=f"{world} {label} {name}": progress(t, d, n))
                 retrieval_cache(a, key, (top, score))
             err = metrics.retrieval_errors(ws.xy[q_idx], map_xy, top)

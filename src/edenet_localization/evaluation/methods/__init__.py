@@ -6,8 +6,28 @@ import numpy as np
 import torch
 
 
-def make(name, weights=None, threads=2):
-    """A method by name: ncc | dec | edenet (with a weights file)."""
+RERANKERS = ("ncc", "ncc_shift")  # what may follow a '+': LABEL+ncc re-ranks LABEL's shortlist by NCC
+
+
+def reranking(name):
+    """(first, second) of a re-ranking method's name 'first+second', else None."""
+    first, plus, second = name.rpartition("+")
+    return (first, second) if plus and first and second in RERANKERS else None
+
+
+def make(name, weights=None, threads=2, shortlist=10):
+    """A method by name: ncc | ncc_abs | dec | edenet (with a weights file) | FIRST+ncc,
+    FIRST+ncc_shift (FIRST's `shortlist` best re-ranked by NCC, or NCC searched over small
+    depth and channel shifts)."""
+    pair = reranking(name)
+    if pair:
+        from .rerank import Reranked
+        if pair[1] == "ncc_shift":
+            from .ncc_shift import NCCShift
+            second = NCCShift()
+        else:
+            second = make(pair[1])
+        return Reranked(make(pair[0], weights, threads), second, shortlist, name)
     if name == "ncc":
         from .ncc import NCC
         return NCC()
@@ -46,12 +66,18 @@ class Similarity:
         return out[0, :, :, 0].numpy()
 
 
-def retrieve(method, ws, map_features, query_idx, k=25, chunk=512, progress=None, allowed=None):
+def retrieve(method, ws, map_features, query_idx, k=25, chunk=512, progress=None, allowed=None, map_idx=None):
     """[Q, k] indices into the map's feature rows (best first) and their scores, chunked
     over the queries so a method with wide features (NCC: every value of the window)
     fits in memory. `allowed` (bool per map row, default all) limits the search to those
     rows (e.g. every run but the query's own); only those rows are compared (a two-way map's
-    reversed half costs a one-way query nothing)."""
+    reversed half costs a one-way query nothing). A re-ranking method (rerank.Reranked)
+    orders its first `shortlist` again by its second method's similarity (scores then are
+    the second's for those, the first's below); it needs `map_idx`, the window of each map
+    row."""
+    rescore = getattr(method, "rescore", None)
+    if rescore is not None and map_idx is None:
+        raise ValueError(f"{method.name}: re-ranking needs the map rows' windows (map_idx)")
     allowed = np.ones(len(map_features), bool) if allowed is None else np.asarray(allowed, bool)
     rows = np.flatnonzero(allowed)
     k = min(k, len(rows))
@@ -67,6 +93,13 @@ def retrieve(method, ws, map_features, query_idx, k=25, chunk=512, progress=None
         order = np.argsort(-ps, axis=1, kind="stable")
         top[s:s + chunk] = rows[np.take_along_axis(part, order, axis=1)]
         score[s:s + chunk] = np.take_along_axis(ps, order, axis=1)
+        if rescore is not None:
+            n = min(method.shortlist, k)
+            t, sc = top[s:s + chunk], score[s:s + chunk]
+            second = rescore(ws, query_idx[s:s + chunk], np.asarray(map_idx)[t[:, :n]])
+            again = np.argsort(-second, axis=1, kind="stable")
+            t[:, :n] = np.take_along_axis(t[:, :n], again, axis=1)
+            sc[:, :n] = np.take_along_axis(second, again, axis=1)
         if progress:
             progress(min(s + chunk, len(query_idx)))
     return top, score

@@ -1,0 +1,53 @@
+"""The re-ranked shortlist (evaluation.methods.rerank): the first method's best candidates
+ordered again by the second's similarity, the rest of the list left in the first's order,
+and the candidates looked up as windows through map_idx."""
+import numpy as np
+import pytest
+
+from edenet_localization.evaluation.methods import make, retrieve
+from edenet_localization.evaluation.methods.rerank import Reranked
+
+
+class Table:
+    """A method whose features are rows of a table, by window index."""
+
+    def __init__(self, rows, name):
+        self.rows, self.name = np.asarray(rows, np.float32), name
+
+    def features(self, ws, idx):
+        return self.rows[np.asarray(idx)]
+
+
+def test_the_shortlist_is_ordered_by_the_second_method():
+    # Windows 0-1 are queries, 10-14 the map (map row i = window 10 + i). The first method
+    # ranks the map 12 > 11 > 10 > 13 > 14 for query 0; the second prefers 10, then 11.
+    first = np.zeros((15, 5), np.float32)
+    first[0] = [1, 0, 0, 0, 0]
+    for w, s in zip((10, 11, 12, 13, 14), (0.7, 0.8, 0.9, 0.5, 0.4)):
+        first[w] = [s, np.sqrt(1 - s * s), 0, 0, 0]
+    second = np.zeros((15, 3), np.float32)
+    second[0] = [1, 0, 0]
+    for w, s in zip((10, 11, 12, 13, 14), (0.95, 0.6, 0.1, 0.99, 0.99)):
+        second[w] = [s, np.sqrt(1 - s * s), 0]
+    first[1], second[1] = first[0], second[0]
+    map_idx = np.arange(10, 15)
+    fm = first[map_idx]
+    plain, _ = retrieve(Table(first, "a"), None, fm, np.array([0, 1]), k=5)
+    assert plain[0].tolist() == [2, 1, 0, 3, 4]
+    method = Reranked(Table(first, "a"), Table(second, "b"), shortlist=3)
+    top, score = retrieve(method, None, fm, np.array([0, 1]), k=5, map_idx=map_idx)
+    # 13 and 14 match the second best of all but lie outside the first's shortlist of 3
+    assert top[0].tolist() == [0, 1, 2, 3, 4] and top[1].tolist() == top[0].tolist()
+    assert score[0, :3] == pytest.approx([0.95, 0.6, 0.1]) and score[0, 3:] == pytest.approx([0.5, 0.4])
+    one, _ = retrieve(Reranked(Table(first, "a"), Table(second, "b"), shortlist=1), None, fm,
+                      np.array([0]), k=5, map_idx=map_idx)
+    assert one[0].tolist() == plain[0].tolist()
+    with pytest.raises(ValueError, match="map_idx"):
+        retrieve(method, None, fm, np.array([0]), k=5)
+
+
+def test_make_builds_a_reranked_edenet_and_refuses_an_empty_shortlist():
+    with pytest.raises(ValueError, match="weights"):
+        make("edenet+ncc")  # the EDENet half still needs its weights
+    with pytest.raises(ValueError, match="shortlist 0"):
+        Reranked(Table([[1.0]], "a"), Table([[1.0]], "b"), shortlist=0)

@@ -51,3 +51,29 @@ def test_make_builds_a_reranked_edenet_and_refuses_an_empty_shortlist():
         make("edenet+ncc")  # the EDENet half still needs its weights
     with pytest.raises(ValueError, match="shortlist 0"):
         Reranked(Table([[1.0]], "a"), Table([[1.0]], "b"), shortlist=0)
+
+
+class Windows:
+    """The one call of a WindowSet the shift search makes: batch(indices) -> [N, C, D, L]."""
+
+    def __init__(self, windows):
+        self.windows = np.asarray(windows, np.float32)
+
+    def batch(self, idx):
+        return self.windows[np.asarray(idx)]
+
+
+def test_the_shift_search_finds_a_window_moved_in_depth_and_across_channels():
+    from edenet_localization.evaluation.methods.ncc_shift import NCCShift
+    rng = np.random.default_rng(3)
+    ground = rng.normal(size=(5, 40, 30)).astype(np.float32)
+    query = ground[1:4, 3:35]                  # channels 1-3, rows 3-34
+    same_place = ground[0:3, 1:33]             # the same ground 1 channel and 2 rows over
+    elsewhere = rng.normal(size=query.shape).astype(np.float32)
+    ws = Windows([query, same_place, elsewhere])
+    s = NCCShift(depth=2, channels=1).pairwise(ws, np.array([0]), np.array([[1, 2]]))
+    assert s[0, 0] == pytest.approx(1.0, abs=1e-5) and s[0, 1] < 0.3
+    unshifted = NCCShift(depth=0, channels=0).pairwise(ws, np.array([0]), np.array([[1, 2]]))
+    assert unshifted[0, 0] < 0.3  # bin against bin, the moved ground does not correlate
+    short = NCCShift(depth=1, channels=1).pairwise(ws, np.array([0]), np.array([[1]]))
+    assert short[0, 0] < 0.3      # the search must reach the 2-row move

@@ -47,6 +47,11 @@ def test_the_shortlist_is_ordered_by_the_second_method():
 
 
 def test_make_builds_a_reranked_edenet_and_refuses_an_empty_shortlist():
+    from edenet_localization.evaluation.methods import reranking
+    assert reranking("edenet_real_v2_dec+dec") == ("edenet_real_v2_dec", "dec")
+    assert reranking("edenet+ncc_shift") == ("edenet", "ncc_shift")
+    assert reranking("edenet+unknown") is None and reranking("edenet") is None and reranking("+dec") is None
+    assert make("ncc+dec").shortlist == 10 and make("ncc+dec", shortlist=3).second.name == "dec"
     with pytest.raises(ValueError, match="weights"):
         make("edenet+ncc")  # the EDENet half still needs its weights
     with pytest.raises(ValueError, match="shortlist 0"):

@@ -107,15 +107,16 @@ methods:
                flagogna: training/edenet_real_loso/edenet_real_without_flagogna.edenet},
      sets: [window_spacing_m=0.05, window_length=100],
      site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
-  # The real-ground weights' shortlist (their 10 best) ordered again by NCC of the same
-  # windows (evaluation.methods.rerank; evaluate.py's LABEL+ncc). Evaluation only: the
-  # localizer does not re-rank yet (its map stores no windows). Measured on the train lines
-  # with the leave-one-site-out weights (docs/evaluation.md, "Re-ranking").
-  - {label: edenet_real_v2_rerank, method: edenet_real_v2_rerank+ncc,
+  # The real-ground weights' shortlist (their 10 best) ordered again by DEC's similarity
+  # (evaluation.methods.rerank; evaluate.py's LABEL+dec). Evaluation only: the localizer
+  # does not re-rank yet. DEC rather than NCC was chosen on the train lines with the
+  # leave-one-site-out weights and on the simulator's validation worlds (docs/evaluation.md,
+  # "Re-ranking the shortlist").
+  - {label: edenet_real_v2_dec, method: edenet_real_v2_dec+dec,
      weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real,
      sets: [window_spacing_m=0.05, window_length=100],
      site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
-  - {label: edenet_loso_rerank, method: edenet_loso_rerank+ncc, config: real,
+  - {label: edenet_loso_dec, method: edenet_loso_dec+dec, config: real,
      weights: {gpr-o: training/edenet_real_loso/edenet_real_without_gpr-o.edenet,
                gpr-seal: training/edenet_real_loso/edenet_real_without_gpr-seal.edenet,
                flagogna: training/edenet_real_loso/edenet_real_without_flagogna.edenet},

@@ -59,7 +59,7 @@ def parse(argv=None):
     p.add_argument("--query-stride", type=float, default=1.0, help="m between evaluated query windows [1]")
     p.add_argument("--top", type=int, default=25, help="recall@N curves up to this N")
     p.add_argument("--rerank-shortlist", type=int, default=10,
-                   help="LABEL+ncc / LABEL+ncc_shift methods: how many of LABEL's best are ordered again [10]")
+                   help="LABEL+dec / LABEL+ncc / LABEL+ncc_shift methods: how many of LABEL's best are ordered again [10]")
     p.add_argument("--cache", default=os.path.expanduser("~/.cache/edenet/eval_windows"), help="window exports")
     p.add_argument("--build", default=os.path.join(package_root(), "build"))
     p.add_argument("--config", default=localizer_config())

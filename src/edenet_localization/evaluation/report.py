@@ -18,8 +18,8 @@ LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)", "edenet":
           "edenet_real_v2": "EDENet, trained on real lines incl. GPR_SEAL, polarity flips",
           "edenet_loso": "EDENet, leave-one-site-out (trained on the two other sites)",
           "ncc_refwin": "NCC, the reference's windows", "ncc_abs": "NCC, polarity-blind (abs r)",
-          "edenet_real_v2_rerank": "the real-lines EDENet's 10 best re-ranked by NCC (evaluation only)",
-          "edenet_loso_rerank": "leave-one-site-out EDENet's 10 best re-ranked by NCC (evaluation only)"}
+          "edenet_real_v2_dec": "the real-lines EDENet's 10 best re-ranked by DEC (evaluation only)",
+          "edenet_loso_dec": "leave-one-site-out EDENet's 10 best re-ranked by DEC (evaluation only)"}
 
 
 def pool(rows, keys):

@@ -6,7 +6,7 @@ import numpy as np
 import torch
 
 
-RERANKERS = ("ncc", "ncc_shift")  # what may follow a '+': LABEL+ncc re-ranks LABEL's shortlist by NCC
+RERANKERS = ("ncc", "ncc_shift", "dec")  # what may follow a "+": LABEL+dec re-ranks LABEL's shortlist by DEC
 
 
 def reranking(name):
@@ -16,9 +16,9 @@ def reranking(name):
 
 
 def make(name, weights=None, threads=2, shortlist=10):
-    """A method by name: ncc | ncc_abs | dec | edenet (with a weights file) | FIRST+ncc,
-    FIRST+ncc_shift (FIRST's `shortlist` best re-ranked by NCC, or NCC searched over small
-    depth and channel shifts)."""
+    """A method by name: ncc | ncc_abs | dec | edenet (with a weights file) | FIRST+dec,
+    FIRST+ncc, FIRST+ncc_shift (FIRST's `shortlist` best re-ranked by DEC, NCC, or NCC
+    searched over small depth and channel shifts)."""
     pair = reranking(name)
     if pair:
         from .rerank import Reranked

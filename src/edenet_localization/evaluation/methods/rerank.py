@@ -1,9 +1,11 @@
 """A shortlist re-ranked: the first method (a descriptor) retrieves its best `shortlist` map
-windows, the second (raw NCC) orders those again by its own similarity. The descriptor makes
-the search cheap (a k-d tree over 256 numbers per place); the correlation of the full
-windows, too costly over a whole map, is affordable over a few candidates and keeps what a
-descriptor compressed away (measured on real grids: NCC on the very windows EDENet sees
-finds GPR_SEAL's neighbours far more often than the descriptor; docs/evaluation.md)."""
+windows, the second (DEC's energy curves, or raw NCC) orders those again by its own
+similarity. The descriptor makes the search cheap (a k-d tree over 256 numbers per place);
+the second, too costly or too weak over a whole map, is affordable over a few candidates
+and keeps what the descriptor compressed away (measured on real grids: NCC on the very
+windows EDENet sees finds GPR_SEAL's neighbours far more often than the descriptor; DEC
+re-ranks without losing rain or another day's lines; docs/evaluation.md, "Re-ranking the
+shortlist")."""
 import numpy as np
 
 

@@ -132,12 +132,13 @@ def method_specs(a):
     weights.setdefault("edenet", default_weights())
     specs = []
     for name in [m for m in a.methods.split(",") if m]:
+        first, second = reranking(name) or (None, None)
         if name in ("ncc", "ncc_abs", "dec"):
             specs.append((name, name, None))
         elif name in weights:
             specs.append((name, "edenet", weights[name]))
-        elif reranking(name) and reranking(name)[0] in weights:  # its shortlist re-ranked
-            specs.append((name, "edenet+" + reranking(name)[1], weights[reranking(name)[0]]))
+        elif first in weights:  # an EDENet label's shortlist re-ranked by `second`
+            specs.append((name, "edenet+" + second, weights[first]))
         else:
             raise SystemExit(f"method {name!r}: not ncc/dec and no --weights {name}=FILE")
     return specs

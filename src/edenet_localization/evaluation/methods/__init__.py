@@ -22,12 +22,10 @@ def make(name, weights=None, threads=2, shortlist=10):
     pair = reranking(name)
     if pair:
         from .rerank import Reranked
-        if pair[1] == "ncc_shift":
-            from .ncc_shift import NCCShift
-            second = NCCShift()
-        else:
-            second = make(pair[1])
-        return Reranked(make(pair[0], weights, threads), second, shortlist, name)
+        return Reranked(make(pair[0], weights, threads), make(pair[1]), shortlist, name)
+    if name == "ncc_shift":  # pairwise only (rerank.Reranked): no features for a whole-map search
+        from .ncc_shift import NCCShift
+        return NCCShift()
     if name == "ncc":
         from .ncc import NCC
         return NCC()

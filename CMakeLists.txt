@@ -238,7 +238,7 @@ if(CATKIN_ENABLE_TESTING)
     OUTPUT ${TEST_DATA}/map.h5 ${TEST_DATA}/query_rainy.bag ${TEST_DATA}/kidnap.bag
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/make_test_data.sh ${CATKIN_DEVEL_PREFIX} ${TEST_DATA}
     DEPENDS gpr_simulate build_map test/rostest/make_test_data.sh scripts/splice_bags.py
-            config/localizer.yaml config/weights/edenet_grounded_v1.edenet
+            config/localizer.yaml config/weights/edenet_grounded_v2.edenet
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     COMMENT "Simulating the localizer rostests' map and query bags")
   add_custom_target(localizer_test_data DEPENDS ${TEST_DATA}/map.h5 ${TEST_DATA}/query_rainy.bag ${TEST_DATA}/kidnap.bag)

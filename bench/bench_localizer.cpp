@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
     const edenet::FlatYaml yaml = edenet::FlatYaml::load(std::string(EDENET_SOURCE_DIR) + "/config/localizer.yaml");
     edenet::ParamReader params(yaml);
     edenet::LocalizerConfig config = edenet::readLocalizerConfig(params);
-    config.weights = std::string(EDENET_SOURCE_DIR) + "/config/weights/edenet_grounded_v1.edenet";
+    config.weights = std::string(EDENET_SOURCE_DIR) + "/config/weights/edenet_grounded_v2.edenet";
     config.map = map_path;
     const edenet::LocalizerModel model = edenet::loadLocalizerModel(config);
     const edenet::offline::SurveyBag bag(bag_path, edenet::offline::SurveyTopics{}, {model.map.meta.utm_zone, model.map.meta.northern});

@@ -36,7 +36,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-constexpr int kDim = 256;  // descriptor_dim of config/weights/edenet_grounded_v1.edenet
+constexpr int kDim = 256;  // descriptor_dim of config/weights/edenet_grounded_v2.edenet
 constexpr int kRuns = 4;
 constexpr double kSweepRateHz = 126.0;
 
@@ -228,7 +228,7 @@ void benchPipeline(const Options& o) {
   }
   const auto t0 = Clock::now();
   const int rc = sh(std::string(EDENET_BUILD_MAP) + " --bag " + bag + " --weights " + src +
-                    "/config/weights/edenet_grounded_v1.edenet --config " + src +
+                    "/config/weights/edenet_grounded_v2.edenet --config " + src +
                     "/config/localizer.yaml --set window_spacing_m=0.05 --utm-zone 19N --quiet --out " + dir +
                     "/map.h5 > " + log + " 2>&1");
   const double s = since(t0);

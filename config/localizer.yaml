@@ -30,7 +30,7 @@ window_max_gap_s: 0.5        # longer silence between sweeps empties the window
 window_max_distance_jump_m: 2.0  # larger travelled-distance step empties the window
 
 # --- Model and map (the launch file sets both; checked against each other at start) ---
-weights: "package://edenet_localization/config/weights/edenet_grounded_v1.edenet"  # EDENet weights:
+weights: "package://edenet_localization/config/weights/edenet_grounded_v2.edenet"  # EDENet weights:
                              #   package://<pkg>/<path> (resolved by ROS) or a file path
 map: ""                      # map file from build_map (launch arg `map`, required)
 
@@ -43,17 +43,21 @@ search_global_interval: 20   # tracking: every n-th window searches the whole ma
 search_checks: 0             # FLANN leaves visited per whole-map query; 0 = as stored in the map
 
 # --- Place filter (src/localize/place_filter.cpp): particles on the map's runs ---------
+# The three descriptor-distance scales belong to the weights: the default weights' right
+# matches sit 1.37x farther apart than grounded_v1's (validation worlds 301-304), so their
+# values are v1's x 1.37 (config/localizer_grounded_v1.yaml restores v1's; docs/localizer.md).
 filter_particles: 400
-filter_likelihood_sigma: 0.25      # descriptor-distance scale of a good match
-filter_outlier_distance: 0.75      # matches worse than this carry no information (floor)
+filter_likelihood_sigma: 0.34      # descriptor-distance scale of a good match
+filter_outlier_distance: 1.03      # matches worse than this carry no information (floor)
 filter_evidence_length_m: 1.0     # travel (m) that makes one independent observation: the
                                    #   likelihood is tempered by moved / this (windows overlap)
-filter_null_distance: 0.32         # off-map hypothesis: as likely as a match this far; the
+filter_null_distance: 0.49         # off-map hypothesis: as likely as a match this far; the
                                    #   filter only trusts places that match better (0 = none)
-filter_null_alternative_weight: 0.0  # off-map distance = (1 - w) null_distance + w x the best
+filter_null_alternative_weight: 0.5  # off-map distance = (1 - w) null_distance + w x the best
                                    #   retrieval farther than the radius below from the leading
                                    #   place: 0 = the fixed distance; 0.5 trades tracking for
-                                   #   fewer false fixes (docs/localizer.md)
+                                   #   fewer false fixes (chosen on validation worlds:
+                                   #   unmapped-lane false TRACKING 7.8 -> 3.9 %, docs/localizer.md)
 filter_null_alternative_radius_m: 10.0
 filter_null_transition: 0.05       # per observation: chance of driving onto / off the map
 filter_motion_noise: 0.05          # 1-sigma odometry scale error (fraction of distance)
@@ -63,11 +67,14 @@ filter_injection_weight: 0.1       # their weight, relative to the mean weight
 filter_cluster_radius_m: 3.0       # particles this close form one place
 filter_confidence_radius_m: 2.0    # raw confidence = posterior mass this close to the estimate
 # Raw -> calibrated confidence (the probability of being within 2 m), "raw:calibrated"
-# knots fitted by scripts/calibrate_confidence.py on replays of simulator worlds 5 and 7
-# (rainy, snowy, lane offset, multi-lane queries against a sunny map; docs/localizer.md,
-# "Decisions the paper does not make"). The default weights make the raw value over-confident. '' = raw.
-filter_confidence_calibration: "0.021:0.012 0.048:0.154 0.084:0.176 0.143:0.314 0.259:0.427 0.431:0.587 0.594:0.616 0.702:0.623 0.783:0.661 0.837:0.689 0.876:0.770 0.910:0.822"
-filter_tracking_confidence: 0.6    # status TRACKING at or above this (calibrated) confidence
+# knots fitted by scripts/calibrate_confidence.py on the default weights' replays of
+# validation worlds 301-302 (sunny, rainy, snowy, unmapped-lane queries against a sunny map;
+# docs/localizer.md, "Decisions the paper does not make"). The raw value is over-confident on
+# the weather queries, under-confident on clear ones. '' = raw.
+filter_confidence_calibration: "0.030:0.035 0.083:0.170 0.189:0.384 0.353:0.536 0.527:0.690 0.647:0.785 0.726:0.801 0.776:0.814 0.815:0.903 0.845:0.938 0.869:0.947 0.901:0.995"
+filter_tracking_confidence: 0.67   # status TRACKING at or above this (calibrated) confidence:
+                                   #   raw 0.5, the trade of tracking against false fixes
+                                   #   measured on the validation worlds (docs/localizer.md)
 filter_lost_confidence: 0.3        # status LOST below (RELOCALIZING in between)
 filter_verify_length_m: 3.0        # TRACKING only after the winning place held over this much
                                    #   travel, moving as the odometry says (RELOCALIZING before);

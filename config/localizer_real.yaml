@@ -26,3 +26,7 @@ filter_null_distance: 0.55
 filter_confidence_radius_m: 0.5
 # Raw -> calibrated confidence, scripts/calibrate_confidence.py --radius 0.5 on those replays.
 filter_confidence_calibration: "0.004:0.032 0.037:0.497 0.078:0.513 0.151:0.513 0.263:0.513 0.384:0.630 0.481:0.810 0.591:0.810 0.732:0.916 0.834:0.916 0.882:0.974 0.917:1.000"
+# The off-map hypothesis keeps its fixed distance and TRACKING its threshold (these weights
+# were measured with them).
+filter_null_alternative_weight: 0.0
+filter_tracking_confidence: 0.6

@@ -3,7 +3,9 @@
 # every candidate's scales were chosen on; make eval's test worlds are never used for a
 # choice. Per world a 600 m sunny map run (RTK) and 450 m queries on the mapped stretch:
 # sunny 0.3 m off the map's lane, rainy, snowy, and a lane 3.5 m over that the map never
-# drove (multilane; the reverse drive is for retrieval, eval_retrieval.py). Simulates each
+# drove (multilane; the reverse drive is for retrieval, eval_retrieval.py), and two kidnaps
+# spliced from them (splice_bags.py): the sunny drive jumps 100 m ahead after 15 s, the rainy
+# one 240 m back after 35 s (re-localized after how many metres: the pooled kidnap line). Simulates each
 # world once into DIR, builds its map with WEIGHTS (once per weights file and MAP_ARGS),
 # replays every query with localize_bag and scores each condition over the four worlds
 # (score_replay.py: per run, then pooled).
@@ -19,7 +21,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 E=$ROOT/build/devel/env.sh; T=$ROOT/build/devel/lib/edenet_localization
 [ -f "$W" ] || { echo "validation_worlds: weights $W: no such file" >&2; exit 1; }
 WORLDS=${WORLDS:-301 302 303 304}
-CONDITIONS="sunny rainy snowy multilane"
+CONDITIONS="sunny rainy snowy multilane kidnap_sunny kidnap_rainy"
 MAP_KEY=$(echo "$(sha256sum "$W" | cut -c1-16) ${MAP_ARGS:-}" | sha256sum | cut -c1-12)
 OUT=$DIR/replays/$TAG; mkdir -p "$OUT"
 for WORLD in $WORLDS; do
@@ -32,6 +34,9 @@ for WORLD in $WORLDS; do
   [ -f "$D/snowy.bag" ] || $S --run-seed 4 --gps consumer --condition snowy --lane-offset -0.2 --speed 7 --start 150 --length 450 --out "$D/snowy.bag"
   [ -f "$D/multilane.bag" ] || $S --run-seed 5 --gps consumer --condition sunny --lane-offset 3.5 --speed 9 --start 150 --length 450 --out "$D/multilane.bag"
   [ -f "$D/reverse.bag" ] || $S --run-seed 6 --gps consumer --condition sunny --lane-offset 0.3 --speed 10 --start 150 --length 450 --reverse --out "$D/reverse.bag"
+  SPLICE="$E /usr/bin/python3 $ROOT/scripts/splice_bags.py"
+  [ -f "$D/kidnap_sunny.bag" ] || $SPLICE "$D/sunny.bag" "$D/kidnap_sunny.bag" --first 0 15 --second 25 40
+  [ -f "$D/kidnap_rainy.bag" ] || $SPLICE "$D/rainy.bag" "$D/kidnap_rainy.bag" --first 20 35 --second 5 20
   MAP=$D/map_$MAP_KEY.h5
   # shellcheck disable=SC2086  # MAP_ARGS is a list of options
   [ -f "$MAP" ] || $E $T/build_map --bag "$D/map.bag" --weights "$W" ${MAP_ARGS:-} --out "$MAP" --utm-zone 19N --quiet

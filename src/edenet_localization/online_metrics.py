@@ -181,7 +181,7 @@ def pool(rs):
         return sum(r[key] * r["nees_outputs"] for r in rs if r.get("nees_outputs")) / tracked if tracked else None
     n = max(sum(r["outputs"] for r in rs), 1)
     tracked = sum(r.get("nees_outputs", 0) for r in rs)
-    return {"outputs": n, "query_runs": len(rs),
+    return {"outputs": n, "query_runs": len(rs), **pool_kidnaps(rs),
             "fraction_localized": sum(r["fraction_localized"] * r["outputs"] for r in rs) / n,
             "confident_false_fixes": sum(r["confident_false_fixes"] for r in rs),
             "confident_false_fix_rate": sum(r["confident_false_fixes"] for r in rs) / n,
@@ -197,6 +197,21 @@ def pool(rs):
             "worst_nees_mean": worst("nees_mean"),
             **{k: worst(k) for k in ("error_p50_m", "error_p95_m", "error_p99_m", "time_to_first_fix_s",
                                      "latency_p50_ms", "latency_p99_ms")}}
+
+
+def pool_kidnaps(rs):
+    """The kidnapped runs among rs (spliced bags): how many, the median and the worst metres
+    driven until the filter tracked the new place, and how many never did (no key: none)."""
+    kid = [r for r in rs if r.get("kidnap")]
+    if not kid:
+        return {}
+    after = np.array([r["kidnap_relocalized_after_m"] for r in kid], dtype=np.float64)
+    doubt = np.array([r["kidnap_doubt_after_m"] for r in kid], dtype=np.float64)
+    done = after[np.isfinite(after)]
+    return {"kidnap_runs": len(kid), "kidnap_never_relocalized": int(len(kid) - len(done)),
+            "kidnap_relocalized_p50_m": float(np.median(done)) if len(done) else None,
+            "worst_kidnap_relocalized_after_m": float(done.max()) if len(done) else None,
+            "worst_kidnap_doubt_after_m": float(np.nanmax(doubt)) if np.isfinite(doubt).any() else None}
 
 
 def calibration(conf, correct, bins=10):
@@ -290,4 +305,7 @@ def pool_report(p):
         "runs in their band %d; runs starting TRACKING %d" % (
             m(p["expected_calibration_error"]), m(p["worst_expected_calibration_error"]), m(p["nees_mean"], "%.2f"),
             CHI2_2_P95, m(None if p["nees_above_p95"] is None else 100 * p["nees_above_p95"], "%.1f"),
-            p["nees_consistent_runs"], p["first_output_tracking_runs"])])
+            p["nees_consistent_runs"], p["first_output_tracking_runs"])]
+        + (["kidnaps %d: re-localized after p50 %s m, worst %s m (never: %d); doubted after worst %s m" % (
+            p["kidnap_runs"], m(p["kidnap_relocalized_p50_m"], "%.1f"), m(p["worst_kidnap_relocalized_after_m"], "%.1f"),
+            p["kidnap_never_relocalized"], m(p["worst_kidnap_doubt_after_m"], "%.1f"))] if p.get("kidnap_runs") else []))

@@ -300,5 +300,5 @@ TEST(FlatYaml, EveryShippedOverlayAppliesToTheShippedConfig) {
     }) << entry.path();
     ++overlays;
   }
-  EXPECT_GE(overlays, 2);  // localizer_cmu.yaml, localizer_real.yaml
+  EXPECT_GE(overlays, 3);  // localizer_cmu.yaml, localizer_real.yaml, localizer_grounded_v1.yaml
 }

@@ -199,8 +199,12 @@ TEST(PlaceFilter, OffTheMapIsSeenAgainstTheGroundElsewhereWithoutAHandSetDistanc
   // is tracked, and a road the map never drove whose every window looks like some mapped
   // place, a different one each metre (the unmapped lane's look-alikes), is off the map.
   Scene scene;
-  FilterConfig fixed;
-  FilterConfig alternative;
+  FilterConfig fixed;  // the scales this scene's noise levels were chosen for (grounded_v1's)
+  fixed.likelihood_sigma = 0.25;
+  fixed.outlier_distance = 0.75;
+  fixed.null_distance = 0.32;
+  fixed.null_alternative_weight = 0.0;
+  FilterConfig alternative = fixed;
   alternative.null_alternative_weight = 1.0;
   std::mt19937 places(11);
   std::uniform_real_distribution<double> anywhere(0.0, kLength);

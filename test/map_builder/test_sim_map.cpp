@@ -50,7 +50,7 @@ class SimMap : public ::testing::Test {
               0);
     const std::string src = EDENET_SOURCE_DIR;
     const int rc = std::system((std::string(EDENET_BUILD_MAP) + " --bag " + bag + " --weights " + src +
-                                "/config/weights/edenet_grounded_v1.edenet --config " + src +
+                                "/config/weights/edenet_grounded_v2.edenet --config " + src +
                                 "/config/localizer.yaml --set window_spacing_m=0.05 --stride 0.5 --quiet"
                                 " --pose-topic '' --index-type linear --out " + map + " > " + log + " 2>&1")
                                    .c_str());

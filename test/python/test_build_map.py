@@ -24,7 +24,7 @@ from tools import devel_tool
 
 from edenet_localization.edenet.weights_io import load_model, write_weights
 
-WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_v1.edenet")
+WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_v2.edenet")
 CONFIG = os.path.join(ROOT, "config", "localizer.yaml")
 
 

@@ -17,11 +17,11 @@ from edenet_localization.edenet.weights_io import load_model
 from edenet_localization.edenet.windows import zscore_window
 
 # file -> input channels (grounded: the 11-channel array; cmu, real: one channel)
-COMMITTED = {"edenet_grounded_v1.edenet": 11, "edenet_cmu_v1.edenet": 1,
+COMMITTED = {"edenet_grounded_v2.edenet": 11, "edenet_grounded_v1.edenet": 11, "edenet_cmu_v1.edenet": 1,
              "edenet_grounded_conv_v1.edenet": 11, "edenet_grounded_nodaa_v1.edenet": 11,
              "edenet_real_v1.edenet": 1}
 # The overlay a file's preprocessing is the shipped one's plus (none: config/localizer.yaml alone).
-OVERLAY = {"edenet_real_v1.edenet": "localizer_real.yaml"}
+OVERLAY = {"edenet_real_v1.edenet": "localizer_real.yaml", "edenet_grounded_v1.edenet": "localizer_grounded_v1.yaml"}
 # What training bought, on each file's own validation: an untrained model scores ~0.04 at
 # r@1_3m (simulated worlds); the cmu weights, the real ones' start, scored 0.60 at r@1_0.5m.
 TRAINED = {"edenet_real_v1.edenet": ("r@1_0.5m", 0.8)}

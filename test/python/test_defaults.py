@@ -34,9 +34,9 @@ def test_preprocessing_and_window_defaults_are_the_yamls():
 
 def test_default_weights_resolve_against_the_package_root(tmp_path):
     yml = shipped()
-    assert yml["weights"] == "package://edenet_localization/config/weights/edenet_grounded_v1.edenet"
+    assert yml["weights"] == "package://edenet_localization/config/weights/edenet_grounded_v2.edenet"
     assert defaults.default_weights() == os.path.join(defaults.package_root(), "config", "weights",
-                                                      "edenet_grounded_v1.edenet")
+                                                      "edenet_grounded_v2.edenet")
     assert os.path.isfile(defaults.default_weights())
     own = tmp_path / "own.yaml"
     own.write_text("weights: /data/w.edenet\nremove_dc: false\n")

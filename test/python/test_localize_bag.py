@@ -19,7 +19,7 @@ from edenet_localization.evaluation import nodelet_replay
 from tools import devel_tool
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_v1.edenet")
+WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_v2.edenet")
 OTHER_WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_conv_v1.edenet")
 MAP_MOUNT_X, QUERY_MOUNT_X = 1.0, -1.5  # the array ahead of / behind base_link (m)
 
@@ -133,12 +133,25 @@ def node_and_bag_outputs(survey, name, sets):
             "--quiet", *[a for s in sets for a in ("--set", s)])
     assert r.returncode == 0, r.stderr
     # The stamp to the microsecond (the node's passes through ros::Time's nanoseconds and
-    # may print one microsecond off: compared as numbers, not rounded, which would split
-    # two such stamps at a rounding boundary); every other column as printed.
-    same = ("status", "easting", "northing", "confidence", "stddev_m", "map_entry")
-    node = [(float(row["stamp"]),) + tuple(row[k] for k in same) for row in csv.DictReader(open(node_csv))]
-    bag = [(float(row["stamp"]),) + tuple(row[k] for k in same) for row in csv.DictReader(open(bag_csv))]
-    return node, bag
+    # may print one microsecond off) and the confidence to its last printed digit (the node's
+    # passes through the message's float32, which may round to the other side of a printed
+    # boundary): compared as numbers; every other column as printed.
+    def rows(path):
+        return [(float(row["stamp"]), float(row["confidence"])) + tuple(row[k] for k in PRINTED)
+                for row in csv.DictReader(open(path))]
+    return rows(node_csv), rows(bag_csv)
+
+
+# The columns node_and_bag_outputs keeps as printed, after (stamp, confidence).
+PRINTED = ("status", "easting", "northing", "stddev_m", "map_entry")
+EASTING, NORTHING = 2 + PRINTED.index("easting"), 2 + PRINTED.index("northing")
+
+
+def differing(node, bag):
+    """The rows that are not the same output: stamps more than a microsecond apart,
+    confidences more than one printed digit (1e-4) apart, any other column different."""
+    return [(i, a, b) for i, (a, b) in enumerate(zip(node, bag))
+            if abs(a[0] - b[0]) > 1.5e-6 or abs(a[1] - b[1]) > 1.01e-4 or a[2:] != b[2:]]
 
 
 def test_the_running_nodelet_and_localize_bag_give_the_same_outputs(survey):
@@ -147,7 +160,7 @@ def test_the_running_nodelet_and_localize_bag_give_the_same_outputs(survey):
     every output is the same, row for row."""
     node, bag = node_and_bag_outputs(survey, "plain", [])
     assert len(bag) > 1000 and len(node) == len(bag), (len(node), len(bag))
-    differ = [(i, a, b) for i, (a, b) in enumerate(zip(node, bag)) if abs(a[0] - b[0]) > 1.5e-6 or a[1:] != b[1:]]
+    differ = differing(node, bag)
     assert not differ, differ[0]
 
 
@@ -239,12 +252,13 @@ def test_the_gps_prior_works_in_the_running_node(survey):
     at = {round(b[0], 5): b for b in bag}
     pairs = [(a, at[round(a[0], 5)]) for a in node if round(a[0], 5) in at]
     assert len(pairs) >= 0.9 * len(bag), len(pairs)
-    gap = [((float(a[2]) - float(b[2])) ** 2 + (float(a[3]) - float(b[3])) ** 2) ** 0.5 for a, b in pairs]
+    gap = [((float(a[EASTING]) - float(b[EASTING])) ** 2 + (float(a[NORTHING]) - float(b[NORTHING])) ** 2) ** 0.5
+           for a, b in pairs]
     assert st.median(gap) < 0.05, st.median(gap)
     out = survey / "no_prior.csv"
     r = run("localize_bag", "--map", str(survey / "map.h5"), "--bag", str(survey / "query.bag"), "--out", str(out),
             "--quiet")
     assert r.returncode == 0, r.stderr
     plain = {round(float(row["stamp"]), 5): (row["easting"], row["northing"]) for row in csv.DictReader(open(out))}
-    changed = sum(1 for a in node if round(a[0], 5) in plain and (a[2], a[3]) != plain[round(a[0], 5)])
+    changed = sum(1 for a in node if round(a[0], 5) in plain and (a[EASTING], a[NORTHING]) != plain[round(a[0], 5)])
     assert changed > 0.5 * len(node), changed  # the prior reached the node's filter

@@ -112,6 +112,20 @@ def test_score_replay_pools_several_runs(tmp_path):
     assert r.returncode == 2 and "one CSV" in r.stderr
 
 
+def test_pooled_kidnaps_give_the_median_the_worst_and_the_runs_never_relocalized():
+    # Three kidnapped runs re-localized after 6, 10 and never (doubted after 3, 5, 4 m), one
+    # run without a kidnap: 3 kidnaps, median of the two that did 8 m, worst 10 m, 1 never.
+    def summary(relocalized, doubt):
+        return {"kidnap": True, "kidnap_relocalized_after_m": relocalized, "kidnap_doubt_after_m": doubt}
+    runs = [summary(6.0, 3.0), summary(10.0, 5.0), summary(float("nan"), 4.0), {"kidnap": False}]
+    p = online_metrics.pool_kidnaps(runs)
+    assert p == {"kidnap_runs": 3, "kidnap_never_relocalized": 1, "kidnap_relocalized_p50_m": 8.0,
+                 "worst_kidnap_relocalized_after_m": 10.0, "worst_kidnap_doubt_after_m": 5.0}
+    assert online_metrics.pool_kidnaps([{"kidnap": False}]) == {}
+    never = online_metrics.pool_kidnaps([summary(float("nan"), float("nan"))])
+    assert never["kidnap_relocalized_p50_m"] is None and never["kidnap_never_relocalized"] == 1
+
+
 def test_a_ground_truth_track_counts_the_travel_without_outputs():
     # The truth every 0.5 s at 1 m/s jumps 60 m ahead at t = 10; no output comes until t = 13
     # (a window filling again), and that one is right: 3 m driven after the jump, which only

@@ -14,7 +14,7 @@ mkdir -p "$OUT"
 sim() { "$ENV" "$TOOLS/gpr_simulate" --world-seed 3 --sensor grounded --quiet "$@"; }
 
 sim --run-seed 1 --condition sunny --start 50 --length 300 --out "$OUT/map_sunny.bag"
-"$ENV" "$TOOLS/build_map" --bag "$OUT/map_sunny.bag" --weights "$ROOT/config/weights/edenet_grounded_v1.edenet" \
+"$ENV" "$TOOLS/build_map" --bag "$OUT/map_sunny.bag" --weights "$ROOT/config/weights/edenet_grounded_v2.edenet" \
   --out "$OUT/map.h5" --utm-zone 19N --config "$ROOT/config/localizer.yaml" --quiet
 rm -f "$OUT/map_sunny.bag"  # 70 MB the tests never read
 sim --run-seed 2 --condition rainy --start 100 --length 160 --out "$OUT/query_rainy.bag"

@@ -46,7 +46,7 @@ struct LocalizerConfig {
   GpsPriorConfig gps_prior;
   OutputConfig output;
   /// EDENet weights file; package://<pkg>/<path> is resolved by the ROS layer and the tools.
-  std::string weights = "package://edenet_localization/config/weights/edenet_grounded_v1.edenet";
+  std::string weights = "package://edenet_localization/config/weights/edenet_grounded_v2.edenet";
   std::string map;                        ///< map file from build_map (required by the localizer)
   double expected_rate_hz = 126.0;        ///< input rate diagnostics compare against
   double rate_tolerance = 0.5;            ///< accepted fraction below/above expected_rate_hz

@@ -32,23 +32,23 @@ namespace edenet {
 /// Throws std::invalid_argument naming the fault.
 std::vector<std::pair<double, double>> parseCalibration(const std::string& text);
 
-/// The default weights' calibration, fitted by scripts/calibrate_confidence.py on replays
-/// of simulator worlds 5 and 7 (docs/localizer.md); their raw confidence is over-confident.
+/// The default weights' calibration, fitted by scripts/calibrate_confidence.py on their
+/// replays of validation worlds 301-302 (docs/localizer.md).
 constexpr char kDefaultConfidenceCalibration[] =
-    "0.021:0.012 0.048:0.154 0.084:0.176 0.143:0.314 0.259:0.427 0.431:0.587 0.594:0.616 0.702:0.623 "
-    "0.783:0.661 0.837:0.689 0.876:0.770 0.910:0.822";
+    "0.030:0.035 0.083:0.170 0.189:0.384 0.353:0.536 0.527:0.690 0.647:0.785 0.726:0.801 0.776:0.814 "
+    "0.815:0.903 0.845:0.938 0.869:0.947 0.901:0.995";
 
 struct FilterConfig {
   int particles = 400;
-  double likelihood_sigma = 0.25;     ///< descriptor-distance scale of a match
-  double outlier_distance = 0.75;     ///< matches worse than this all count the same
+  double likelihood_sigma = 0.34;     ///< descriptor-distance scale of a match (the default weights')
+  double outlier_distance = 1.03;     ///< matches worse than this all count the same
   double evidence_length_m = 1.0;     ///< travel that makes one independent observation
-  double null_distance = 0.32;        ///< off-map hypothesis: likelihood of a match this far; 0 = none
+  double null_distance = 0.49;        ///< off-map hypothesis: likelihood of a match this far; 0 = none
   /// The off-map hypothesis' distance is (1 - w) null_distance + w d_alt, d_alt the best
   /// retrieval more than null_alternative_radius_m from the leading place (or the k-th
   /// retrieval's when all are near it): a place must match better than the ground
   /// elsewhere does, not only better than a fixed distance. 0: the fixed distance alone.
-  double null_alternative_weight = 0.0;
+  double null_alternative_weight = 0.5;
   double null_alternative_radius_m = 10.0;
   double null_transition = 0.05;      ///< per observation: chance of driving onto / off the map
   double motion_noise = 0.05;         ///< 1-sigma odometry scale error (fraction of distance)
@@ -60,7 +60,7 @@ struct FilterConfig {
   /// Raw confidence -> calibrated (piecewise linear through (0, 0) and these knots,
   /// flat after the last; scripts/calibrate_confidence.py fits them). Empty: raw.
   std::vector<std::pair<double, double>> calibration = parseCalibration(kDefaultConfidenceCalibration);
-  double tracking_confidence = 0.6;   ///< at or above: TRACKING
+  double tracking_confidence = 0.67;  ///< at or above: TRACKING
   double lost_confidence = 0.3;       ///< below: LOST (between: RELOCALIZING)
   /// TRACKING only once the winning place has held, moving as the odometry says, over this
   /// much travel (Localizer): one window's match cannot tell a place from its look-alikes.

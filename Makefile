@@ -62,8 +62,8 @@ clean:
 # simulates the test worlds of each suite, exports the scan core's windows, runs every method
 # and the online localizer (localize_bag) -> docs/results/<suite>/ (results.json, table.md, PNGs).
 # grounded_v1 runs the default weights (v2), v1 beside them, and both ablations (v1 recipe);
-# its online run is the default weights'. cmu_v1 (one channel) runs the cmu
-# weights with their overlay (config/localizer_cmu.yaml: that model's confidence calibration).
+# its online run is the default weights'. cmu_v1 (one channel) runs the cmu weights (v2, v1
+# beside them) with their overlay (config/localizer_cmu.yaml: that model's scales and calibration).
 .PHONY: eval
 eval: build
 	$(ENV) $(PY) scripts/generate_suite.py config/suites/grounded_v1.yaml --cache ~/.cache/edenet/suites --sets test
@@ -76,8 +76,8 @@ eval: build
 	$(ENV) $(PY) scripts/generate_suite.py config/suites/cmu_v1.yaml --cache ~/.cache/edenet/suites --sets test
 	$(ENV) $(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/cmu_v1 --out docs/results/cmu_v1 \
 	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --utm-zone 19N \
-	  --methods ncc,dec,edenet --weights edenet=config/weights/edenet_cmu_v1.edenet \
-	  --overlay config/localizer_cmu.yaml
+	  --methods ncc,dec,edenet,edenet_v1 --weights edenet=config/weights/edenet_cmu_v2.edenet \
+	  --weights edenet_v1=config/weights/edenet_cmu_v1.edenet --overlay config/localizer_cmu.yaml
 	@echo "== README results table (paste into README.md, Evaluation; test_readme_results.py checks it)"
 	@$(ENV) $(PY) scripts/readme_table.py
 

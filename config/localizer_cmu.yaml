@@ -1,24 +1,24 @@
-# Overlay for the cmu weights (config/weights/edenet_cmu_v1.edenet, one channel): only the
+# Overlay for the cmu weights (config/weights/edenet_cmu_v2.edenet, one channel): only the
 # keys whose values differ from config/localizer.yaml. The preprocessing and the window stay
 # the shipped ones (the weights were trained on them; the localizer checks it at start).
-#   roslaunch edenet_localization localizer.launch map:=... weights:=.../edenet_cmu_v1.edenet \
+#   roslaunch edenet_localization localizer.launch map:=... weights:=.../edenet_cmu_v2.edenet \
 #       overlay:=$(find edenet_localization)/config/localizer_cmu.yaml
 #   localize_bag / build_map / export_windows ... --overlay config/localizer_cmu.yaml
+# The previous cmu weights (edenet_cmu_v1.edenet) have their own: localizer_cmu_v1.yaml.
 
 expected_rate_hz: 20.0             # the Noggin-500-style unit's sweep rate (diagnostics)
 
-# The filter's descriptor-distance scales, x 1.4: on replays of cmu_v1 worlds 2004 and 2005
-# (sunny, rainy, snowy, multi-lane queries against a sunny map), outputs within 2 m of the
-# truth matched at a median descriptor distance of 0.23-0.38 (the grounded weights: 0.17-0.26).
-# With the grounded values the weather queries were within 2 m for 67-84 % of outputs; with
-# these, 92-96 % (docs/evaluation.md, "cmu").
-filter_likelihood_sigma: 0.35
-filter_outlier_distance: 1.05
-filter_null_distance: 0.45
-# Raw -> calibrated confidence knots, scripts/calibrate_confidence.py on those replays
-# (run with the three values above).
-filter_confidence_calibration: "0.031:0.161 0.159:0.558 0.373:0.701 0.541:0.818 0.652:0.897 0.729:0.912 0.783:0.922 0.821:0.922 0.852:0.924 0.879:0.942 0.901:0.942 0.923:0.981"
-# The off-map hypothesis keeps its fixed distance and TRACKING its threshold (these weights
-# were measured with them).
-filter_null_alternative_weight: 0.0
+# The filter's descriptor-distance scales, cmu_v1's x 1.2: on replays of cmu_v1 worlds 2005
+# and 2006 (not trained on; sunny, rainy, snowy, multi-lane, reverse queries against a sunny
+# map), outputs within 2 m of the truth matched at median descriptor distances 1.14-1.30x
+# cmu_v1's (0.30 sunny, 0.46 rainy / snowy / multi-lane; docs/edenet.md, "cmu v2").
+filter_likelihood_sigma: 0.42
+filter_outlier_distance: 1.26
+filter_null_distance: 0.54
+# Raw -> calibrated confidence knots, scripts/calibrate_confidence.py on world 2005's
+# sunny / rainy / snowy / multi-lane replays with the values above (scored on world 2006).
+filter_confidence_calibration: "0.028:0.180 0.066:0.501 0.119:0.731 0.178:0.834 0.244:0.876 0.321:0.904 0.407:0.904 0.507:0.904 0.634:0.904 0.751:0.950 0.822:0.950 0.874:0.972"
+# TRACKING at cmu_v1's threshold; the off-map blend is the shipped one (0.5): against the
+# fixed distance (0.0) it cut world 2006's multi-lane false TRACKING 12.2 -> 8.0 % of outputs
+# and rainy confident false fixes 4.6 -> 3.6 %, for 3 points of rainy TRACKING (0.94 -> 0.91).
 filter_tracking_confidence: 0.6

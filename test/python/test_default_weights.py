@@ -17,7 +17,8 @@ from edenet_localization.edenet.weights_io import load_model
 from edenet_localization.edenet.windows import zscore_window
 
 # file -> input channels (grounded: the 11-channel array; cmu, real: one channel)
-COMMITTED = {"edenet_grounded_v2.edenet": 11, "edenet_grounded_v1.edenet": 11, "edenet_cmu_v1.edenet": 1,
+COMMITTED = {"edenet_grounded_v2.edenet": 11, "edenet_grounded_v1.edenet": 11, "edenet_cmu_v2.edenet": 1,
+             "edenet_cmu_v1.edenet": 1,
              "edenet_grounded_conv_v1.edenet": 11, "edenet_grounded_nodaa_v1.edenet": 11,
              "edenet_real_v1.edenet": 1}
 # The overlay a file's preprocessing is the shipped one's plus (none: config/localizer.yaml alone).

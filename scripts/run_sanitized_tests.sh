@@ -14,4 +14,6 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$ROOT/test/sanitizer/lsan.supp:print_suppressions=0"
 # Debian's nodelet manager: its own (uninstrumented) allocations at exit are not ours.
 export EDENET_LAUNCH_PREFIX="env LD_PRELOAD=$ASAN_LIB:$UBSAN_LIB ASAN_OPTIONS=detect_leaks=0:halt_on_error=1"
+# The rostest checkers scale their keeping-up bounds (test/rostest/localization_checker.py).
+export EDENET_SANITIZED=1
 exec "$ROOT/scripts/run_tests.sh" "$@"

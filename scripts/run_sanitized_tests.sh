@@ -14,6 +14,8 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$ROOT/test/sanitizer/lsan.supp:print_suppressions=0"
 # Debian's nodelet manager: its own (uninstrumented) allocations at exit are not ours.
 export EDENET_LAUNCH_PREFIX="env LD_PRELOAD=$ASAN_LIB:$UBSAN_LIB ASAN_OPTIONS=detect_leaks=0:halt_on_error=1"
-# The rostest checkers scale their keeping-up bounds (test/rostest/localization_checker.py).
-export EDENET_SANITIZED=1
+# The instrumented node handles ~65 sweeps/s where a bag plays 126 (CI's rates replay,
+# sanitized: 67 Hz): the replay rostests play their bags at 0.4x so it keeps up and every
+# bound holds as set (the rate bounds scale with the speed).
+export EDENET_REPLAY_RATE=0.4
 exec "$ROOT/scripts/run_tests.sh" "$@"

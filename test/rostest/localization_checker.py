@@ -3,7 +3,6 @@
 the localizer's output against the bag's ground truth with the same Monitor the demo
 uses (its numbers: edenet_localization.online_metrics), and asserts the tolerances given as
 private parameters."""
-import os
 import unittest
 
 import rospy
@@ -11,12 +10,6 @@ import rostest
 
 from edenet_localization.monitor import Monitor, report
 from edenet_localization.online_metrics import CONFIDENT, TRACKING
-
-# Under a sanitizer (scripts/run_sanitized_tests.sh) the node runs several times slower
-# while the bag still plays in real time: it drops sweeps and restarts windows, so the two
-# bounds that measure keeping up (TRACKING share, output rate) get this factor there; every
-# accuracy bound stays as set.
-KEEPING_UP = 0.75 if os.environ.get("EDENET_SANITIZED") else 1.0
 
 
 class LocalizationChecker(unittest.TestCase):
@@ -28,9 +21,9 @@ class LocalizationChecker(unittest.TestCase):
         rospy.loginfo("localization_checker:\n%s", report(s))
         self.assertGreater(s["outputs"], p("min_outputs", 100), report(s))
         self.assertLessEqual(s["error_p50_m"], p("max_median_error_m", 2.0), report(s))
-        self.assertGreaterEqual(s["fraction_localized"], KEEPING_UP * p("min_tracking_fraction", 0.5), report(s))
+        self.assertGreaterEqual(s["fraction_localized"], p("min_tracking_fraction", 0.5), report(s))
         self.assertLessEqual(s["final_error_m"], p("max_final_error_m", 3.0), report(s))
-        self.assertGreaterEqual(s["output_rate_hz"], KEEPING_UP * p("min_output_rate_hz", 0.0), report(s))
+        self.assertGreaterEqual(s["output_rate_hz"], p("min_output_rate_hz", 0.0), report(s))
         self.assertEqual(s["final_status"], TRACKING, report(s))
         self.assertGreaterEqual(s["correct_when_confident"], p("min_within_2m_when_confident", 0.8), report(s))
         # Honesty guards, where the test sets them: no TRACKING before the evidence exists,

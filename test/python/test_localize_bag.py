@@ -5,6 +5,7 @@ vehicles carry the array off-centre (1 m ahead of base_link when mapping, 1.5 m 
 when localizing, both on /tf_static): the map holds the array's places and the outputs
 are the vehicle's."""
 import csv
+import importlib.util
 import json
 import os
 import re
@@ -12,6 +13,7 @@ import statistics
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 from edenet_localization import online_metrics
@@ -83,6 +85,27 @@ def test_the_csv_is_the_online_metrics_schema_and_scores(survey):
     with open(figure, "rb") as f:  # the demo's picture: a PNG, two panels' worth of pixels
         head = f.read(24)
     assert head[:8] == b"\x89PNG\r\n\x1a\n" and int.from_bytes(head[16:20], "big") > 800, head
+
+
+def test_calibrate_confidence_maps_raw_confidence_as_the_localizer_does(survey):
+    """The knots calibrate_confidence.py scores held-out replays with act as in the filter:
+    with hand-set knots, its mapping of each output's raw confidence is the confidence the
+    localizer published (to the CSV's 4 decimals; the steepest knot segment, slope 4, turns
+    the raw column's rounding into at most 2e-4)."""
+    spec = importlib.util.spec_from_file_location("calibrate_confidence",
+                                                  os.path.join(ROOT, "scripts", "calibrate_confidence.py"))
+    cal = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(cal)
+    knots = [(0.5, 0.3), (0.6, 0.5), (0.75, 0.8), (0.9, 0.95)]
+    out = survey / "calibrated.csv"
+    r = run("localize_bag", "--map", str(survey / "map.h5"), "--weights", WEIGHTS, "--bag", str(survey / "query.bag"),
+            "--out", str(out), "--quiet",
+            "--set", "filter_confidence_calibration=" + " ".join("%g:%g" % k for k in knots))
+    assert r.returncode == 0, r.stderr
+    cols = online_metrics.read_csv(out)
+    raw = cols["raw_confidence"]
+    assert raw.min() < 0.6 and raw.max() > 0.9, "the replay should cross every knot segment"
+    assert np.abs(cal.apply(knots, raw) - cols["confidence"]).max() <= 1.5e-4
 
 
 def test_a_map_from_other_weights_or_no_map_is_refused_and_writes_nothing(survey):

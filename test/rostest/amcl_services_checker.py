@@ -137,7 +137,7 @@ class AmclServices(unittest.TestCase):
         self.assertLess(gap, 0.5, "the window was not kept")
         self.assertLessEqual(len(set(update[2])), k, "the first update after the call is not a re-initialisation")
 
-        self.monitor.wait(idle=4.0, timeout=150.0)
+        self.monitor.wait(idle=rospy.get_param("~idle_s", 4.0), timeout=150.0)
         rospy.sleep(2.0)  # one more diagnostics period
         s = self.monitor.summary()
         rospy.loginfo("amcl_services_checker:\n%s", report(s))

@@ -89,7 +89,7 @@ class FaultReplay(unittest.TestCase):
         rospy.Subscriber("/diagnostics", DiagnosticArray, on_diag)
         relay = FaultRelay()
         m = Monitor(rospy.get_param("~truth_topic", "/ground_truth/pose"))
-        m.wait(idle=4.0, timeout=150.0)
+        m.wait(idle=rospy.get_param("~idle_s", 4.0), timeout=150.0)
         rospy.sleep(2.0)  # one more diagnostics period after the last sweep
         s = m.summary()
         rospy.loginfo("fault_replay_checker: relayed %d sweeps\n%s", relay.count, report(s))

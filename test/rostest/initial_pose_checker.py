@@ -64,7 +64,7 @@ class InitialPose(unittest.TestCase):
         pub.publish(initial_pose(frame, x, y, stamp))
 
         for m in (plain, seeded):
-            m.wait(idle=4.0, timeout=150.0)
+            m.wait(idle=rospy.get_param("~idle_s", 4.0), timeout=150.0)
         rospy.sleep(2.0)  # one more diagnostics period
         n_plain, n_seeded = outputs_until_converged(plain), outputs_until_converged(seeded)
         rospy.loginfo("initial_pose_checker: outputs until TRACKING within 2 m: %s without, %s with an initial pose"

@@ -7,8 +7,8 @@ radius, and 1 m). Prints a table and writes JSON.
   scripts/eval_retrieval.py --weights config/weights/edenet_grounded_v1.edenet \
       --map WORLD/map_sunny.h5 --query WORLD/query_*.h5 [--json out.json] [--stride 0.5]
 
-This is the offline retrieval half of the evaluation; the online filter's numbers need the
-localizer's retrieval, which is not in this release.
+This is the offline retrieval half of the evaluation; the online filter's numbers come
+from replays (localize_bag, scripts/evaluate.py --online).
 """
 import argparse
 import json

@@ -8,6 +8,7 @@
 #   build/devel/env.sh scripts/generate_suite.py config/suites/grounded_v1.yaml --cache /tmp/g2/suites \
 #       --sets train --worlds 1001,1002,1003,1004,1005
 #   training/edenet_grounded_v2/export_windows.sh /tmp/g2/suites/grounded_v1/train /tmp/g2 1001 1002 1003 1004 1005
+# EXPORT_ARGS (e.g. "--set background_window=500") goes to every export_windows call.
 set -e
 S=$1; OUT=$2; shift 2
 B=build/devel
@@ -20,11 +21,11 @@ for w in "$@"; do
     ln -sf "$(realpath $S/world_$w/$run.bag)" $OUT/links/world_$w/$run.bag
     ln -sf "$(realpath $S/world_$w/$run.bag)" $OUT/links/world_${w}_rev/$run.bag
     if [ $run = query_reverse ]; then
-      $B/env.sh $EXP --bag $OUT/links/world_${w}_rev/$run.bag --out $r/$run.h5 --quiet
-      $B/env.sh $EXP --bag $OUT/links/world_$w/$run.bag --reverse --out $f/${run}_back.h5 --quiet
+      $B/env.sh $EXP --bag $OUT/links/world_${w}_rev/$run.bag --out $r/$run.h5 --quiet ${EXPORT_ARGS:-}
+      $B/env.sh $EXP --bag $OUT/links/world_$w/$run.bag --reverse --out $f/${run}_back.h5 --quiet ${EXPORT_ARGS:-}
     else
-      $B/env.sh $EXP --bag $OUT/links/world_$w/$run.bag --out $f/$run.h5 --quiet
-      $B/env.sh $EXP --bag $OUT/links/world_${w}_rev/$run.bag --reverse --out $r/${run}_back.h5 --quiet
+      $B/env.sh $EXP --bag $OUT/links/world_$w/$run.bag --out $f/$run.h5 --quiet ${EXPORT_ARGS:-}
+      $B/env.sh $EXP --bag $OUT/links/world_${w}_rev/$run.bag --reverse --out $r/${run}_back.h5 --quiet ${EXPORT_ARGS:-}
     fi
   done
 done

@@ -2,7 +2,6 @@
 those knots on held-out replays, each against answers worked out by hand. (That its
 mapping of raw to calibrated confidence is the localizer's: test_localize_bag.py.)"""
 import csv
-import importlib.util
 import os
 import subprocess
 import sys
@@ -10,18 +9,13 @@ import sys
 import numpy as np
 import pytest
 
+from tools import load_script
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPT = os.path.join(ROOT, "scripts", "calibrate_confidence.py")
 
 
-def load():
-    spec = importlib.util.spec_from_file_location("calibrate_confidence", SCRIPT)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-cal = load()
+cal = load_script(SCRIPT)
 
 
 def replay(path, raw, error):

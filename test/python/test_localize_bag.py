@@ -5,7 +5,6 @@ vehicles carry the array off-centre (1 m ahead of base_link when mapping, 1.5 m 
 when localizing, both on /tf_static): the map holds the array's places and the outputs
 are the vehicle's."""
 import csv
-import importlib.util
 import json
 import os
 import re
@@ -18,7 +17,7 @@ import pytest
 
 from edenet_localization import online_metrics
 from edenet_localization.evaluation import nodelet_replay
-from tools import devel_tool
+from tools import devel_tool, load_script
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_v2.edenet")
@@ -90,12 +89,9 @@ def test_the_csv_is_the_online_metrics_schema_and_scores(survey):
 def test_calibrate_confidence_maps_raw_confidence_as_the_localizer_does(survey):
     """The knots calibrate_confidence.py scores held-out replays with act as in the filter:
     with hand-set knots, its mapping of each output's raw confidence is the confidence the
-    localizer published (to the CSV's 4 decimals; the steepest knot segment, slope 4, turns
-    the raw column's rounding into at most 2e-4)."""
-    spec = importlib.util.spec_from_file_location("calibrate_confidence",
-                                                  os.path.join(ROOT, "scripts", "calibrate_confidence.py"))
-    cal = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(cal)
+    localizer published (to the CSV's 4 decimals; the steepest knot segment, slope 2, turns
+    the raw column's rounding into at most 1.5e-4)."""
+    cal = load_script(os.path.join(ROOT, "scripts", "calibrate_confidence.py"))
     knots = [(0.5, 0.3), (0.6, 0.5), (0.75, 0.8), (0.9, 0.95)]
     out = survey / "calibrated.csv"
     r = run("localize_bag", "--map", str(survey / "map.h5"), "--weights", WEIGHTS, "--bag", str(survey / "query.bag"),

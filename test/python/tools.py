@@ -1,4 +1,5 @@
 """Finds the package's built tools in the devel space the tests run in."""
+import importlib.util
 import os
 
 import pytest
@@ -13,3 +14,11 @@ def devel_tool(name):
             return path
     pytest.fail(f"{name} not found in the devel space (looked in: {', '.join(candidates) or '<none>'}); "
                 "run the tests through build/devel/env.sh after `make build`")
+
+
+def load_script(path):
+    """A script of scripts/ imported as a module (its functions tested without a subprocess)."""
+    spec = importlib.util.spec_from_file_location(os.path.splitext(os.path.basename(path))[0], path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module

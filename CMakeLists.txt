@@ -69,6 +69,7 @@ target_link_libraries(edenet_util PRIVATE OpenSSL::Crypto)
 add_library(edenet_core
   src/core/sweep.cpp
   src/core/preprocess.cpp
+  src/core/depth_shift.cpp
   src/core/rolling_window.cpp
   src/core/scan_pipeline.cpp
   src/core/travelled_distance.cpp
@@ -199,6 +200,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_scan_core
     test/core/test_sweep.cpp
     test/core/test_preprocess.cpp
+    test/core/test_depth_shift.cpp
     test/core/test_rolling_window.cpp
     test/core/test_scan_pipeline.cpp
     test/core/test_travelled_distance.cpp

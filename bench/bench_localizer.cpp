@@ -115,8 +115,18 @@ int main(int argc, char** argv) {
     const size_t big_size = big.size();
     std::printf("  (padded to %zu entries in %.1f s; the index is built inside the Localizer)\n", big_size,
                 std::chrono::duration<double>(Clock::now() - t0).count());
-    const Result large = replay(config, model.weights, std::move(big), bag);
+    const Result large = replay(config, model.weights, big, bag);
     print("with 1M distractors", big_size, large);
+    if (config.search.depth_shifts_ns.size() > 1) {
+      // The baseline of the depth shift search: one engine, the window as it is.
+      edenet::LocalizerConfig single = config;
+      single.search.depth_shifts_ns = {0.0};
+      const Result one = replay(single, model.weights, std::move(big), bag);
+      print("1M, one depth shift (0)", big_size, one);
+      std::printf("depth shifts %zu vs 1 (1M map): p50 %.2fx, p99 wall %.2fx, CPU %.2fx\n",
+                  config.search.depth_shifts_ns.size(), pct(large.ms, 50) / pct(one.ms, 50),
+                  pct(large.ms, 99) / pct(one.ms, 99), pct(large.cpu_ms, 99) / pct(one.cpu_ms, 99));
+    }
     std::printf("p99 ratio (1M / real map): wall %.2fx, CPU %.2fx; target p99 <= 2 ms: wall %s, CPU %s"
                 " (load average now: wall time includes preemption by other processes)\n",
                 pct(large.ms, 99) / pct(small.ms, 99), pct(large.cpu_ms, 99) / pct(small.cpu_ms, 99),

@@ -41,6 +41,10 @@ search_prior_radius_m: 30.0  # tracking: search only map entries this close (alo
 search_global_interval: 20   # tracking: every n-th window searches the whole map anyway, so
                              #   a kidnapped vehicle is found again; 1 = always global
 search_checks: 0             # FLANN leaves visited per whole-map query; 0 = as stored in the map
+search_depth_shifts_ns: "0 -1 0.5"  # the window is also described with its echoes moved by
+                             #   these (ns, + = later: rain delays a revisit's echoes, frost
+                             #   advances them); a map entry counts at the closest descriptor;
+                             #   one incremental engine per shift; "0" = the window as it is
 
 # --- Place filter (src/localize/place_filter.cpp): particles on the map's runs ---------
 # The three descriptor-distance scales belong to the weights: the default weights' right

@@ -21,3 +21,7 @@ filter_confidence_calibration: "0.031:0.161 0.159:0.558 0.373:0.701 0.541:0.818 
 # were measured with them).
 filter_null_alternative_weight: 0.0
 filter_tracking_confidence: 0.6
+
+# The depth shift search was chosen for the default grounded weights on their validation
+# worlds; these weights were measured without it.
+search_depth_shifts_ns: "0"

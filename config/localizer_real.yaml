@@ -30,3 +30,7 @@ filter_confidence_calibration: "0.004:0.032 0.037:0.497 0.078:0.513 0.151:0.513 
 # were measured with them).
 filter_null_alternative_weight: 0.0
 filter_tracking_confidence: 0.6
+
+# The depth shift search was chosen for the default grounded weights on their validation
+# worlds; these weights were measured without it.
+search_depth_shifts_ns: "0"

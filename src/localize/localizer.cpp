@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "edenet_localization/core/depth_shift.hpp"
 #include "edenet_localization/localize/compatibility.hpp"
 #include "edenet_localization/map/map_file.hpp"
 
@@ -54,18 +55,28 @@ Localizer::Localizer(const LocalizerConfig& config, const WeightsFile& weights, 
       index_(makeIndex(map_, config.search)),
       track_(map_),
       filter_(track_, config.filter),
-      engine_(weights, engineRequest(config, weights)),
-      pipeline_(config.preprocess, config.window),
-      descriptor_(engine_.descriptorDim()) {
-  if (map_.dim != engine_.descriptorDim()) {
-    throw std::invalid_argument("map descriptors have dimension " + std::to_string(map_.dim) + ", the engine produces " +
-                                std::to_string(engine_.descriptorDim()));
+      pipeline_(config.preprocess, config.window) {
+  const double bin_ns = (config.preprocess.crop_end_ns - config.preprocess.crop_start_ns) / config.preprocess.depth_bins;
+  for (const double shift_ns : config.search.depth_shifts_ns) {
+    engines_.emplace_back(weights, engineRequest(config, weights));
+    shift_bins_.push_back(shift_ns / bin_ns);
   }
+  if (engines_.empty()) throw std::invalid_argument("search_depth_shifts_ns lists no shift");
+  if (map_.dim != engines_[0].descriptorDim()) {
+    throw std::invalid_argument("map descriptors have dimension " + std::to_string(map_.dim) + ", the engine produces " +
+                                std::to_string(engines_[0].descriptorDim()));
+  }
+  descriptors_.resize(engines_.size() * static_cast<size_t>(map_.dim));
+  shifted_column_.resize(static_cast<size_t>(config.preprocess.depth_bins) * engines_[0].arch().channels);
+}
+
+void Localizer::resetEngines() {
+  for (EdenetEngine& e : engines_) e.reset();
 }
 
 void Localizer::reset() {
   pipeline_.reset();
-  engine_.reset();
+  resetEngines();
   filter_.reset();
   forgetWinner();
   have_update_distance_ = false;
@@ -103,13 +114,14 @@ std::string Localizer::setInitialPose(double easting, double northing, double ya
 
 PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutput* out, bool* produced) {
   *produced = false;
-  if (sweep.channels != engine_.arch().channels && validateSweep(sweep).ok()) {
+  const int channels = engines_[0].arch().channels;
+  if (sweep.channels != channels && validateSweep(sweep).ok()) {
     // A valid sweep of another array: the model cannot describe it; the window keeps
     // the good sweeps and resumes when the array's own shape returns.
     PushResult rejected;
     rejected.fault = SweepFault::kModelChannels;
     rejected.message = "sweep has " + std::to_string(sweep.channels) + " channels, the weights expect " +
-                       std::to_string(engine_.arch().channels);
+                       std::to_string(channels);
     return rejected;
   }
   const PushResult result = pipeline_.push(sweep, distance_m);
@@ -120,11 +132,11 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
     case ResetReason::kTimeGap:
     case ResetReason::kDistanceJump:
       // The same drive continues: keep the hypotheses, move them by the odometry later.
-      engine_.reset();
+      resetEngines();
       break;
     default:
       // A looped bag, an odometry restart, a new sensor: the past says nothing any more.
-      engine_.reset();
+      resetEngines();
       filter_.reset();
       forgetWinner();
       have_update_distance_ = false;
@@ -134,7 +146,16 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   const RollingWindow& w = pipeline_.window();
   have_descriptor_ = false;
   for (int k = result.columns_added; k > 0; --k) {
-    if (engine_.pushColumn(w.column(w.size() - k), descriptor_.data())) have_descriptor_ = true;
+    const float* column = w.column(w.size() - k);
+    for (size_t s = 0; s < engines_.size(); ++s) {
+      const float* in = column;
+      if (shift_bins_[s] != 0.0) {
+        shiftDepth(column, w.channels(), w.depthBins(), shift_bins_[s], shifted_column_.data());
+        in = shifted_column_.data();
+      }
+      // Every engine sees the same columns, so they produce their descriptors together.
+      if (engines_[s].pushColumn(in, &descriptors_[s * static_cast<size_t>(map_.dim)])) have_descriptor_ = true;
+    }
   }
   if (!have_descriptor_ || !pipeline_.ready()) return result;
 
@@ -156,12 +177,12 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
     filter_.predict(0.0);
   }
   evidence = std::clamp(evidence, 1e-3, 1.0);
-  search(descriptor_.data(), out);
+  search(out);
   const double now = w.stamp(w.size() - 1);
   if (config_.gps_prior.enabled && have_fix_ && std::fabs(now - fix_stamp_) <= config_.gps_prior.max_age_s) {
     filter_.applyPrior(fix_easting_, fix_northing_, std::max(fix_sigma_, config_.gps_prior.sigma_m), evidence);
   }
-  filter_.update(descriptor_.data(), neighbors_, evidence);
+  filter_.update(descriptors_.data(), static_cast<int>(engines_.size()), neighbors_, evidence);
 
 
   out->stamp = w.stamp(w.size() - 1);
@@ -170,7 +191,11 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   last_status_ = out->estimate.status;
   toBaseFrame(&out->estimate);
   const float* matched = map_.descriptor(out->estimate.entry);
-  out->descriptor_distance = static_cast<float>(std::sqrt(squaredDistance(descriptor_.data(), matched, map_.dim)));
+  double matched_sq = INFINITY;
+  for (size_t s = 0; s < engines_.size(); ++s) {
+    matched_sq = std::min(matched_sq, squaredDistance(descriptor(s), matched, map_.dim));
+  }
+  out->descriptor_distance = static_cast<float>(std::sqrt(matched_sq));
   out->candidates.clear();
   for (const Neighbor& n : neighbors_) {
     LocalizerCandidate c;
@@ -230,7 +255,7 @@ void Localizer::setGpsFix(double stamp, double easting, double northing, double 
   fix_sigma_ = sigma_m;
 }
 
-void Localizer::search(const float* query, LocalizerOutput* out) {
+void Localizer::search(LocalizerOutput* out) {
   // Whole map: before the first fix, when lost, and every global_interval-th update so a
   // vehicle moved elsewhere is seen. Otherwise only the neighbourhood of the hypotheses
   // (exact search over those entries: cheaper and never misses the true neighbour there).
@@ -239,10 +264,33 @@ void Localizer::search(const float* query, LocalizerOutput* out) {
   if (global) {
     since_global_ = 0;
     ++global_searches_;
-    index_->knn(query, config_.search.k, &neighbors_);
   } else {
     filter_.entriesNear(config_.search.prior_radius_m, &near_);
-    index_->knnAmong(query, config_.search.k, near_, &neighbors_);
+  }
+  neighbors_.clear();
+  for (size_t s = 0; s < engines_.size(); ++s) {
+    std::vector<Neighbor>* found = s == 0 ? &neighbors_ : &shift_neighbors_;
+    if (global) {
+      index_->knn(descriptor(s), config_.search.k, found);
+    } else {
+      index_->knnAmong(descriptor(s), config_.search.k, near_, found);
+    }
+    if (s == 0) continue;
+    // Merge: an entry found at several shifts keeps its closest distance.
+    for (const Neighbor& n : shift_neighbors_) {
+      auto same = std::find_if(neighbors_.begin(), neighbors_.end(), [&](const Neighbor& m) { return m.index == n.index; });
+      if (same == neighbors_.end()) {
+        neighbors_.push_back(n);
+      } else {
+        same->distance = std::min(same->distance, n.distance);
+      }
+    }
+  }
+  if (engines_.size() > 1) {
+    std::sort(neighbors_.begin(), neighbors_.end(), [](const Neighbor& a, const Neighbor& b) {
+      return a.distance < b.distance || (a.distance == b.distance && a.index < b.index);
+    });
+    if (neighbors_.size() > static_cast<size_t>(config_.search.k)) neighbors_.resize(config_.search.k);
   }
   out->global_search = global;
 }

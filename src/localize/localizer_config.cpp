@@ -5,7 +5,8 @@
 namespace edenet {
 namespace {
 
-SearchConfig readSearchConfig(ParamReader& p) {
+// crop_ns: the preprocessing's depth range; a shift is at most a quarter of it.
+SearchConfig readSearchConfig(ParamReader& p, double crop_ns) {
   SearchConfig c;
   c.k = p.get("search_k", c.k);
   c.prior_radius_m = p.get("search_prior_radius_m", c.prior_radius_m);
@@ -15,6 +16,12 @@ SearchConfig readSearchConfig(ParamReader& p) {
   p.requireRange("search_prior_radius_m", c.prior_radius_m, 1.0, 1e6);
   p.requireRange("search_global_interval", c.global_interval, 1, 1000000);
   p.requireRange("search_checks", c.checks, 0, 1e7);
+  const std::string shifts = p.get("search_depth_shifts_ns", std::string(kDefaultDepthShifts));
+  try {
+    c.depth_shifts_ns = parseDepthShifts(shifts, 0.25 * crop_ns);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("parameter " + p.name("search_depth_shifts_ns") + " = '" + shifts + "': " + e.what());
+  }
   return c;
 }
 
@@ -82,7 +89,7 @@ LocalizerConfig readLocalizerConfig(ParamReader& p) {
   LocalizerConfig c;
   c.preprocess = readPreprocessConfig(p);
   c.window = readWindowConfig(p);
-  c.search = readSearchConfig(p);
+  c.search = readSearchConfig(p, c.preprocess.crop_end_ns - c.preprocess.crop_start_ns);
   c.filter = readFilterConfig(p);
   c.gps_prior = readGpsPriorConfig(p);
   c.output = readOutputConfig(p);

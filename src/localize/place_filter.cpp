@@ -108,10 +108,11 @@ void PlaceFilter::predict(double distance_m) {
   }
 }
 
-double PlaceFilter::likelihood(const float* query, const Particle& p, double evidence) const {
+double PlaceFilter::likelihood(const float* queries, int count, const Particle& p, double evidence) const {
   const DescriptorMap& map = track_.map();
   const float* d = map.descriptor(track_.entryAt(p.run, p.arc));
-  const double sq = squaredDistance(query, d, map.dim);
+  double sq = INFINITY;
+  for (int k = 0; k < count; ++k) sq = std::min(sq, squaredDistance(queries + static_cast<size_t>(k) * map.dim, d, map.dim));
   // The floor (in matchLikelihood): beyond outlier_distance a match carries no information.
   return matchLikelihood(sq, evidence);
 }
@@ -195,7 +196,7 @@ double PlaceFilter::nullSquaredDistance(const std::vector<Neighbor>& retrieved) 
   return d * d;
 }
 
-void PlaceFilter::update(const float* query, const std::vector<Neighbor>& retrieved, double evidence) {
+void PlaceFilter::update(const float* queries, int count, const std::vector<Neighbor>& retrieved, double evidence) {
   if (particles_.empty()) {
     // First evidence: every particle starts at a retrieval.
     inject(retrieved, 1.0, static_cast<size_t>(config_.particles));
@@ -214,7 +215,7 @@ void PlaceFilter::update(const float* query, const std::vector<Neighbor>& retrie
     for (Particle& p : particles_) p.weight *= scale;
     null_weight_ = moved * matchLikelihood(nullSquaredDistance(retrieved), evidence);
   }
-  for (Particle& p : particles_) p.weight *= likelihood(query, p, evidence);
+  for (Particle& p : particles_) p.weight *= likelihood(queries, count, p, evidence);
   normalize();
   resampleIfDegenerate();
 }

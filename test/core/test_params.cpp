@@ -138,6 +138,25 @@ TEST(ParamReader, NamesWrongTypesBadValuesAndUnknownKeys) {
   EXPECT_NE(readError("gain_max: '100'\n").find("gain_max must be a number"), std::string::npos);
 }
 
+TEST(ParamReader, ADepthShiftBeyondAQuarterOfTheCropIsNamed) {
+  const auto error = [](const std::string& text) -> std::string {
+    try {
+      const FlatYaml y = FlatYaml::parse(text, "test.yaml");
+      ParamReader p(y);
+      edenet::readLocalizerConfig(p);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  // The default crop is 32 ns: shifts up to 8 ns; a 16 ns crop halves that.
+  EXPECT_EQ(error("search_depth_shifts_ns: '0 -1 0.5'\n"), "");
+  EXPECT_EQ(error("search_depth_shifts_ns: '8'\n"), "");
+  const std::string far = error("crop_end_ns: 16.0\nsearch_depth_shifts_ns: '0 -5'\n");
+  EXPECT_NE(far.find("test.yaml/search_depth_shifts_ns = '0 -5': -5 ns is beyond +-4 ns"), std::string::npos) << far;
+  EXPECT_NE(error("search_depth_shifts_ns: '0 0'\n").find("0 ns is listed twice"), std::string::npos);
+}
+
 // What rosparam (PyYAML, YAML 1.1) reads as a string though it looks like a number is
 // named as such, with the spelling that is a number.
 TEST(ParamReader, AnExponentWithoutADotIsNamedAsAString) {
@@ -270,11 +289,12 @@ TEST(FlatYaml, ShippedCmuOverlayAppliesToTheShippedConfig) {
   FlatYaml y = FlatYaml::load(std::string(EDENET_SOURCE_DIR) + "/config/localizer.yaml");
   const FlatYaml cmu = FlatYaml::load(std::string(EDENET_SOURCE_DIR) + "/config/localizer_cmu.yaml");
   // Only what the cmu model and sensor need differently (filter keys that scale with its
-  // descriptor distances, the sensor's sweep rate): the preprocessing and window stay the
-  // shipped ones, since those weights were trained on them.
+  // descriptor distances, the sensor's sweep rate, the depth shifts measured for the default
+  // weights only): the preprocessing and window stay the shipped ones, since those weights
+  // were trained on them.
   for (const std::string& key : cmu.keys()) {
     EXPECT_TRUE(y.has(key)) << key << " is not a localizer key";
-    EXPECT_TRUE(key.rfind("filter_", 0) == 0 || key == "expected_rate_hz") << key;
+    EXPECT_TRUE(key.rfind("filter_", 0) == 0 || key == "expected_rate_hz" || key == "search_depth_shifts_ns") << key;
   }
   y.overlay(cmu);
   ParamReader p(y);

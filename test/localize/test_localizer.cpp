@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -227,3 +229,56 @@ TEST_F(LocalizerTest, TheOutputIsTheVehiclesPoseUnderTheMounting) {
 }
 
 }  // namespace
+
+// The first output of a localizer with the given depth shifts (search_depth_shifts_ns).
+LocalizerOutput firstOutputWithShifts(const std::vector<double>& shifts, const std::vector<Event>& events,
+                                      const edenet::LocalizerModel& model, edenet::LocalizerConfig config) {
+  config.search.depth_shifts_ns = shifts;
+  edenet::Localizer localizer(config, model.weights, model.map);
+  edenet::LocalizerInput input(&localizer);
+  std::vector<LocalizerOutput> outputs;
+  const edenet::LocalizerInput::Sink sink = [&](const edenet::LocalizerInput::Pushed& p) {
+    if (p.output) outputs.push_back(*p.output);
+  };
+  for (size_t i = 0; i < events.size() && outputs.empty(); ++i) {
+    if (events[i].is_sweep) {
+      input.addSweep(events[i].sweep, sink);
+    } else {
+      input.addOdometry(events[i].odom, sink);
+    }
+  }
+  return outputs.empty() ? LocalizerOutput{} : outputs.front();
+}
+
+TEST_F(LocalizerTest, EveryDepthShiftSearchesAndEachEntryKeepsItsClosestDistance) {
+  // The merged top-k of two shifts is the top-k of the union of each shift's own top-k,
+  // every entry at its closer distance; it holds no entry twice, never ranks farther than
+  // the unshifted window's own list, and does not depend on the order of the shifts.
+  const LocalizerOutput plain = firstOutputWithShifts({0.0}, events_, model_, config());
+  const LocalizerOutput later = firstOutputWithShifts({0.5}, events_, model_, config());
+  const LocalizerOutput both = firstOutputWithShifts({0.0, 0.5}, events_, model_, config());
+  const LocalizerOutput swapped = firstOutputWithShifts({0.5, 0.0}, events_, model_, config());
+  const size_t k = static_cast<size_t>(config().search.k);
+  for (const LocalizerOutput* o : {&plain, &later, &both, &swapped}) ASSERT_EQ(o->candidates.size(), k);
+  std::map<uint32_t, float> closest;
+  for (const LocalizerOutput* o : {&plain, &later}) {
+    for (const edenet::LocalizerCandidate& c : o->candidates) {
+      auto it = closest.find(c.entry);
+      closest[c.entry] = it == closest.end() ? c.distance : std::min(it->second, c.distance);
+    }
+  }
+  std::vector<std::pair<float, uint32_t>> want;
+  for (const auto& [entry, distance] : closest) want.push_back({distance, entry});
+  std::sort(want.begin(), want.end());
+  for (size_t r = 0; r < k; ++r) {
+    EXPECT_EQ(both.candidates[r].entry, want[r].second) << "rank " << r;
+    EXPECT_EQ(both.candidates[r].distance, want[r].first) << "rank " << r;
+    EXPECT_LE(both.candidates[r].distance, plain.candidates[r].distance) << "rank " << r;
+    EXPECT_EQ(swapped.candidates[r].entry, both.candidates[r].entry) << "rank " << r;
+    EXPECT_EQ(swapped.candidates[r].distance, both.candidates[r].distance) << "rank " << r;
+  }
+  // The shifted window is its own search, not the unshifted one again.
+  bool differs = false;
+  for (size_t r = 0; r < k; ++r) differs = differs || later.candidates[r].distance != plain.candidates[r].distance;
+  EXPECT_TRUE(differs);
+}

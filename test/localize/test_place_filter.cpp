@@ -500,3 +500,41 @@ TEST(PlaceFilter, SeedWithAYawTakesTheRunDrivenThatWay) {
   EXPECT_EQ(one_filter.seedAround(300050.0, 4700000.0, 2.0, M_PI), "");
   EXPECT_TRUE(one_filter.initialized());
 }
+
+TEST(PlaceFilter, SeveralDescriptorsOfOneWindowCountAtTheClosest) {
+  // The localizer describes a window at several depth shifts; each hypothesis is weighed
+  // by the closest of them. A second descriptor farther from every entry than the first
+  // (100 x a unit descriptor against unit entries) changes nothing, in either order, and
+  // alone it would leave the filter lost.
+  Scene scene;
+  FilterConfig c;
+  PlaceFilter one(*scene.track, c), first(*scene.track, c), second(*scene.track, c), far_only(*scene.track, c);
+  std::mt19937 rng(3);
+  double s = 200.0;
+  for (int i = 0; i < 30; ++i) {
+    s += 1.0;
+    const std::vector<float> q = scene.field.at(s, 0.35, &rng);
+    std::vector<float> pair(2 * kDim), reversed(2 * kDim), far(kDim);
+    for (int j = 0; j < kDim; ++j) {
+      far[j] = 100.0f * q[j];
+      pair[j] = q[j], pair[kDim + j] = far[j];
+      reversed[j] = far[j], reversed[kDim + j] = q[j];
+    }
+    std::vector<Neighbor> nn;
+    scene.index->knn(q.data(), 10, &nn);
+    for (PlaceFilter* f : {&one, &first, &second, &far_only}) f->predict(1.0);
+    one.update(q.data(), nn);
+    first.update(pair.data(), 2, nn, 1.0);
+    second.update(reversed.data(), 2, nn, 1.0);
+    far_only.update(far.data(), nn);
+  }
+  const FilterEstimate e = one.estimate();
+  ASSERT_EQ(e.status, FilterStatus::kTracking);
+  EXPECT_LT(errorTo(scene, e, s), 1.5);
+  for (const PlaceFilter* f : {&first, &second}) {
+    EXPECT_EQ(f->estimate().easting, e.easting);
+    EXPECT_EQ(f->estimate().northing, e.northing);
+    EXPECT_EQ(f->estimate().raw_confidence, e.raw_confidence);
+  }
+  EXPECT_EQ(far_only.estimate().status, FilterStatus::kLost);
+}

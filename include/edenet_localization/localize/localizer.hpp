@@ -87,23 +87,29 @@ class Localizer {
   uint64_t globalSearches() const { return global_searches_; }
 
  private:
-  void search(const float* query, LocalizerOutput* out);
+  /// k-NN of the window's descriptors (one per depth shift): each entry at the closest.
+  void search(LocalizerOutput* out);
+  const float* descriptor(size_t shift) const { return &descriptors_[shift * static_cast<size_t>(map_.dim)]; }
   void toBaseFrame(FilterEstimate* estimate) const;
   /// TRACKING only once the winner has held over verify_length_m; `moved`: the travel since
   /// the last update (distance mode: odometry; time mode: the window's new fraction).
   void verify(double moved, FilterEstimate* estimate);
   void forgetWinner() { have_winner_ = false, held_m_ = 0.0; }
+  void resetEngines();
 
   LocalizerConfig config_;
   DescriptorMap map_;
   std::shared_ptr<const DescriptorIndex> index_;
   MapTrack track_;
   PlaceFilter filter_;
-  EdenetEngine engine_;
+  // One engine per depth shift (search.depth_shifts_ns), fed the same columns moved by
+  // shift_bins_ along depth; descriptors_ holds their descriptors, shifts x dim.
+  std::vector<EdenetEngine> engines_;
+  std::vector<double> shift_bins_;
   ScanPipeline pipeline_;
 
-  std::vector<float> descriptor_;
-  std::vector<Neighbor> neighbors_;
+  std::vector<float> descriptors_, shifted_column_;
+  std::vector<Neighbor> neighbors_, shift_neighbors_;
   std::vector<uint32_t> near_;
   bool have_descriptor_ = false;
   double distance_at_update_ = 0.0;  // travelled distance of the last filter update

@@ -5,11 +5,18 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "edenet_localization/core/depth_shift.hpp"
 #include "edenet_localization/core/params.hpp"
 #include "edenet_localization/localize/place_filter.hpp"
 
 namespace edenet {
+
+/// search_depth_shifts_ns of config/localizer.yaml: the window as it is, its echoes 1 ns
+/// earlier (a rained-on revisit of a dry map) and 0.5 ns later (frozen ground), chosen on
+/// validation worlds 301-304 (docs/localizer.md, "Depth shift search").
+constexpr char kDefaultDepthShifts[] = "0 -1 0.5";
 
 /// How the map is searched for each new window.
 struct SearchConfig {
@@ -19,6 +26,9 @@ struct SearchConfig {
   int global_interval = 20;       ///< tracking: a whole-map search every n-th update, so a
                                   ///< kidnapped vehicle is found again; 1 = always global
   int checks = 0;                 ///< FLANN leaves visited per query; 0 = as stored in the map
+  /// Depth shifts (ns, + = later) each window is also described at, one incremental
+  /// engine each; every map entry is matched by the closest of them (core/depth_shift.hpp).
+  std::vector<double> depth_shifts_ns = parseDepthShifts(kDefaultDepthShifts, 1e9);
 };
 
 /// A GPS fix as a weak prior (sensor_msgs/NavSatFix on `gps/fix`).

@@ -103,7 +103,12 @@ class PlaceFilter {
   /// tempers the likelihood (L^evidence): consecutive windows overlap almost entirely, so
   /// each carries only a fraction of an independent observation (the localizer passes
   /// the distance moved over evidence_length_m).
-  void update(const float* query, const std::vector<Neighbor>& retrieved, double evidence = 1.0);
+  void update(const float* query, const std::vector<Neighbor>& retrieved, double evidence = 1.0) {
+    update(query, 1, retrieved, evidence);
+  }
+  /// The same with `count` descriptors of one window (count x dim floats: the window at
+  /// several depth shifts); a hypothesis' map entry is matched by the closest of them.
+  void update(const float* queries, int count, const std::vector<Neighbor>& retrieved, double evidence);
   /// A weak absolute prior (e.g. a consumer GPS fix in the map's UTM zone): weighs each
   /// hypothesis by a Gaussian of `sigma_m` around (easting, northing), with a floor so a
   /// wrong fix cannot erase the true place, tempered by `evidence` like update(). Call
@@ -145,7 +150,7 @@ class PlaceFilter {
     double arc;
     double weight;
   };
-  double likelihood(const float* query, const Particle& p, double evidence) const;
+  double likelihood(const float* queries, int count, const Particle& p, double evidence) const;
   double matchLikelihood(double squared_distance, double evidence) const;
   /// The off-map hypothesis' squared match distance for this update (FilterConfig).
   double nullSquaredDistance(const std::vector<Neighbor>& retrieved) const;

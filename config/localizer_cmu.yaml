@@ -22,7 +22,3 @@ filter_confidence_calibration: "0.028:0.180 0.066:0.501 0.119:0.731 0.178:0.834 
 # fixed distance (0.0) it cut world 2006's multi-lane false TRACKING 12.2 -> 8.0 % of outputs
 # and rainy confident false fixes 4.6 -> 3.6 %, for 3 points of rainy TRACKING (0.94 -> 0.91).
 filter_tracking_confidence: 0.6
-
-# The depth shift search was chosen for the default grounded weights on their validation
-# worlds; these weights were measured without it.
-search_depth_shifts_ns: "0"

@@ -60,6 +60,19 @@ std::string ParamReader::get(const std::string& key, const std::string& fallback
   return value;
 }
 
+std::string ParamReader::getNumberList(const std::string& key, const std::string& fallback) {
+  read_.insert(key);
+  defaults_[key] = {true, 0.0, fallback};
+  std::string value = fallback;
+  if (!source_.has(key) || source_.getString(key, &value)) return value;
+  double number = 0.0;
+  if (!source_.getDouble(key, &number)) wrongType(*this, key, "a string of numbers (one number may be unquoted)");
+  std::ostringstream s;
+  s.precision(17);
+  s << number;
+  return s.str();
+}
+
 void ParamReader::requireRange(const std::string& key, double value, double lo, double hi) const {
   if (value >= lo && value <= hi) return;
   std::ostringstream s;

@@ -16,7 +16,7 @@ SearchConfig readSearchConfig(ParamReader& p, double crop_ns) {
   p.requireRange("search_prior_radius_m", c.prior_radius_m, 1.0, 1e6);
   p.requireRange("search_global_interval", c.global_interval, 1, 1000000);
   p.requireRange("search_checks", c.checks, 0, 1e7);
-  const std::string shifts = p.get("search_depth_shifts_ns", std::string(kDefaultDepthShifts));
+  const std::string shifts = p.getNumberList("search_depth_shifts_ns", kDefaultDepthShifts);
   try {
     c.depth_shifts_ns = parseDepthShifts(shifts, 0.25 * crop_ns);
   } catch (const std::invalid_argument& e) {

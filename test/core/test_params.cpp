@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "edenet_localization/core/flat_yaml.hpp"
 #include "edenet_localization/localize/localizer_config.hpp"
@@ -155,6 +156,11 @@ TEST(ParamReader, ADepthShiftBeyondAQuarterOfTheCropIsNamed) {
   const std::string far = error("crop_end_ns: 16.0\nsearch_depth_shifts_ns: '0 -5'\n");
   EXPECT_NE(far.find("test.yaml/search_depth_shifts_ns = '0 -5': -5 ns is beyond +-4 ns"), std::string::npos) << far;
   EXPECT_NE(error("search_depth_shifts_ns: '0 0'\n").find("0 ns is listed twice"), std::string::npos);
+  // One shift may be written as a plain number (as `--set search_depth_shifts_ns=-1` gives it).
+  const FlatYaml one = FlatYaml::parse("search_depth_shifts_ns: -1\n", "test.yaml");
+  ParamReader p(one);
+  EXPECT_EQ(edenet::readLocalizerConfig(p).search.depth_shifts_ns, std::vector<double>{-1.0});
+  EXPECT_NE(error("search_depth_shifts_ns: true\n").find("must be a string of numbers"), std::string::npos);
 }
 
 // What rosparam (PyYAML, YAML 1.1) reads as a string though it looks like a number is

@@ -46,6 +46,9 @@ class ParamReader {
   double get(const std::string& key, double fallback);
   std::string get(const std::string& key, const std::string& fallback);
   std::string get(const std::string& key, const char* fallback) { return get(key, std::string(fallback)); }
+  /// A list of numbers in one string ("0 -1 0.5"); a single number may come unquoted (a
+  /// YAML number, or `--set key=-1`) and is returned as its text.
+  std::string getNumberList(const std::string& key, const std::string& fallback);
 
   /// Throws unless lo <= value <= hi, naming the key.
   void requireRange(const std::string& key, double value, double lo, double hi) const;

@@ -1,8 +1,9 @@
 // The online localizer, ROS-free: sweep -> scan core (validation, preprocessing, rolling
-// window) -> EDENet incremental descriptor -> map search (prior-bounded while tracking,
-// whole map when lost and every search_global_interval-th update) -> place filter ->
-// estimate. The nodelet/node (ros/localizer_ros) and the offline replay (localize_bag)
-// both drive this class, so a bag replayed offline and live give the same answers.
+// window) -> EDENet incremental descriptors (one per depth shift) -> map search
+// (prior-bounded while tracking, whole map when lost and every search_global_interval-th
+// update) -> place filter -> estimate. The nodelet/node (ros/localizer_ros) and the
+// offline replay (localize_bag) both drive this class, so a bag replayed offline and live
+// give the same answers.
 #pragma once
 
 #include <cstdint>

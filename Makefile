@@ -61,7 +61,8 @@ clean:
 # make eval: the README results table from scratch (tens of minutes; not part of make test):
 # simulates the test worlds of each suite, exports the scan core's windows, runs every method
 # and the online localizer (localize_bag) -> docs/results/<suite>/ (results.json, table.md, PNGs).
-# grounded_v1 runs the default weights (v2), v1 beside them, and both ablations (v1 recipe);
+# grounded_v1 runs the default weights (v2), v1 beside them, and both ablations (v1 recipe,
+# and the v2 recipe's runs so far, from training/);
 # its online run is the default weights'. cmu_v1 (one channel) runs the cmu weights (v2, v1
 # beside them) with their overlay (config/localizer_cmu.yaml: that model's scales and calibration).
 .PHONY: eval
@@ -69,10 +70,12 @@ eval: build
 	$(ENV) $(PY) scripts/generate_suite.py config/suites/grounded_v1.yaml --cache ~/.cache/edenet/suites --sets test
 	$(ENV) $(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --out docs/results/grounded_v1 \
 	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --utm-zone 19N \
-	  --methods ncc,dec,edenet,edenet_v1,edenet_conv,edenet_nodaa \
+	  --methods ncc,dec,edenet,edenet_v1,edenet_conv,edenet_nodaa,edenet_conv_v2,edenet_nodaa_v2 \
 	  --weights edenet_v1=config/weights/edenet_grounded_v1.edenet \
 	  --weights edenet_conv=config/weights/edenet_grounded_conv_v1.edenet \
-	  --weights edenet_nodaa=config/weights/edenet_grounded_nodaa_v1.edenet
+	  --weights edenet_nodaa=config/weights/edenet_grounded_nodaa_v1.edenet \
+	  --weights edenet_conv_v2=training/edenet_grounded_conv_v2/edenet_grounded_conv_v2.edenet \
+	  --weights edenet_nodaa_v2=training/edenet_grounded_nodaa_v2/edenet_grounded_nodaa_v2.edenet
 	$(ENV) $(PY) scripts/generate_suite.py config/suites/cmu_v1.yaml --cache ~/.cache/edenet/suites --sets test
 	$(ENV) $(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/cmu_v1 --out docs/results/cmu_v1 \
 	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --utm-zone 19N \

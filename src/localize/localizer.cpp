@@ -191,10 +191,7 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   last_status_ = out->estimate.status;
   toBaseFrame(&out->estimate);
   const float* matched = map_.descriptor(out->estimate.entry);
-  double matched_sq = INFINITY;
-  for (size_t s = 0; s < engines_.size(); ++s) {
-    matched_sq = std::min(matched_sq, squaredDistance(descriptor(s), matched, map_.dim));
-  }
+  const double matched_sq = closestSquaredDistance(descriptors_.data(), static_cast<int>(engines_.size()), matched, map_.dim);
   out->descriptor_distance = static_cast<float>(std::sqrt(matched_sq));
   out->candidates.clear();
   for (const Neighbor& n : neighbors_) {

@@ -111,8 +111,7 @@ void PlaceFilter::predict(double distance_m) {
 double PlaceFilter::likelihood(const float* queries, int count, const Particle& p, double evidence) const {
   const DescriptorMap& map = track_.map();
   const float* d = map.descriptor(track_.entryAt(p.run, p.arc));
-  double sq = INFINITY;
-  for (int k = 0; k < count; ++k) sq = std::min(sq, squaredDistance(queries + static_cast<size_t>(k) * map.dim, d, map.dim));
+  const double sq = closestSquaredDistance(queries, count, d, map.dim);
   // The floor (in matchLikelihood): beyond outlier_distance a match carries no information.
   return matchLikelihood(sq, evidence);
 }

@@ -1,5 +1,7 @@
 #include "edenet_localization/map/descriptor_map.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace edenet {
@@ -8,6 +10,12 @@ double squaredDistance(const float* a, const float* b, int dim) {
   double sq = 0.0;
   for (int j = 0; j < dim; ++j) sq += (a[j] - b[j]) * static_cast<double>(a[j] - b[j]);
   return sq;
+}
+
+double closestSquaredDistance(const float* queries, int count, const float* b, int dim) {
+  double best = INFINITY;
+  for (int k = 0; k < count; ++k) best = std::min(best, squaredDistance(queries + static_cast<size_t>(k) * dim, b, dim));
+  return best;
 }
 
 void DescriptorMap::setDescriptorView(std::shared_ptr<const void> owner, const float* data, size_t floats) {

@@ -40,6 +40,9 @@ struct MapMetadata {
 /// Squared Euclidean distance of two descriptors, accumulated in double (the filter's
 /// likelihood and the localizer's reported match distance).
 double squaredDistance(const float* a, const float* b, int dim);
+/// The smallest squaredDistance of `count` descriptors (count x dim floats: one window at
+/// several depth shifts) to `b`.
+double closestSquaredDistance(const float* queries, int count, const float* b, int dim);
 
 struct DescriptorMap {
   MapMetadata meta;

@@ -99,7 +99,7 @@ Preprocessor::Preprocessor(const PreprocessConfig& config) : config_(config) {
   if (!error.empty()) throw std::invalid_argument("preprocessing parameter " + error);
   // Gain is applied per output bin at the bin-centre time: it varies slowly against the
   // bin width, so this equals gaining every raw sample to second order, at D' cost.
-  const double width = (config_.crop_end_ns - config_.crop_start_ns) / config_.depth_bins;
+  const double width = config_.binNs();
   gain_table_.resize(config_.depth_bins);
   for (int j = 0; j < config_.depth_bins; ++j) {
     gain_table_[j] = static_cast<float>(gainAt(config_.crop_start_ns + (j + 0.5) * width));
@@ -128,7 +128,7 @@ void Preprocessor::resampleTrace(const float* trace, int samples, double dt_ns, 
   // Sample k stands for the cell [k - 1/2, k + 1/2) * dt. In cell units u = t / dt + 1/2
   // sample k covers [k, k + 1); each output bin is the mean over its [u_a, u_b).
   const int bins = config_.depth_bins;
-  const double width_ns = (config_.crop_end_ns - config_.crop_start_ns) / bins;
+  const double width_ns = config_.binNs();
   const double width_u = width_ns / dt_ns;
   for (int j = 0; j < bins; ++j) {
     const double ua = (t0_ns + config_.crop_start_ns + j * width_ns) / dt_ns + 0.5;

@@ -56,7 +56,7 @@ Localizer::Localizer(const LocalizerConfig& config, const WeightsFile& weights, 
       track_(map_),
       filter_(track_, config.filter),
       pipeline_(config.preprocess, config.window) {
-  const double bin_ns = (config.preprocess.crop_end_ns - config.preprocess.crop_start_ns) / config.preprocess.depth_bins;
+  const double bin_ns = config.preprocess.binNs();
   for (const double shift_ns : config.search.depth_shifts_ns) {
     engines_.emplace_back(weights, engineRequest(config, weights));
     shift_bins_.push_back(shift_ns / bin_ns);

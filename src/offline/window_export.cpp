@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "edenet_localization/core/depth_shift.hpp"
 #include "edenet_localization/map/h5_file.hpp"
 
 namespace edenet::offline {
@@ -24,10 +26,17 @@ struct Columns {
   std::vector<float> reference_windows;
 };
 
+std::string joined(const std::vector<double>& values) {
+  std::ostringstream text;
+  for (size_t i = 0; i < values.size(); ++i) text << (i ? " " : "") << values[i];
+  return text.str();
+}
+
 }  // namespace
 
 void exportWindows(const edenet::LocalizerConfig& config, const std::string& bag_path, const SurveyTopics& topics,
-                   const std::string& out_path, int references, bool quiet, bool reverse) {
+                   const std::string& out_path, const WindowExportOptions& options) {
+  const int references = options.references;
   const SurveyBag bag(bag_path, topics);
   edenet::Mounting mount;  // windows are the array's places, as map entries are
   const std::string no_mount = bag.mounting(config.output.base_frame, &mount);
@@ -41,8 +50,18 @@ void exportWindows(const edenet::LocalizerConfig& config, const std::string& bag
   const int L = config.window.length, bins = config.preprocess.depth_bins;
 
   SurveyDirection direction;
-  direction.reverse = reverse;
-  const SurveyRunStats stats = pushSurvey(bag, pipeline, "export_windows", quiet,
+  direction.reverse = options.reverse;
+  std::vector<double> shift_bins, shift_ns;
+  if (options.depth_shifts) {
+    for (const double ns : config.search.depth_shifts_ns) {
+      if (ns == 0.0) continue;  // the columns themselves
+      shift_ns.push_back(ns);
+      shift_bins.push_back(ns / config.preprocess.binNs());
+    }
+  }
+  std::vector<std::vector<float>> shifted(shift_bins.size());
+  std::vector<float> moved;
+  const SurveyRunStats stats = pushSurvey(bag, pipeline, "export_windows", options.quiet,
                                           [&](const edenet::Sweep& sweep, const edenet::PushResult& r) {
     ++accepted;
     if (r.reset != edenet::ResetReason::kNone) ++segment;
@@ -56,6 +75,11 @@ void exportWindows(const edenet::LocalizerConfig& config, const std::string& bag
       const int i = w.size() - k;
       const float* col = w.column(i);
       out.data.insert(out.data.end(), col, col + channels * bins);
+      moved.resize(static_cast<size_t>(channels) * bins);
+      for (size_t s = 0; s < shift_bins.size(); ++s) {
+        shiftDepth(col, channels, bins, shift_bins[s], moved.data());
+        shifted[s].insert(shifted[s].end(), moved.begin(), moved.end());
+      }
       out.stamp.push_back(w.stamp(i));
       out.distance.push_back(w.distance(i));
       out.segment.push_back(segment);
@@ -98,7 +122,15 @@ void exportWindows(const edenet::LocalizerConfig& config, const std::string& bag
   file.attr("window_spacing_m", config.window.spacing_m);
   file.attr("window_sweep_stride", config.window.sweep_stride);
   file.attr("source_bag", bag_path);
-  file.attr("direction", reverse ? "reverse" : "forward");
+  file.attr("direction", options.reverse ? "reverse" : "forward");
+  if (options.depth_shifts) file.attr("search_depth_shifts_ns", joined(config.search.depth_shifts_ns));
+  if (!shift_ns.empty()) {
+    std::vector<float> all;
+    for (const auto& v : shifted) all.insert(all.end(), v.begin(), v.end());
+    file.dataset("shifted_columns", all,
+                 {static_cast<hsize_t>(shift_ns.size()), m, static_cast<hsize_t>(channels), static_cast<hsize_t>(bins)});
+    file.attr("depth_shifts_ns", joined(shift_ns));
+  }
   file.attr("pose_frame", bag.poseFrame());
   file.attr("sweeps", static_cast<double>(stats.sweeps));
   file.attr("rejected_sweeps", static_cast<double>(stats.rejected));

@@ -20,8 +20,7 @@ using namespace edenet::offline;
 struct Args {
   std::string bag, out;
   CommonArgs common;
-  int references = 8;
-  bool reverse = false;
+  edenet::offline::WindowExportOptions options;
 };
 
 Args parse(int argc, char** argv) {
@@ -31,10 +30,12 @@ Args parse(int argc, char** argv) {
   options.add()
       ("bag", po::value(&a.bag)->value_name("BAG")->required(), "the survey bag to read")
       ("out", po::value(&a.out)->value_name("OUT.h5")->required(), "the file to write")
-      ("references", withDefault(&a.references, "N"), "complete windows stored as the C++ core normalises them")
-      ("reverse", po::bool_switch(&a.reverse), "the run as if driven the other way (sweeps newest first, channels mirrored), as build_map --both-directions maps it");
+      ("references", withDefault(&a.options.references, "N"), "complete windows stored as the C++ core normalises them")
+      ("reverse", po::bool_switch(&a.options.reverse), "the run as if driven the other way (sweeps newest first, channels mirrored), as build_map --both-directions maps it")
+      ("depth-shifts", po::bool_switch(&a.options.depth_shifts), "also the columns moved along depth by each non-zero search_depth_shifts_ns of the config, as the localizer searches them (dataset shifted_columns)");
   options.addCommon(&a.common);
   options.parse(argc, argv);
+  a.options.quiet = a.common.quiet;
   return a;
 }
 
@@ -43,7 +44,7 @@ Args parse(int argc, char** argv) {
 int main(int argc, char** argv) {
   const Args args = parse(argc, argv);
   return runTool("export_windows", [&] {
-    exportWindows(loadConfig(args.common), args.bag, args.common.topics, args.out, args.references, args.common.quiet, args.reverse);
+    exportWindows(loadConfig(args.common), args.bag, args.common.topics, args.out, args.options);
     return 0;
   });
 }

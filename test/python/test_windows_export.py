@@ -5,6 +5,7 @@ import os
 import subprocess
 
 import numpy as np
+import pytest
 import rosbag
 import rospy
 from geometry_msgs.msg import PoseStamped
@@ -68,10 +69,10 @@ def write_survey(path, speed=2.0, seconds=6.0, gap_at=None, gps_only=False):
                 bag.write("/ground_truth/pose", p, p.header.stamp)
 
 
-def export(tmp_path, bag, *sets):
+def export(tmp_path, bag, *sets, flags=()):
     out = str(tmp_path / "windows.h5")
     cmd = [devel_tool("export_windows"), "--bag", bag, "--out", out, "--quiet",
-           "--config", os.path.join(ROOT, "config", "localizer.yaml")]
+           "--config", os.path.join(ROOT, "config", "localizer.yaml")] + list(flags)
     for s in sets:
         cmd += ["--set", s]
     r = subprocess.run(cmd, capture_output=True, text=True)
@@ -87,6 +88,29 @@ def test_python_windows_equal_the_cpp_core(tmp_path):
     for end, ref in zip(wf.reference_end, wf.reference_windows):
         np.testing.assert_allclose(wf.window(int(end)), ref, atol=1e-4)
     assert abs(wf.window(int(wf.reference_end[0])).std() - 1.0) < 1e-3
+
+
+def test_depth_shifts_store_the_columns_moved_as_the_localizer_searches_them(tmp_path):
+    bag = str(tmp_path / "survey.bag")
+    write_survey(bag, seconds=3.0)
+    # 32 ns into 64 bins: -1 ns is two bins earlier, 0.5 ns one bin later (edge values repeated).
+    wf, _ = export(tmp_path, bag, "search_depth_shifts_ns=0 -1 0.5", flags=["--depth-shifts"])
+    assert wf.search_depth_shifts_ns == [0.0, -1.0, 0.5] and wf.depth_shifts_ns == [-1.0, 0.5]
+    c = wf.columns
+    assert wf.shifted_columns.shape == (2,) + c.shape
+    np.testing.assert_array_equal(wf.shifted_columns[0][:, :, :62], c[:, :, 2:])
+    np.testing.assert_array_equal(wf.shifted_columns[0][:, :, 62:], np.repeat(c[:, :, 63:], 2, axis=2))
+    np.testing.assert_array_equal(wf.shifted_columns[1][:, :, 1:], c[:, :, :63])
+    np.testing.assert_array_equal(wf.shifted_columns[1][:, :, 0], c[:, :, 0])
+    end = int(wf.reference_end[0])
+    assert np.abs(wf.window(end, 0) - wf.window(end)).max() > 0.1  # the window is made of the moved columns
+    with pytest.raises(IndexError, match="no depth shift 2"):
+        wf.window(end, 2)
+    plain, _ = export(tmp_path, bag)  # without the flag: no variants, and nothing says which were searched
+    assert plain.shifted_columns is None and plain.search_depth_shifts_ns is None
+    np.testing.assert_array_equal(plain.columns, c)
+    unshifted, _ = export(tmp_path, bag, "search_depth_shifts_ns=0", flags=["--depth-shifts"])
+    assert unshifted.search_depth_shifts_ns == [0.0] and unshifted.shifted_columns is None
 
 
 def test_distance_resampling_and_labels(tmp_path):

@@ -87,6 +87,8 @@ struct PreprocessConfig {
   int background_window = 0;            ///< columns in the causal mean trace; 0 = off
   Normalization normalization = Normalization::kZScore;
 
+  /// Width of one output depth bin in ns (the crop divided into depth_bins).
+  double binNs() const { return (crop_end_ns - crop_start_ns) / depth_bins; }
   /// Empty when valid, otherwise "name = value: what is allowed".
   std::string validate() const;
   /// Canonical "key=value;..." text: identical configs give identical strings. Used in

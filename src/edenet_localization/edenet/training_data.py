@@ -6,6 +6,7 @@ localizer reports). Runs of the same world share one metric frame (UTM for the
 simulator); positives and negatives are always taken from *other* runs of the same world
 than the anchor, since a run trivially matches itself.
 """
+import copy
 import os
 
 import numpy as np
@@ -52,12 +53,21 @@ class WindowSet:
         self.xy = np.concatenate(xy)
         self.world = np.array(self.world_ids)[self.run]
         self.worlds = worlds
+        self.shift = None  # at_shift(): windows of the depth-shifted columns
 
     def __len__(self):
         return len(self.end)
 
     def window(self, i):
-        return self.files[self.run[i]].window(int(self.end[i]))
+        return self.files[self.run[i]].window(int(self.end[i]), self.shift)
+
+    def at_shift(self, k):
+        """The same windows made of the columns moved by the k-th of their files'
+        depth_shifts_ns (export_windows --depth-shifts), as the localizer's engine for
+        that shift sees them."""
+        view = copy.copy(self)
+        view.shift = k
+        return view
 
     def batch(self, indices):
         return np.stack([self.window(i) for i in indices])

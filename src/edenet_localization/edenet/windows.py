@@ -47,9 +47,19 @@ class WindowFile:
             self.reference_end = f["reference_end"][:]
             self.reference_windows = f["reference_windows"][:]
             self.attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+            # export_windows --depth-shifts: the columns moved along depth by each non-zero
+            # shift of the localizer's list (search_depth_shifts_ns, as searched).
+            self.depth_shifts_ns = [float(x) for x in str(self.attrs.get("depth_shifts_ns", "")).split()]
+            searched = self.attrs.get("search_depth_shifts_ns")  # None: exported without them
+            self.search_depth_shifts_ns = None if searched is None else [float(x) for x in str(searched).split()]
+            self.shifted_columns = f["shifted_columns"][:] if self.depth_shifts_ns else None
         self.length = int(self.attrs["window_length"])
         self.normalization = self.attrs["normalization"]
         self.path = path
+        want = (len(self.depth_shifts_ns),) + self.columns.shape
+        if self.depth_shifts_ns and self.shifted_columns.shape != want:
+            raise ValueError(f"{path}: shifted_columns has shape {self.shifted_columns.shape}, expected {want} "
+                             f"(depth_shifts_ns {self.attrs['depth_shifts_ns']!r})")
 
     def preprocessing(self):
         """The scan core's PreprocessConfig::canonical() as a dict of strings."""
@@ -63,10 +73,15 @@ class WindowFile:
         ends = np.arange(L - 1, len(self.segment))
         return ends[self.segment[ends] == self.segment[ends - L + 1]]
 
-    def window(self, end):
-        """The [C, D', L] window ending at column `end`, normalised like the C++ core."""
+    def window(self, end, shift=None):
+        """The [C, D', L] window ending at column `end`, normalised like the C++ core; with
+        `shift` (an index into depth_shifts_ns) made of the columns moved by that shift."""
         L = self.length
         if end < L - 1 or self.segment[end] != self.segment[end - L + 1]:
             raise IndexError(f"no full window ends at column {end}")
-        w = np.ascontiguousarray(self.columns[end - L + 1:end + 1].transpose(1, 2, 0))
+        if shift is not None and not 0 <= shift < len(self.depth_shifts_ns):
+            raise IndexError(f"{self.path}: no depth shift {shift} (depth_shifts_ns {self.depth_shifts_ns}; "
+                             "export_windows --depth-shifts stores them)")
+        columns = self.columns if shift is None else self.shifted_columns[shift]
+        w = np.ascontiguousarray(columns[end - L + 1:end + 1].transpose(1, 2, 0))
         return normalize(w, self.normalization)

@@ -34,10 +34,11 @@ def run_tool(build, name, args):
     return r.stdout
 
 
-def export_bag(bag, cache, build, config, sets, overlays=(), reverse=False):
+def export_bag(bag, cache, build, config, sets, overlays=(), reverse=False, depth_shifts=False):
     """The window file of `bag` in `cache` (<cache>/<world folder>/<run>.h5, or
     <run>.reversed.h5 for its reversed pass), exported again when the bag or the settings
-    (config, overlays, --set values) are newer."""
+    (config, overlays, --set values, `depth_shifts`: export_windows --depth-shifts) are
+    newer."""
     bag = os.path.abspath(bag)
     out = os.path.join(cache, os.path.basename(os.path.dirname(bag)),
                        os.path.basename(bag)[:-4] + (".reversed.h5" if reverse else ".h5"))
@@ -45,12 +46,13 @@ def export_bag(bag, cache, build, config, sets, overlays=(), reverse=False):
     settings = f"config={os.path.abspath(config)} mtime={os.path.getmtime(config)} set={' '.join(sets)}"
     for o in overlays:
         settings += f" overlay={os.path.abspath(o)} sha256={hashlib.sha256(open(o, 'rb').read()).hexdigest()}"
-    settings += "\n"
+    settings += " depth-shifts\n" if depth_shifts else "\n"
     fresh = (os.path.exists(out) and os.path.getmtime(out) > os.path.getmtime(bag)
              and os.path.exists(stamp) and open(stamp).read() == settings)
     if not fresh:
         os.makedirs(os.path.dirname(out), exist_ok=True)
-        args = ["--bag", bag, "--out", out, "--config", config, "--quiet"] + (["--reverse"] if reverse else [])
+        args = ["--bag", bag, "--out", out, "--config", config, "--quiet"] + (["--reverse"] if reverse else []) + \
+            (["--depth-shifts"] if depth_shifts else [])
         for o in overlays:
             args += ["--overlay", o]
         for kv in sets:
@@ -65,10 +67,11 @@ def is_reversed(path):
     return path.endswith(REVERSED_SUFFIX)
 
 
-def windows_of(path, cache, build, config, sets, overlays=()):
+def windows_of(path, cache, build, config, sets, overlays=(), depth_shifts=False):
     if is_reversed(path):
-        return export_bag(path[:-len(REVERSED_SUFFIX)], cache, build, config, sets, overlays, reverse=True)
-    return path if path.endswith(".h5") else export_bag(path, cache, build, config, sets, overlays)
+        return export_bag(path[:-len(REVERSED_SUFFIX)], cache, build, config, sets, overlays, True, depth_shifts)
+    return path if path.endswith(".h5") else export_bag(path, cache, build, config, sets, overlays,
+                                                        depth_shifts=depth_shifts)
 
 
 def map_sources(map_file):

@@ -74,6 +74,10 @@ def parse(argv=None):
     p.add_argument("--online-rate", type=float, default=1.0,
                    help="--online nodelet: rosbag play rate (1 = the recorded rate, what a vehicle sends)")
     p.add_argument("--online-method", default="edenet", help="EDENet label whose weights the localizer runs")
+    p.add_argument("--depth-shift-methods", default=None, metavar="LABELS",
+                   help="comma list of EDENet labels whose query windows are also searched at the config's "
+                        "search_depth_shifts_ns, each map window at the closest of the variants, as the localizer "
+                        "searches (default: --online-method, the weights the config is for; '' for none)")
     p.add_argument("--utm-zone", default=None, help="build_map --utm-zone (19N for the simulator)")
     p.add_argument("--confidence-threshold", type=float, default=online_metrics.CONFIDENT,
                    help="an output is confident at or above this (confident false fixes) [0.5]")
@@ -144,6 +148,21 @@ def method_specs(a):
     return specs
 
 
+def depth_shift_labels(a, specs):
+    """The method labels whose retrieval searches the depth shifts (a re-ranking LABEL+x
+    when LABEL does)."""
+    chosen = {m for m in (a.online_method if a.depth_shift_methods is None else a.depth_shift_methods).split(",") if m}
+    return {label for label, kind, _ in specs
+            if kind.startswith("edenet") and (label in chosen or (reranking(label) or ("",))[0] in chosen)}
+
+
+def searched_shifts(rows, label):
+    """', searching depth shifts 0 -1 0.5 ns' when the label's retrievals searched more than
+    the windows as recorded (for its row's name in the tables), else ''."""
+    used = sorted({r["depth_shifts_ns"] for r in rows if r["method"] == label} - {"0"})
+    return f", searching depth shifts {' / '.join(used)} ns" if used else ""
+
+
 def query_windows(ws, run, a):
     """Window indices of one query run, every --query-stride metres."""
     idx = np.flatnonzero(ws.run == run)
@@ -163,16 +182,21 @@ def run_files(maps, queries):
 def window_digest(wf):
     """Content identity of an export (columns, segments, positions, attributes other than
     the bag's path): a re-export that changes nothing keeps it."""
-    h = hashlib.sha256(repr(sorted((k, str(v)) for k, v in wf.attrs.items() if k != "source_bag")).encode())
+    # The depth-shifted columns are derived from these (shiftDepth of the columns): a file
+    # exported with them keeps the identity its plain export had.
+    h = hashlib.sha256(repr(sorted((k, str(v)) for k, v in wf.attrs.items()
+                                   if k not in ("source_bag", "depth_shifts_ns", "search_depth_shifts_ns"))).encode())
     for array in (wf.columns, wf.segment, wf.easting, wf.northing):
         h.update(np.ascontiguousarray(array).tobytes())
     return h.hexdigest()
 
 
-def cache_key(a, label, weights, digests):
+def cache_key(a, label, weights, digests, shifts=()):
     """Identity of one method's retrievals for one query run: method, weights content,
-    window contents (map files + the query file), strides, N and a re-ranking's shortlist."""
+    window contents (map files + the query file), strides, N, a re-ranking's shortlist and
+    the depth shifts searched."""
     rerank = f" shortlist {a.rerank_shortlist}" if reranking(label) else ""
+    rerank += f" depth shifts {' '.join(f'{x:g}' for x in shifts)}" if shifts else ""
     h = hashlib.sha256(f"{label} {a.stride} {a.query_stride} {a.top}{rerank} v2;{';'.join(digests)}".encode())
     if weights:
         h.update(open(weights, "rb").read())
@@ -198,11 +222,16 @@ def retrieval_cache(a, key, value=None):
 def evaluate_group(a, world, maps, queries, specs, progress, keep):
     """Rows (one per method x query run) of one map and its queries; keeps per-query data
     for the plots in `keep`."""
-    paths = [data.windows_of(p, a.cache, a.build, a.config, a.sets, a.overlay) for p in maps]
+    shifted = depth_shift_labels(a, specs)
+    # Every file with the shifted columns when any method searches them: a survey line is
+    # a map run and a query run of one file (--leave-own-run-out).
+    export = dict(cache=a.cache, build=a.build, config=a.config, sets=a.sets, overlays=a.overlay,
+                  depth_shifts=bool(shifted))
+    paths = [data.windows_of(p, **export) for p in maps]
     qpaths = []
     for i, (q, _) in enumerate(queries):
         progress(f"{world}: exporting windows", i, len(queries), force=True)
-        qpaths.append(data.windows_of(q, a.cache, a.build, a.config, a.sets, a.overlay))
+        qpaths.append(data.windows_of(q, **export))
     files, map_runs, q_runs = run_files(paths, qpaths)
     ws = WindowSet(files, a.stride)
     map_idx = np.flatnonzero(np.isin(ws.run, map_runs))
@@ -244,8 +273,15 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
         for r, (q, cond) in enumerate(queries):
             q_idx = query_windows(ws, q_runs[r], a)
             name = run_name(ws.files[q_runs[r]])
+            qf = ws.files[q_runs[r]]
+            shifts = [0.0]
+            if label in shifted:
+                if qf.search_depth_shifts_ns is None:
+                    raise ValueError(f"{qf.path}: exported without --depth-shifts, but {label} searches the "
+                                     "depth shifts (export the bag again, or --depth-shift-methods '')")
+                shifts = qf.search_depth_shifts_ns
             key = cache_key(a, label, weights, map_digests + [digests[q_runs[r]]] +
-                            (["leave-own-run-out"] if a.leave_own_run_out else []))
+                            (["leave-own-run-out"] if a.leave_own_run_out else []), shifts if shifts != [0.0] else ())
             hit = retrieval_cache(a, key)
             if hit is not None:
                 top, score = hit
@@ -255,11 +291,13 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
                     progress(f"{world} {label}: map features ({len(map_idx)} windows)", force=True)
                     fm = method.features(ws, map_idx)
                 top, score = retrieve(method, ws, fm, q_idx, a.top, allowed=allowed[r], map_idx=map_idx,
-                                      progress=lambda d, n=len(q_idx), t=f"{world} {label} {name}": progress(t, d, n))
+                                      progress=lambda d, n=len(q_idx), t=f"{world} {label} {name}": progress(t, d, n),
+                                      views=[ws if x == 0 else ws.at_shift(qf.depth_shifts_ns.index(x)) for x in shifts])
                 retrieval_cache(a, key, (top, score))
             err = metrics.retrieval_errors(ws.xy[q_idx], map_xy, top)
             row = {"world": world, "query": name, "condition": cond, "method": label, "queries": int(len(q_idx)),
-                   "map_windows": int(allowed[r].sum())}
+                   "map_windows": int(allowed[r].sum()),
+                   "depth_shifts_ns": " ".join(f"{x:g}" for x in shifts)}
             row.update(metrics.recall_at(err, a.radii, report.KS))
             route_err = metrics.retrieval_errors(chance[r]["_foot"], map_xy, top)
             row.update({"route_" + key: v for key, v in metrics.recall_at(route_err, a.radii, report.KS).items()})
@@ -412,7 +450,7 @@ def main(argv=None):
     make_plots(a, keep, online_series, pool_all=manifest is None)
     title = a.title or (f"{manifest['suite']} (version {manifest['version']}, {a.subset} worlds "
                         f"{', '.join(g[0] for g in groups)})" if manifest else "own bags")
-    labels = {lbl: report.LABELS.get(lbl, lbl) for lbl, _, _ in specs}
+    labels = {lbl: report.LABELS.get(lbl, lbl) + searched_shifts(rows, lbl) for lbl, _, _ in specs}
     tables = {f"{rad:g}m": report.table(pooled, rad, labels) for rad in a.radii}
     results = {
         "data": title, "suite": manifest and {k: manifest[k] for k in ("suite", "version", "sensor")},

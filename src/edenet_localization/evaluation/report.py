@@ -13,6 +13,7 @@ KS = (1, 5, 10)
 # suite's training worlds, 12 epochs x 300 steps, seed 0; the weights file is in results.json.
 LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)",
           "edenet": "EDENet, default weights (grounded: v2; cmu: cmu_v2)",
+          "edenet_one_window": "the same weights, each window only as recorded (no depth shift search)",
           "edenet_v1": "EDENet v1 weights (grounded_v1, cmu_v1: 3600 steps)",
           "edenet_conv": "EDENet v1 recipe, conv instead of Gabor (3600 steps)",
           "edenet_nodaa": "EDENet v1 recipe, no DAA (3600 steps)",

@@ -64,7 +64,8 @@ class Similarity:
         return out[0, :, :, 0].numpy()
 
 
-def retrieve(method, ws, map_features, query_idx, k=25, chunk=512, progress=None, allowed=None, map_idx=None):
+def retrieve(method, ws, map_features, query_idx, k=25, chunk=512, progress=None, allowed=None, map_idx=None,
+             views=None):
     """[Q, k] indices into the map's feature rows (best first) and their scores, chunked
     over the queries so a method with wide features (NCC: every value of the window)
     fits in memory. `allowed` (bool per map row, default all) limits the search to those
@@ -72,7 +73,9 @@ def retrieve(method, ws, map_features, query_idx, k=25, chunk=512, progress=None
     reversed half costs a one-way query nothing). A re-ranking method (rerank.Reranked)
     orders its first `shortlist` again by its second method's similarity (scores then are
     the second's for those, the first's below); it needs `map_idx`, the window of each map
-    row."""
+    row. `views`: the query windows as searched (default [ws]; with WindowSet.at_shift views,
+    the localizer's depth shifts): a map row scores the best of its similarities to every
+    view, as the localizer keeps a map entry at its closest descriptor."""
     rescore = getattr(method, "rescore", None)
     if rescore is not None and map_idx is None:
         raise ValueError(f"{method.name}: re-ranking needs the map rows' windows (map_idx)")
@@ -83,7 +86,10 @@ def retrieve(method, ws, map_features, query_idx, k=25, chunk=512, progress=None
     top = np.zeros((len(query_idx), k), dtype=np.int64)
     score = np.zeros((len(query_idx), k), dtype=np.float32)
     for s in range(0, len(query_idx), chunk):
-        sim = similarity(method.features(ws, query_idx[s:s + chunk]))
+        sim = None
+        for view in views or [ws]:
+            v = similarity(method.features(view, query_idx[s:s + chunk]))
+            sim = v if sim is None else np.maximum(sim, v)
         if getattr(method, "absolute", False):  # polarity-blind (ncc_abs)
             sim = np.abs(sim)
         part = np.argpartition(-sim, k - 1, axis=1)[:, :k]

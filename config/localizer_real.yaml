@@ -31,6 +31,6 @@ filter_confidence_calibration: "0.004:0.032 0.037:0.497 0.078:0.513 0.151:0.513 
 filter_null_alternative_weight: 0.0
 filter_tracking_confidence: 0.6
 
-# The depth shift search was chosen for the default grounded weights on their validation
-# worlds; these weights were measured without it.
+# No depth shift search: on the real train lines it gains nothing and costs up to 0.05 of
+# R@1 on the same day (0 -1 0.5, 0 -1.5 1.5, 0 -3 3 ns measured; docs/evaluation.md, "Real grids").
 search_depth_shifts_ns: "0"

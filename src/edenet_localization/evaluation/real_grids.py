@@ -41,6 +41,9 @@ def parse(argv=None):
     p.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE",
                    help="added to the export settings of every row with config real")
     p.add_argument("--overlay", action="append", default=[], help="added after the suite's real overlay")
+    p.add_argument("--depth-shifts", action="store_true",
+                   help="every EDENet row also searches the config's search_depth_shifts_ns as the localizer "
+                        "does (choose them on the train lines: --subset train --set search_depth_shifts_ns=...)")
     p.add_argument("--no-reference", action="store_true", help="skip the plain reference NCC")
     p.add_argument("--threads", type=int, default=1)
     return p.parse_args(argv)
@@ -230,7 +233,8 @@ def main(argv=None):
             kind = row.get("method", label)  # evaluate.py's method (ncc, dec, or the weights' label)
             argv_e = ["--groups", gfile, "--methods", kind, "--leave-own-run-out", "--online", "off",
                       "--radii", *[f"{r:g}" for r in radii], "--query-stride", str(suite["query_stride_m"]),
-                      "--threads", str(a.threads), "--top", "10", "--reuse"]
+                      "--threads", str(a.threads), "--top", "10", "--reuse",
+                      "--depth-shift-methods", kind if a.depth_shifts else ""]
             fingerprint = None
             if weights:  # a snapshot: a training still running may replace the file meanwhile
                 blob = open(os.path.join(ROOT, weights), "rb").read()

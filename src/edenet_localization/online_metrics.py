@@ -173,9 +173,10 @@ def pool(rs):
     """Several runs' summaries (summarize()) as one: output-weighted fraction localized and
     false-fix rates, the calibration error of all outputs together, x/y NEES over every
     tracked output; percentiles, time to first fix and latency do not pool, so the worst
-    run's value is reported, and beside every pooled figure its worst run (worst_*)."""
+    run's value is reported, and beside every pooled figure its worst run (worst_*), over
+    the runs that have one (a run that never tracked has no error percentiles: NaN)."""
     def worst(key, pick=max):
-        return pick((r[key] for r in rs if r.get(key) is not None), default=None)
+        return pick((r[key] for r in rs if r.get(key) is not None and not math.isnan(r[key])), default=None)
 
     def tracked_mean(key):
         return sum(r[key] * r["nees_outputs"] for r in rs if r.get("nees_outputs")) / tracked if tracked else None

@@ -112,6 +112,18 @@ def test_score_replay_pools_several_runs(tmp_path):
     assert r.returncode == 2 and "one CSV" in r.stderr
 
 
+def test_a_run_that_never_tracked_leaves_the_worst_percentiles_to_the_others():
+    # A real survey line can end before the filter tracks: no error percentile (NaN). The
+    # pooled "worst run" figures are those of the runs that have one.
+    never = [row(t, "relocalizing", t + 0.5, float(t), 0.3) for t in range(10)]
+    tracked = [row(t, "tracking", t + 0.25 * (t % 2), float(t), 0.8) for t in range(10)]
+    runs = [online_metrics.summarize(online_metrics.columns(r)) for r in (never, tracked)]
+    assert math.isnan(runs[0]["error_p95_m"])
+    p = online_metrics.pool(runs)
+    assert p["error_p50_m"] == pytest.approx(runs[1]["error_p50_m"]) and p["error_p95_m"] == pytest.approx(0.25)
+    assert p["worst_fraction_localized"] == 0.0 and p["fraction_localized"] == 0.5
+
+
 def test_pooled_kidnaps_give_the_median_the_worst_and_the_runs_never_relocalized():
     # Three kidnapped runs re-localized after 6, 10 and never (doubted after 3, 5, 4 m), one
     # run without a kidnap: 3 kidnaps, median of the two that did 8 m, worst 10 m, 1 never.

@@ -93,6 +93,38 @@ def test_the_real_weights_localize_a_gpr_o_line_between_its_neighbours(tmp_path)
     assert sum(e <= 0.5 for e in tracking) >= 0.9 * len(tracking) and max(tracking) <= 2.0
 
 
+def test_the_online_rows_localize_every_line_on_a_map_of_the_others(tmp_path):
+    """real_online (make eval-real's localizer rows): GPR-O lines 12-14, each localized on a
+    map of the other two. Measured: ~105 outputs a line, TRACKING 50 %, no TRACKING output
+    more than 2 m off and one confident one (line 12, RELOCALIZING); line 13 (between its
+    neighbours) within 0.5 m while tracking (p95 0.12 m). The CSVs are kept, the map files
+    not, and a second call reads the CSVs."""
+    from tools import devel_tool
+    from edenet_localization.defaults import localizer_config
+    from edenet_localization.evaluation import real_online
+    need_real()
+    suite = yaml.safe_load(open(SUITE))
+    devel = os.path.dirname(os.path.dirname(os.path.dirname(devel_tool("import_gpr"))))
+    build = devel[:-len("-devel")] if devel.endswith("-devel") else os.path.join(ROOT, "build")
+    bags = real_grids.import_lines("gpr-o", suite["sites"]["gpr-o"], [12, 13, 14], REAL, str(tmp_path), build)
+    groups = tmp_path / "groups.yaml"
+    groups.write_text(yaml.safe_dump([{"name": "gpr-o", "map": [bags[k] for k in (12, 13, 14)],
+                                       "queries": [{"path": bags[k], "condition": "gpr-o"} for k in (12, 13, 14)]}]))
+    weights = os.path.join(ROOT, "config", "weights", "edenet_real_v1.edenet")
+    overlay = [os.path.join(ROOT, "config", "localizer_real.yaml")]
+    cache = tmp_path / "online"
+    args = (build, str(cache), str(groups), weights, localizer_config(), [], overlay, suite["utm_zone"],
+            suite["online_correct_m"], suite["online_false_fix_m"])
+    rows, pooled = real_online.localize_groups(*args)
+    assert [r["query"] for r in rows] == ["line012", "line013", "line014"]
+    assert all(r["outputs"] > 80 and r["fraction_localized"] >= 0.33 for r in rows)
+    assert pooled["gpr-o"]["query_runs"] == 3 and pooled["gpr-o"]["confident_false_fixes"] <= 1
+    assert pooled["gpr-o"]["false_tracking_rate"] == 0.0 and rows[1]["error_p95_m"] <= 0.5
+    assert sorted(p.suffix for p in cache.iterdir()) == [".csv"] * 3
+    again, _ = real_online.localize_groups(*args)
+    assert [r["fraction_localized"] for r in again] == [r["fraction_localized"] for r in rows]
+
+
 def test_a_leave_one_site_out_row_takes_each_sites_own_weights():
     rows = {r["label"]: r for r in yaml.safe_load(open(SUITE))["methods"]}
     loso = rows["edenet_loso"]

@@ -13,6 +13,13 @@ version: 1
 data: ../shared/data/real          # from the repository root (shared/, not in the repository)
 radii: [0.5, 1.0]
 query_stride_m: 0.5
+# The localizer (localize_bag) on every line of the rows with `online: true`, on a map of the
+# column's other lines (the retrieval's protocol): correct within online_correct_m (the real
+# overlay's confidence radius), a false fix more than online_false_fix_m off (a tenth of a
+# GPR-O line; the simulated suites' 5 m would be half of one).
+online_correct_m: 0.5
+online_false_fix_m: 2.0
+utm_zone: 33N                      # build_map's zone label: the grids' positions are local metres
 # Export settings for the non-learned rows (ncc, dec) and weights trained on real lines:
 # config/localizer.yaml + this overlay + each site's `sets`.
 real_overlay: config/localizer_real.yaml
@@ -93,8 +100,9 @@ methods:
      sets: [window_spacing_m=0.05, window_length=100],
      site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
   # The same fine-tuned further with GPR_SEAL's train lines 1-20 added and polarity flips
-  # (docs/edenet.md, "Real grids").
-  - {label: edenet_real_v2, weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real,
+  # (docs/edenet.md, "Real grids"): the shipped real-ground weights
+  # (config/weights/edenet_real_v1.edenet is this file), and the localizer's row (online).
+  - {label: edenet_real_v2, weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real, online: true,
      sets: [window_spacing_m=0.05, window_length=100],
      site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
   # Leave-one-site-out: a user with a new site has no training lines from it. Each site's

@@ -20,9 +20,9 @@ import time
 
 import yaml
 
-from edenet_localization.defaults import package_root
+from edenet_localization.defaults import localizer_config, package_root
 
-from . import data, harness, report
+from . import data, harness, real_online, report
 from ..atomic import atomic_open
 
 ROOT = package_root()
@@ -45,6 +45,7 @@ def parse(argv=None):
                    help="every EDENet row also searches the config's search_depth_shifts_ns as the localizer "
                         "does (choose them on the train lines: --subset train --set search_depth_shifts_ns=...)")
     p.add_argument("--no-reference", action="store_true", help="skip the plain reference NCC")
+    p.add_argument("--no-online", action="store_true", help="skip the localizer on the lines (rows with online: true)")
     p.add_argument("--threads", type=int, default=1)
     return p.parse_args(argv)
 
@@ -206,6 +207,7 @@ def main(argv=None):
     sites = [s for s in suite["sites"] if not a.sites or s in a.sites.split(",")]
     rows = [m for m in suite["methods"] if not a.methods or m["label"] in a.methods.split(",")]
     results = {"suite": f"{suite['suite']} v{suite['version']}", "subset": a.subset, "radii_m": radii,
+               "online_correct_m": suite["online_correct_m"], "online_false_fix_m": suite["online_false_fix_m"],
                "command": " ".join(["scripts/real_grids.py"] + (argv or sys.argv[1:])),
                "sites": {}, "skipped": []}
     t0 = time.time()
@@ -273,6 +275,14 @@ def main(argv=None):
                 "window": window_of(out),
                 "weights": weights, "weights_fingerprint": fingerprint,
                 "columns": {c: {k: v for k, v in cell.items()} for c, cell in pooled.items()}}
+            if row.get("online") and not a.no_online:
+                print(f"[{time.time() - t0:5.0f} s] {variant}: localize_bag on every line", file=sys.stderr, flush=True)
+                lines_out, pooled_online = real_online.localize_groups(
+                    a.build, os.path.join(a.cache, a.subset, "online", label), gfile, snap, localizer_config(),
+                    sets, overlays, suite["utm_zone"], suite["online_correct_m"], suite["online_false_fix_m"])
+                entry.setdefault("online", {})[label] = {
+                    "per_line": [{k: v for k, v in r.items() if k != "calibration"} for r in lines_out],
+                    "pooled": pooled_online}
         if not a.no_reference:
             entry["reference_ncc"] = {f"{r:g}m": reference(name, site, lines, r, a.cache) for r in radii}
     results["minutes"] = (time.time() - t0) / 60
@@ -325,6 +335,12 @@ def table(results):
             cells.append("/".join(f"{cell[f'chance_r@{k}_{r:g}m']:.3f}" for k in report.KS) if cell else "–")
         lines.append("| chance (first row's map) | " + " | ".join(cells) + " |")
         lines.append("")
-    lines.append("Windows and settings per row: results.json (sites.<site>.methods.<row>).")
+    for lb in dict.fromkeys(lb for e in results["sites"].values() for lb in e.get("online", {})):
+        merged = {c: v for e in results["sites"].values() for c, v in e.get("online", {}).get(lb, {}).get("pooled", {}).items()}
+        lines += [f"The localizer (localize_bag, {report.LABELS.get(lb, lb)}) on every line, map = the column's "
+                  f"other lines; correct within {results['online_correct_m']:g} m, confident >= 0.5, worst line "
+                  "for percentiles:", "", report.online_table(merged, results["online_false_fix_m"]), ""]
+    lines.append("Windows and settings per row: results.json (sites.<site>.methods.<row>; the localizer's "
+                 "per line: sites.<site>.online.<row>).")
     return "\n".join(lines) + "\n"
 

@@ -104,9 +104,9 @@ ONLINE_ROWS = (("fraction of outputs TRACKING (all runs / worst run)", ("fractio
                 "{:.2f}"),
                ("error p50 / p95 / p99 (m, worst run)", ("error_p50_m", "error_p95_m", "error_p99_m"), "{:.2f}"),
                ("time to first fix (s, from the first output)", "time_to_first_fix_s", "{:.1f}"),
-               ("confident false fixes (> 5 m), rate (all / worst run)",
+               ("confident false fixes (> {fix:g} m), rate (all / worst run)",
                 ("confident_false_fix_rate", "worst_confident_false_fix_rate"), "{:.3f}"),
-               ("TRACKING outputs > 5 m off, rate (all / worst run)",
+               ("TRACKING outputs > {fix:g} m off, rate (all / worst run)",
                 ("false_tracking_rate", "worst_false_tracking_rate"), "{:.3f}"),
                ("expected calibration error (all / worst run)",
                 ("expected_calibration_error", "worst_expected_calibration_error"), "{:.2f}"),
@@ -117,13 +117,14 @@ ONLINE_ROWS = (("fraction of outputs TRACKING (all runs / worst run)", ("fractio
                ("latency p50 / p99 (ms)", ("latency_p50_ms", "latency_p99_ms"), "{:.2f}"))
 
 
-def online_table(online):
-    """Markdown: rows = online metrics, columns = conditions."""
+def online_table(online, false_fix_m=5.0):
+    """Markdown: rows = online metrics, columns = conditions (`false_fix_m`: the distance the
+    false-fix rows were counted at, for their names)."""
     conds = [c for c in CONDITIONS if c in online] + [c for c in online if c not in CONDITIONS]
     lines = ["| online | " + " | ".join(conds) + " |", "|" + "---|" * (len(conds) + 1)]
     for name, keys, fmt in ONLINE_ROWS:
         keys = keys if isinstance(keys, tuple) else (keys,)
         cells = [" / ".join("–" if online[c].get(k) is None else fmt.format(online[c][k]) for k in keys)
                  for c in conds]
-        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+        lines.append(f"| {name.format(fix=false_fix_m)} | " + " | ".join(cells) + " |")
     return "\n".join(lines)

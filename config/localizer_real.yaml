@@ -26,9 +26,14 @@ filter_null_distance: 0.55
 filter_confidence_radius_m: 0.5
 # Raw -> calibrated confidence, scripts/calibrate_confidence.py --radius 0.5 on those replays.
 filter_confidence_calibration: "0.004:0.032 0.037:0.497 0.078:0.513 0.151:0.513 0.263:0.513 0.384:0.630 0.481:0.810 0.591:0.810 0.732:0.916 0.834:0.916 0.882:0.974 0.917:1.000"
-# The off-map hypothesis keeps its fixed distance and TRACKING its threshold (these weights
-# were measured with them).
-filter_null_alternative_weight: 0.0
+# The off-map hypothesis blends the fixed distance with the best match elsewhere as the
+# shipped config does (filter_null_alternative_weight 0.5, not overridden here; the weights
+# were first measured with 0). On the validation lines above, TRACKING share / confident
+# outputs > 2 m off / calibration error, GPR-O, flagogna, GPR_SEAL: weight 0 0.50 / 0.3 % /
+# 0.10, 0.59 / 0.2 % / 0.21, 0.16 / 14.9 % / 0.30; 0.5 0.50 / 0.3 % / 0.09, 0.89 / 0.2 % /
+# 0.05, 0.18 / 14.6 % / 0.29 (TRACKING > 2 m off on GPR_SEAL 3.0 -> 3.7 %); 0.7 and 1 give
+# flagogna 0.93 and GPR_SEAL 4.5-4.6 % (docs/evaluation.md, "Real grids"). TRACKING keeps
+# its threshold.
 filter_tracking_confidence: 0.6
 
 # No depth shift search: on the real train lines it gains nothing and costs up to 0.05 of

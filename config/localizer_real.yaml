@@ -24,16 +24,22 @@ filter_outlier_distance: 1.0
 filter_null_distance: 0.55
 # Survey grids: lines 0.2-0.25 m apart, 11-50 m long; the confidence means "within 0.5 m".
 filter_confidence_radius_m: 0.5
-# Raw -> calibrated confidence, scripts/calibrate_confidence.py --radius 0.5 on those replays.
-filter_confidence_calibration: "0.004:0.032 0.037:0.497 0.078:0.513 0.151:0.513 0.263:0.513 0.384:0.630 0.481:0.810 0.591:0.810 0.732:0.916 0.834:0.916 0.882:0.974 0.917:1.000"
+# Raw -> calibrated confidence, scripts/calibrate_confidence.py --radius 0.5 on those replays
+# (training/edenet_real_v2/calibrate.sh, refitted with the off-map blend below: the knots fitted
+# with the fixed distance held raw 0.08-0.26 at 0.513, just above the 0.5 a consumer takes as
+# confident, which made most of GPR_SEAL's wrong outputs "confident"). On those lines (in
+# sample), TRACKING / confident > 2 m off / calibration error, GPR-O, flagogna, GPR_SEAL:
+# 0.50 / 0.0 % / 0.06, 0.87 / 0.0 % / 0.07, 0.11 / 7.5 % / 0.13 (the old knots, with the
+# blend: 0.50 / 0.3 % / 0.09, 0.89 / 0.2 % / 0.05, 0.18 / 14.6 % / 0.29).
+filter_confidence_calibration: "0.005:0.005 0.073:0.111 0.229:0.326 0.357:0.434 0.480:0.683 0.651:0.683 0.831:0.884 0.896:1.000 0.920:1.000 0.933:1.000 0.945:1.000 0.957:1.000"
 # The off-map hypothesis blends the fixed distance with the best match elsewhere as the
 # shipped config does (filter_null_alternative_weight 0.5, not overridden here; the weights
 # were first measured with 0). On the validation lines above, TRACKING share / confident
-# outputs > 2 m off / calibration error, GPR-O, flagogna, GPR_SEAL: weight 0 0.50 / 0.3 % /
-# 0.10, 0.59 / 0.2 % / 0.21, 0.16 / 14.9 % / 0.30; 0.5 0.50 / 0.3 % / 0.09, 0.89 / 0.2 % /
-# 0.05, 0.18 / 14.6 % / 0.29 (TRACKING > 2 m off on GPR_SEAL 3.0 -> 3.7 %); 0.7 and 1 give
-# flagogna 0.93 and GPR_SEAL 4.5-4.6 % (docs/evaluation.md, "Real grids"). TRACKING keeps
-# its threshold.
+# outputs > 2 m off / calibration error (the knots then fitted for weight 0), GPR-O, flagogna,
+# GPR_SEAL: weight 0 0.50 / 0.3 % / 0.10, 0.59 / 0.2 % / 0.21, 0.16 / 14.9 % / 0.30; 0.5
+# 0.50 / 0.3 % / 0.09, 0.89 / 0.2 % / 0.05, 0.18 / 14.6 % / 0.29 (TRACKING > 2 m off on
+# GPR_SEAL 3.0 -> 3.7 %); 0.7 and 1 give flagogna 0.93 and GPR_SEAL 4.5-4.6 %
+# (docs/evaluation.md, "Real grids"). TRACKING keeps its threshold.
 filter_tracking_confidence: 0.6
 
 # No depth shift search: on the real train lines it gains nothing and costs up to 0.05 of

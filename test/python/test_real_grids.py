@@ -95,10 +95,10 @@ def test_the_real_weights_localize_a_gpr_o_line_between_its_neighbours(tmp_path)
 
 def test_the_online_rows_localize_every_line_on_a_map_of_the_others(tmp_path):
     """real_online (make eval-real's localizer rows): GPR-O lines 12-14, each localized on a
-    map of the other two. Measured: ~105 outputs a line, TRACKING 50 %, no TRACKING output
-    more than 2 m off and one confident one (line 12, RELOCALIZING); line 13 (between its
-    neighbours) within 0.5 m while tracking (p95 0.12 m). The CSVs are kept, the map files
-    not, and a second call reads the CSVs."""
+    map of the other two. Measured: ~105 outputs a line, TRACKING 50 %, no TRACKING or
+    confident output more than 2 m off (one confident with the knots fitted before the
+    off-map blend); line 13 (between its neighbours) within 0.5 m while tracking (p95 0.12
+    m). The CSVs are kept, the map files not, and a second call reads the CSVs."""
     from tools import devel_tool
     from edenet_localization.defaults import localizer_config
     from edenet_localization.evaluation import real_online

@@ -110,6 +110,7 @@ add_library(edenet_localize
   src/localize/localizer_config.cpp
   src/localize/map_track.cpp
   src/localize/place_filter.cpp
+  src/localize/confidence_model.cpp
   src/localize/localizer.cpp
   src/localize/localizer_input.cpp
   src/localize/compatibility.cpp)
@@ -215,7 +216,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_map test/map/test_descriptor_index.cpp test/map/test_map_file.cpp)
   target_link_libraries(test_map edenet_map ${GTEST_MAIN_LIBRARIES})
 
-  catkin_add_gtest(test_localize test/localize/test_place_filter.cpp)
+  catkin_add_gtest(test_localize test/localize/test_place_filter.cpp test/localize/test_confidence_model.cpp)
   target_link_libraries(test_localize edenet_localize ${GTEST_MAIN_LIBRARIES})
   # The Localizer class on a simulated road (gpr_simulate + build_map in its set-up).
   catkin_add_gtest(test_localizer test/localize/test_localizer.cpp)

@@ -17,6 +17,9 @@ filter_null_distance: 0.45
 # Raw -> calibrated confidence knots, scripts/calibrate_confidence.py on those replays
 # (run with the three values above).
 filter_confidence_calibration: "0.031:0.161 0.159:0.558 0.373:0.701 0.541:0.818 0.652:0.897 0.729:0.912 0.783:0.922 0.821:0.922 0.852:0.924 0.879:0.942 0.901:0.942 0.923:0.981"
+# The shipped confidence model was fitted for the default weights' descriptor distances:
+# not for these (none fitted yet).
+filter_confidence_model: ''
 # The off-map hypothesis keeps its fixed distance and TRACKING its threshold (these weights
 # were measured with them).
 filter_null_alternative_weight: 0.0

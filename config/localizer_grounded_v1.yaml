@@ -15,6 +15,9 @@ filter_null_alternative_weight: 0.0
 # worlds 5 and 7: rainy, snowy, lane-offset and multi-lane queries against a sunny map) and
 # the tracking threshold it was used with.
 filter_confidence_calibration: "0.021:0.012 0.048:0.154 0.084:0.176 0.143:0.314 0.259:0.427 0.431:0.587 0.594:0.616 0.702:0.623 0.783:0.661 0.837:0.689 0.876:0.770 0.910:0.822"
+# The shipped confidence model was fitted for the default weights' descriptor distances:
+# not for these (none fitted yet).
+filter_confidence_model: ''
 filter_tracking_confidence: 0.6
 
 # The depth shift search was chosen for the default grounded weights on their validation

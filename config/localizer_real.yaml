@@ -32,6 +32,12 @@ filter_confidence_radius_m: 0.5
 # 0.50 / 0.0 % / 0.06, 0.87 / 0.0 % / 0.07, 0.11 / 7.5 % / 0.13 (the old knots, with the
 # blend: 0.50 / 0.3 % / 0.09, 0.89 / 0.2 % / 0.05, 0.18 / 14.6 % / 0.29).
 filter_confidence_calibration: "0.005:0.005 0.073:0.111 0.229:0.326 0.357:0.434 0.480:0.683 0.651:0.683 0.831:0.884 0.896:1.000 0.920:1.000 0.933:1.000 0.945:1.000 0.957:1.000"
+# The shipped confidence model was fitted for the default weights' descriptor distances,
+# not for these. One fitted on the validation lines above (2273 outputs) learnt nothing to
+# keep: lines of 11-50 m are shorter than its 40 m match memory, the match weight came out
+# positive (+2.2) and the per-line calibration error went both ways (GPR_SEAL 0.08-0.32 ->
+# 0.15-0.31): off.
+filter_confidence_model: ''
 # The off-map hypothesis blends the fixed distance with the best match elsewhere as the
 # shipped config does (filter_null_alternative_weight 0.5, not overridden here; the weights
 # were first measured with 0). On the validation lines above, TRACKING share / confident

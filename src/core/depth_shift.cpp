@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "edenet_localization/util/text.hpp"
+
 namespace edenet {
 
 void shiftDepth(const float* column, int channels, int depth_bins, double shift_bins, float* out) {
@@ -27,14 +29,8 @@ std::vector<double> parseDepthShifts(const std::string& text, double max_abs_ns)
   std::vector<double> shifts;
   std::string token;
   while (in >> token) {
-    size_t used = 0;
     double v = NAN;
-    try {
-      v = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != token.size()) throw std::invalid_argument("'" + token + "' is not a number");
+    if (!parseWholeNumber(token, &v)) throw std::invalid_argument("'" + token + "' is not a number");
     if (!std::isfinite(v)) throw std::invalid_argument("'" + token + "' is not finite");
     if (std::fabs(v) > max_abs_ns) {
       std::ostringstream why;

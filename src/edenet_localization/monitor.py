@@ -114,7 +114,8 @@ class Monitor:
                          "confidence": conf, "stddev_m": sd, "map_entry": entry, "descriptor_distance": dist,
                          "truth_easting": truth and truth[0], "truth_northing": truth and truth[1],
                          "error_m": truth and math.hypot(e - truth[0], n - truth[1]),
-                         "latency_ms": arrived and 1000.0 * (wall - arrived), "raw_confidence": None})
+                         "latency_ms": arrived and 1000.0 * (wall - arrived), "raw_confidence": None,
+                         **dict.fromkeys(online_metrics.OPTIONAL)})
         return rows
 
     def write_csv(self, path):

@@ -187,12 +187,12 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
 
   out->stamp = w.stamp(w.size() - 1);
   out->estimate = filter_.estimate();
-  verify(travel, &out->estimate);
-  last_status_ = out->estimate.status;
-  toBaseFrame(&out->estimate);
   const float* matched = map_.descriptor(out->estimate.entry);
   const double matched_sq = closestSquaredDistance(descriptors_.data(), static_cast<int>(engines_.size()), matched, map_.dim);
   out->descriptor_distance = static_cast<float>(std::sqrt(matched_sq));
+  judge(travel, out);
+  last_status_ = out->estimate.status;
+  toBaseFrame(&out->estimate);
   out->candidates.clear();
   for (const Neighbor& n : neighbors_) {
     LocalizerCandidate c;
@@ -206,13 +206,23 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   return result;
 }
 
-void Localizer::verify(double moved, FilterEstimate* e) {
+void Localizer::judge(double moved, LocalizerOutput* out) {
+  FilterEstimate* e = &out->estimate;
   const bool held = have_winner_ && std::hypot(e->easting - winner_easting_, e->northing - winner_northing_) <=
                                         moved + config_.filter.cluster_radius_m;
   held_m_ = held ? held_m_ + moved : 0.0;
   have_winner_ = true;
   winner_easting_ = e->easting;
   winner_northing_ = e->northing;
+  matches_.add(moved, out->descriptor_distance);
+  ConfidenceFeatures& f = out->confidence_features;
+  f.base_confidence = e->confidence;
+  f.match_mean = matches_.mean();
+  f.held_m = held_m_;
+  if (!config_.filter.confidence_model.empty()) {
+    e->confidence = applyConfidenceModel(config_.filter.confidence_model, f);
+    e->status = statusOfConfidence(config_.filter, e->confidence);
+  }
   if (e->status == FilterStatus::kTracking && held_m_ < config_.filter.verify_length_m) {
     e->status = FilterStatus::kRelocalizing;  // confident, but not yet borne out by the drive
   }

@@ -47,6 +47,12 @@ FilterConfig readFilterConfig(ParamReader& p) {
   } catch (const std::invalid_argument& e) {
     throw ConfigError("parameter " + p.name("filter_confidence_calibration") + " = '" + knots + "': " + e.what());
   }
+  const std::string model = p.get("filter_confidence_model", std::string(kDefaultConfidenceModel));
+  try {
+    c.confidence_model = parseConfidenceModel(model);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("parameter " + p.name("filter_confidence_model") + " = '" + model + "': " + e.what());
+  }
   c.tracking_confidence = p.get("filter_tracking_confidence", c.tracking_confidence);
   c.lost_confidence = p.get("filter_lost_confidence", c.lost_confidence);
   c.verify_length_m = p.get("filter_verify_length_m", c.verify_length_m);

@@ -87,6 +87,12 @@ const char* filterStatusName(FilterStatus status) {
   return "unknown";
 }
 
+FilterStatus statusOfConfidence(const FilterConfig& config, double confidence) {
+  return confidence >= config.tracking_confidence ? FilterStatus::kTracking
+         : confidence < config.lost_confidence    ? FilterStatus::kLost
+                                                  : FilterStatus::kRelocalizing;
+}
+
 PlaceFilter::PlaceFilter(const MapTrack& track, const FilterConfig& config)
     : track_(track), config_(config), rng_(config.seed), null_weight_(config.null_distance > 0 ? 0.5 : 0.0) {
   const std::string error = config.validate();
@@ -338,9 +344,7 @@ FilterEstimate PlaceFilter::estimate() const {
   const float yaw = track_.map().heading[e.entry];
   e.heading_valid = std::isfinite(yaw);
   e.heading = e.heading_valid ? yaw : 0.0;
-  e.status = e.confidence >= config_.tracking_confidence ? FilterStatus::kTracking
-             : e.confidence < config_.lost_confidence    ? FilterStatus::kLost
-                                                         : FilterStatus::kRelocalizing;
+  e.status = statusOfConfidence(config_, e.confidence);
   return e;
 }
 

@@ -49,10 +49,12 @@ ReplayStats replayBag(const edenet::LocalizerConfig& config, const std::string& 
     const bool have_truth = bag.poseAt(out.stamp, &truth);
     const double error = have_truth ? std::hypot(e.easting - truth.x, e.northing - truth.y) : NAN;
     char line[512];
-    std::snprintf(line, sizeof line, "%.6f,%s,%.3f,%.3f,%.4f,%.3f,%u,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f\n", out.stamp,
+    const edenet::ConfidenceFeatures& f = out.confidence_features;
+    std::snprintf(line, sizeof line,
+                  "%.6f,%s,%.3f,%.3f,%.4f,%.3f,%u,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.2f\n", out.stamp,
                   edenet::filterStatusName(e.status), e.easting, e.northing, e.confidence, e.stddev_m, e.entry,
                   out.descriptor_distance, have_truth ? truth.x : NAN, have_truth ? truth.y : NAN, error, p.push_ms,
-                  e.raw_confidence);
+                  e.raw_confidence, f.base_confidence, f.match_mean, f.held_m);
     csv.stream() << line;
   };
   edenet::offline::SurveyVisitor visit;

@@ -3,20 +3,15 @@
 #include <stdexcept>
 
 #include "edenet_localization/offline/tool_options.hpp"
+#include "edenet_localization/util/text.hpp"
 
 namespace edenet::offline {
 
 namespace {
 
 double number(const std::string& flag, const std::string& text) {
-  size_t used = 0;
   double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) throw std::invalid_argument(flag + " '" + text + "': not a number");
+  if (!parseWholeNumber(text, &v)) throw std::invalid_argument(flag + " '" + text + "': not a number");
   return v;
 }
 

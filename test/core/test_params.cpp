@@ -328,3 +328,24 @@ TEST(FlatYaml, EveryShippedOverlayAppliesToTheShippedConfig) {
   }
   EXPECT_GE(overlays, 3);  // localizer_cmu.yaml, localizer_real.yaml, localizer_grounded_v1.yaml
 }
+
+TEST(ParamReader, ABadConfidenceModelIsNamedAndAnEmptyOneSwitchesItOff) {
+  const auto read = [](const std::string& text, edenet::LocalizerConfig* out) -> std::string {
+    try {
+      const FlatYaml y = FlatYaml::parse(text, "test.yaml");
+      ParamReader p(y);
+      *out = edenet::readLocalizerConfig(p);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  edenet::LocalizerConfig c;
+  EXPECT_EQ(read("filter_confidence_model: ''\n", &c), "");
+  EXPECT_TRUE(c.filter.confidence_model.empty());
+  EXPECT_EQ(read("filter_confidence_model: '1 2 -3 4'\n", &c), "");
+  EXPECT_EQ(c.filter.confidence_model, (std::vector<double>{1, 2, -3, 4}));
+  const std::string three = read("filter_confidence_model: '1 2 3'\n", &c);
+  EXPECT_NE(three.find("test.yaml/filter_confidence_model = '1 2 3': 3 coefficients, expected 4"), std::string::npos)
+      << three;
+}

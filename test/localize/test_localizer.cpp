@@ -282,3 +282,52 @@ TEST_F(LocalizerTest, EveryDepthShiftSearchesAndEachEntryKeepsItsClosestDistance
   for (size_t r = 0; r < k; ++r) differs = differs || later.candidates[r].distance != plain.candidates[r].distance;
   EXPECT_TRUE(differs);
 }
+
+TEST_F(LocalizerTest, ThePublishedConfidenceIsTheModelOverTheFiltersAndTheStatusFollowsIt) {
+  // Every output: the filter's calibrated confidence (its knots over the raw mass) is the
+  // model's base, the published confidence is the model over the recorded features, and the
+  // status is the thresholds' on it, TRACKING only once the place has held verify_length_m.
+  const edenet::FilterConfig& f = config().filter;
+  ASSERT_FALSE(f.confidence_model.empty()) << "the shipped config has a confidence model";
+  feed(0, events_.size());
+  ASSERT_GT(outputs_.size(), 100u);
+  int tracking = 0, lost = 0;
+  double first_match = NAN;
+  for (const Output& o : outputs_) {
+    const edenet::FilterEstimate& e = o.out.estimate;
+    const edenet::ConfidenceFeatures& x = o.out.confidence_features;
+    EXPECT_DOUBLE_EQ(x.base_confidence, edenet::calibrate(f.calibration, e.raw_confidence));
+    EXPECT_DOUBLE_EQ(e.confidence, edenet::applyConfidenceModel(f.confidence_model, x));
+    edenet::FilterStatus want = edenet::statusOfConfidence(f, e.confidence);
+    if (want == FilterStatus::kTracking && x.held_m < f.verify_length_m) want = FilterStatus::kRelocalizing;
+    EXPECT_EQ(e.status, want);
+    if (std::isnan(first_match)) first_match = x.match_mean;
+    tracking += e.status == FilterStatus::kTracking;
+    lost += e.status == FilterStatus::kLost;
+  }
+  // The first output's match history is its own match.
+  EXPECT_FLOAT_EQ(first_match, outputs_.front().out.descriptor_distance);
+  EXPECT_GT(tracking, 0);
+  // A model that says "never": no output is TRACKING, every one LOST, the base unchanged.
+  edenet::LocalizerConfig never = config();
+  never.filter.confidence_model = {-30.0, 0.0, 0.0, 0.0};
+  edenet::Localizer doubting(never, model_.weights, model_.map);
+  edenet::LocalizerInput input(&doubting);
+  std::vector<LocalizerOutput> outs;
+  const edenet::LocalizerInput::Sink sink = [&](const edenet::LocalizerInput::Pushed& p) {
+    if (p.output) outs.push_back(*p.output);
+  };
+  for (size_t i = 0; i < events_.size() && outs.size() < 200; ++i) {
+    if (events_[i].is_sweep) {
+      input.addSweep(events_[i].sweep, sink);
+    } else {
+      input.addOdometry(events_[i].odom, sink);
+    }
+  }
+  ASSERT_EQ(outs.size(), 200u);
+  for (const LocalizerOutput& o : outs) {
+    EXPECT_EQ(o.estimate.status, FilterStatus::kLost);
+    EXPECT_LT(o.estimate.confidence, 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(outs.front().confidence_features.base_confidence, outputs_.front().out.confidence_features.base_confidence);
+}

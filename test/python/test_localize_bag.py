@@ -53,7 +53,7 @@ def test_a_sunny_revisit_localizes_within_a_metre(survey):
     rows = list(csv.DictReader(open(out)))
     assert list(rows[0]) == ["stamp", "status", "easting", "northing", "confidence", "stddev_m", "map_entry",
                              "descriptor_distance", "truth_easting", "truth_northing", "error_m", "latency_ms",
-                             "raw_confidence"]
+                             "raw_confidence", "base_confidence", "match_distance_mean", "held_m"]
     # 100 m driven, the first window full after 5 m: ~95 m of estimates at ~8 m/s, 126 Hz.
     assert 1000 < len(rows) < 1700
     tracking = [r for r in rows if r["status"] == "tracking"]
@@ -88,20 +88,48 @@ def test_the_csv_is_the_online_metrics_schema_and_scores(survey):
 
 def test_calibrate_confidence_maps_raw_confidence_as_the_localizer_does(survey):
     """The knots calibrate_confidence.py scores held-out replays with act as in the filter:
-    with hand-set knots, its mapping of each output's raw confidence is the confidence the
-    localizer published (to the CSV's 4 decimals; the steepest knot segment, slope 2, turns
-    the raw column's rounding into at most 1.5e-4)."""
+    with hand-set knots (and no confidence model), its mapping of each output's raw confidence
+    is the confidence the localizer published (to the CSV's 4 decimals; the steepest knot
+    segment, slope 2, turns the raw column's rounding into at most 1.5e-4)."""
     cal = load_script(os.path.join(ROOT, "scripts", "calibrate_confidence.py"))
     knots = [(0.5, 0.3), (0.6, 0.5), (0.75, 0.8), (0.9, 0.95)]
     out = survey / "calibrated.csv"
     r = run("localize_bag", "--map", str(survey / "map.h5"), "--weights", WEIGHTS, "--bag", str(survey / "query.bag"),
             "--out", str(out), "--quiet",
-            "--set", "filter_confidence_calibration=" + " ".join("%g:%g" % k for k in knots))
+            "--set", "filter_confidence_calibration=" + " ".join("%g:%g" % k for k in knots),
+            "--set", "filter_confidence_model=")
     assert r.returncode == 0, r.stderr
     cols = online_metrics.read_csv(out)
     raw = cols["raw_confidence"]
     assert raw.min() < 0.6 and raw.max() > 0.9, "the replay should cross every knot segment"
     assert np.abs(cal.apply(knots, raw) - cols["confidence"]).max() <= 1.5e-4
+    assert np.array_equal(cols["base_confidence"], cols["confidence"])  # no model: the base is published
+
+
+def test_fit_confidence_model_applies_a_model_as_the_localizer_does(survey):
+    """fit_confidence_model.py scores a model with the localizer's formula: with a hand-set
+    model, its value on each output's recorded features is the confidence published (where
+    the base is in [0.05, 0.95], the CSV's rounding of base, match distance and held travel
+    moves it by at most 3e-4), and the features are what they say: the match history starts
+    at the first output's own match, the held travel grows by at most a window's travel per
+    output."""
+    fit = load_script(os.path.join(ROOT, "scripts", "fit_confidence_model.py"))
+    model = [0.3, 0.5, -2.0, 1.5]
+    out = survey / "modelled.csv"
+    r = run("localize_bag", "--map", str(survey / "map.h5"), "--weights", WEIGHTS, "--bag", str(survey / "query.bag"),
+            "--out", str(out), "--quiet", "--set", "filter_confidence_model=" + " ".join("%g" % w for w in model))
+    assert r.returncode == 0, r.stderr
+    cols = online_metrics.read_csv(out)
+    base, match, held = cols["base_confidence"], cols["match_distance_mean"], cols["held_m"]
+    inner = (base >= 0.05) & (base <= 0.95)
+    assert inner.sum() > 50
+    assert np.abs(fit.apply(model, base, match, held) - cols["confidence"])[inner].max() <= 3e-4
+    assert match[0] == cols["descriptor_distance"][0]
+    assert held.max() > fit.HELD_CAP_M and np.all(np.diff(held)[np.diff(held) > 0] < 1.0)
+    # The held cap is the localizer's: beyond it the confidence no longer rises with held.
+    far = (held > fit.HELD_CAP_M) & inner
+    capped = fit.apply(model, base[far], match[far], np.full(far.sum(), 1e3))
+    assert far.sum() > 10 and np.abs(capped - cols["confidence"][far]).max() <= 3e-4
 
 
 def test_a_map_from_other_weights_or_no_map_is_refused_and_writes_nothing(survey):

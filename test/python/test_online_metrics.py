@@ -65,7 +65,7 @@ def test_csv_round_trip_keeps_the_columns_and_blanks(tmp_path):
     with open(path) as f:
         header, first = f.readline().strip(), f.readline().strip()
     assert header == ",".join(online_metrics.COLUMNS)
-    assert first == "1.250000,tracking,3.000,0.000,0.7500,0.500,7,0.2000,2.500,0.000,0.500,1.0000,"
+    assert first == "1.250000,tracking,3.000,0.000,0.7500,0.500,7,0.2000,2.500,0.000,0.500,1.0000,,,,"
     cols = online_metrics.read_csv(path)
     assert list(cols["status"]) == ["TRACKING", "LOST"]
     assert cols["error_m"][0] == 0.5 and math.isnan(cols["error_m"][1]) and math.isnan(cols["raw_confidence"][0])
@@ -170,3 +170,14 @@ def test_nees_against_the_published_covariance():
     far = online_metrics.nees(online_metrics.columns([dict(rows[0], error_m=10.0)] * 50))
     assert far["nees_mean"] == pytest.approx(100.0) and far["nees_consistent"] is False
     assert online_metrics.nees(online_metrics.columns(rows[-1:]))["nees_mean"] is None
+
+
+def test_a_replay_without_the_confidence_model_columns_reads_with_them_empty(tmp_path):
+    old = [c for c in online_metrics.COLUMNS if c not in online_metrics.OPTIONAL]
+    path = tmp_path / "old.csv"
+    path.write_text(",".join(old) + "\n1.0,tracking,3,2,0.8,0.5,7,0.2,3,2,0,1.0,0.7\n")
+    cols = online_metrics.read_csv(str(path))
+    assert cols["raw_confidence"][0] == 0.7 and all(math.isnan(cols[c][0]) for c in online_metrics.OPTIONAL)
+    path.write_text(",".join(old[:-1]) + "\n1.0,tracking,3,2,0.8,0.5,7,0.2,3,2,0,1.0\n")
+    with pytest.raises(ValueError, match="raw_confidence"):
+        online_metrics.read_csv(str(path))

@@ -42,6 +42,7 @@ struct LocalizerOutput {
   double stamp = 0.0;                      ///< newest sweep of the window
   FilterEstimate estimate;                 ///< of the vehicle (base frame), see setMounting()
   float descriptor_distance = 0.0f;        ///< query to the estimate's map entry
+  ConfidenceFeatures confidence_features;  ///< what estimate.confidence was computed from
   bool global_search = false;              ///< this update searched the whole map
   std::vector<LocalizerCandidate> candidates;  ///< top-k retrievals, best first
 };
@@ -92,10 +93,15 @@ class Localizer {
   void search(LocalizerOutput* out);
   const float* descriptor(size_t shift) const { return &descriptors_[shift * static_cast<size_t>(map_.dim)]; }
   void toBaseFrame(FilterEstimate* estimate) const;
-  /// TRACKING only once the winner has held over verify_length_m; `moved`: the travel since
-  /// the last update (distance mode: odometry; time mode: the window's new fraction).
-  void verify(double moved, FilterEstimate* estimate);
-  void forgetWinner() { have_winner_ = false, held_m_ = 0.0; }
+  /// The published confidence (confidence model over the filter's, the match history and
+  /// the held travel) and status: TRACKING only once the winner has held over
+  /// verify_length_m. `moved`: the travel since the last update (distance mode: odometry;
+  /// time mode: the window's new fraction).
+  void judge(double moved, LocalizerOutput* out);
+  void forgetWinner() {
+    have_winner_ = false, held_m_ = 0.0;
+    matches_.reset();
+  }
   void resetEngines();
 
   LocalizerConfig config_;
@@ -122,6 +128,7 @@ class Localizer {
   // The filter's winning place at the last update and the travel it has held over.
   bool have_winner_ = false;
   double winner_easting_ = 0.0, winner_northing_ = 0.0, held_m_ = 0.0;
+  MatchMemory matches_;  // the estimates' match distances since the winner was last forgotten
   uint64_t global_searches_ = 0, since_global_ = 0;
 };
 

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "edenet_localization/localize/confidence_model.hpp"
 #include "edenet_localization/localize/map_track.hpp"
 #include "edenet_localization/map/descriptor_index.hpp"
 
@@ -37,6 +38,11 @@ std::vector<std::pair<double, double>> parseCalibration(const std::string& text)
 constexpr char kDefaultConfidenceCalibration[] =
     "0.030:0.035 0.083:0.170 0.189:0.384 0.353:0.536 0.527:0.690 0.647:0.785 0.726:0.801 0.776:0.814 "
     "0.815:0.903 0.845:0.938 0.869:0.947 0.901:0.995";
+
+/// The default weights' confidence model (confidence_model.hpp), fitted by
+/// scripts/fit_confidence_model.py on their replays of validation worlds 301-304 with the
+/// knots above and no model (docs/localizer.md).
+constexpr char kDefaultConfidenceModel[] = "0.8925 0.6825 -9.5304 3.6174";
 
 struct FilterConfig {
   int particles = 400;
@@ -60,6 +66,9 @@ struct FilterConfig {
   /// Raw confidence -> calibrated (piecewise linear through (0, 0) and these knots,
   /// flat after the last; scripts/calibrate_confidence.py fits them). Empty: raw.
   std::vector<std::pair<double, double>> calibration = parseCalibration(kDefaultConfidenceCalibration);
+  /// The calibrated confidence with the match history and the held travel -> the published
+  /// one (the Localizer applies it; empty: the calibrated confidence as it is).
+  std::vector<double> confidence_model = parseConfidenceModel(kDefaultConfidenceModel);
   double tracking_confidence = 0.67;  ///< at or above: TRACKING
   double lost_confidence = 0.3;       ///< below: LOST (between: RELOCALIZING)
   /// TRACKING only once the winning place has held, moving as the odometry says, over this
@@ -76,6 +85,8 @@ double calibrate(const std::vector<std::pair<double, double>>& knots, double raw
 
 enum class FilterStatus { kInitializing, kLost, kRelocalizing, kTracking };
 const char* filterStatusName(FilterStatus status);
+/// TRACKING at or above tracking_confidence, LOST below lost_confidence, RELOCALIZING between.
+FilterStatus statusOfConfidence(const FilterConfig& config, double confidence);
 
 struct FilterEstimate {
   FilterStatus status = FilterStatus::kInitializing;

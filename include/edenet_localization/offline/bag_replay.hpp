@@ -19,7 +19,8 @@ namespace edenet::offline {
 /// The CSV header (one source; the Python schema is checked against it by a test).
 constexpr char kReplayColumns[] =
     "stamp,status,easting,northing,confidence,stddev_m,map_entry,descriptor_distance,"
-    "truth_easting,truth_northing,error_m,latency_ms,raw_confidence";
+    "truth_easting,truth_northing,error_m,latency_ms,raw_confidence,"
+    "base_confidence,match_distance_mean,held_m";
 
 struct ReplayStats {
   SurveyRunStats input;  ///< sweeps, rejections and resets by reason

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cctype>
+#include <exception>
 #include <string>
 
 namespace edenet {
@@ -12,6 +13,18 @@ inline std::string trim(const std::string& s) {
   while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
   while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
   return s.substr(b, e - b);
+}
+
+/// Parses all of `s` as a number (std::stod's syntax: "inf" and "nan" included): false
+/// when it is empty, not a number, or followed by anything else ("4abc").
+inline bool parseWholeNumber(const std::string& s, double* out) {
+  size_t used = 0;
+  try {
+    *out = std::stod(s, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return used == s.size();
 }
 
 }  // namespace edenet

@@ -1,0 +1,52 @@
+// The published confidence from more than the posterior. The filter's calibrated mass near
+// its estimate says how concentrated the hypotheses are, not whether the ground matches:
+// on a lane the map never drove the particles still gather on the least-bad place, and
+// the calibrated mass alone puts a tenth of those outputs above 0.5 (docs/localizer.md).
+// What gives such a place away is that its matches have been poor for tens of metres and
+// that it has not held while the vehicle drove. A logistic model over those features,
+// fitted on validation replays (scripts/calibrate_confidence.py --model), gives the
+// probability of being within confidence_radius_m.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace edenet {
+
+/// Travel over which the match distances are averaged (exponential memory): long enough
+/// that a few bad windows do not look like another road, short enough that leaving the
+/// map shows within tens of metres (validation worlds: 10-160 m measured, docs/localizer.md).
+constexpr double kMatchMemoryM = 40.0;
+/// The held distance counts up to this much travel.
+constexpr double kHeldCapM = 50.0;
+
+struct ConfidenceFeatures {
+  double base_confidence = 0.0;  ///< the filter's calibrated confidence (its knots)
+  double match_mean = 0.0;       ///< descriptor distance to the estimate's entry, over kMatchMemoryM
+  double held_m = 0.0;           ///< travel over which the winning place has held
+};
+
+/// "bias w_confidence w_match w_held" (what filter_confidence_model holds): the confidence
+/// is sigmoid(bias + w_confidence logit(base) + w_match match_mean + w_held min(held,
+/// kHeldCapM) / kHeldCapM). Empty text: no model (the base confidence).
+/// Throws std::invalid_argument naming the fault.
+std::vector<double> parseConfidenceModel(const std::string& text);
+
+/// The confidence under `model` (empty: f.base_confidence).
+double applyConfidenceModel(const std::vector<double>& model, const ConfidenceFeatures& f);
+
+/// The exponential average of the match distance over kMatchMemoryM of travel.
+class MatchMemory {
+ public:
+  void reset() { empty_ = true; }
+  /// One update: `travel_m` moved since the last (>= 0), `distance` its match. The first
+  /// after a reset is the mean.
+  void add(double travel_m, double distance);
+  double mean() const { return mean_; }
+
+ private:
+  bool empty_ = true;
+  double mean_ = 0.0;
+};
+
+}  // namespace edenet

@@ -1,0 +1,106 @@
+#!/usr/bin/python3
+"""Fits the localizer's confidence model (filter_confidence_model) from replays with truth.
+
+The filter's calibrated confidence says how concentrated its hypotheses are; on ground the
+map does not cover they still concentrate on the least-bad place. The confidence model
+(include/edenet_localization/localize/confidence_model.hpp) adds what gives such a place
+away: the estimate's match distance averaged over the last tens of metres, and how far the
+place has held. This script reads localize_bag CSVs (columns base_confidence,
+match_distance_mean, held_m), fits a logistic regression of "within --radius of the truth"
+on those features, and prints the coefficients as the value of filter_confidence_model.
+Fit on validation worlds with every condition the localizer must judge (the unmapped lane
+included), never on evaluation worlds. --score scores the fit on other replays: expected
+calibration error and confident false fixes (confidence >= 0.5, more than 5 m off) of
+each file, base -> modelled.
+
+Usage: fit_confidence_model.py RUN.csv [RUN.csv ...] [--radius 2.0] [--score HELD_OUT.csv ...]
+"""
+import argparse
+import sys
+
+import numpy as np
+
+from edenet_localization import online_metrics
+
+HELD_CAP_M = 50.0   # confidence_model.hpp, kHeldCapM (a test holds the two equal)
+CLAMP = 1e-3        # the base confidence is clamped to [CLAMP, 1 - CLAMP] before its logit
+L2 = 1e-4           # ridge on the standardised features: keeps the Newton steps finite
+
+
+def features(base, match, held):
+    """The model's inputs, in its coefficients' order after the bias."""
+    p = np.clip(np.asarray(base, dtype=float), CLAMP, 1.0 - CLAMP)
+    return np.column_stack([np.log(p / (1.0 - p)), np.asarray(match, dtype=float),
+                            np.minimum(np.maximum(np.asarray(held, dtype=float), 0.0), HELD_CAP_M) / HELD_CAP_M])
+
+
+def apply(model, base, match, held):
+    """The localizer's confidence under `model` (bias and three weights)."""
+    z = model[0] + features(base, match, held) @ np.asarray(model[1:], dtype=float)
+    return 1.0 / (1.0 + np.exp(-z))
+
+
+def fit(x, hit, iterations=50):
+    """Logistic regression (Newton's method) of hit on the columns of x: [bias, weights]."""
+    mu, sd = x.mean(axis=0), x.std(axis=0)
+    sd[sd == 0] = 1.0
+    f = np.column_stack([np.ones(len(x)), (x - mu) / sd])
+    y = np.asarray(hit, dtype=float)
+    w = np.zeros(f.shape[1])
+    for _ in range(iterations):
+        p = 1.0 / (1.0 + np.exp(-f @ w))
+        grad = f.T @ (p - y) / len(y) + L2 * w
+        hess = (f.T * (p * (1.0 - p))) @ f / len(y) + L2 * np.eye(len(w))
+        step = np.linalg.solve(hess, grad)
+        w -= step
+        if np.abs(step).max() < 1e-9:
+            break
+    weights = w[1:] / sd
+    return np.concatenate([[w[0] - (weights * mu).sum()], weights])
+
+
+def scored(path, radius):
+    """A replay's features, whether each output is within radius, and its error."""
+    cols = online_metrics.read_csv(path)
+    need = ("base_confidence", "match_distance_mean", "held_m")
+    if not all(np.isfinite(cols[c]).any() for c in need):
+        raise SystemExit(f"fit_confidence_model: {path}: no {', '.join(need)} values "
+                         "(a replay by a localize_bag older than the confidence model)")
+    ok = np.isfinite(cols["error_m"]) & np.all([np.isfinite(cols[c]) for c in need], axis=0)
+    return (cols["base_confidence"][ok], cols["match_distance_mean"][ok], cols["held_m"][ok],
+            cols["error_m"][ok] <= radius, cols["error_m"][ok])
+
+
+def summary(conf, hit, err):
+    """ECE and the fraction of outputs confident (>= 0.5) and more than 5 m off."""
+    ece = online_metrics.calibration(conf, hit)["expected_calibration_error"]
+    false = np.mean((conf >= online_metrics.CONFIDENT) & (err > online_metrics.FALSE_FIX_M))
+    return ece, false
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("csv", nargs="+")
+    p.add_argument("--radius", type=float, default=online_metrics.CORRECT_M)
+    p.add_argument("--score", nargs="+", default=[], metavar="CSV", help="replays to score the fit on")
+    a = p.parse_args(argv)
+    parts = [scored(path, a.radius) for path in a.csv]
+    base, match, held, hit, _ = (np.concatenate(c) for c in zip(*parts))
+    if len(base) < 100 or hit.all() or not hit.any():
+        sys.exit("fit_confidence_model: %d scored outputs, %d within %g m: need at least 100 with both "
+                 "answers" % (len(base), int(hit.sum()), a.radius))
+    model = fit(features(base, match, held), hit)
+    print("# %d outputs, %.1f %% within %g m" % (len(base), 100.0 * hit.mean(), a.radius))
+    print('filter_confidence_model: "%s"' % " ".join("%.4f" % v for v in model))
+    model = [round(v, 4) for v in model]  # as printed, as the yaml gets them
+    if a.score:
+        print("# ECE, confident (>= 0.5) and > 5 m off: base -> modelled")
+        for path in a.score:
+            b, m, h, hit, err = scored(path, a.radius)
+            (e0, f0), (e1, f1) = summary(b, hit, err), summary(apply(model, b, m, h), hit, err)
+            print("#   %s: %d outputs, ECE %.3f -> %.3f, confident false %.2f -> %.2f %%"
+                  % (path, len(b), e0, e1, 100 * f0, 100 * f1))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,49 @@
+#include "edenet_localization/localize/confidence_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "edenet_localization/util/text.hpp"
+
+namespace edenet {
+
+std::vector<double> parseConfidenceModel(const std::string& text) {
+  std::vector<double> w;
+  std::istringstream in(text);
+  std::string item;
+  while (in >> item) {
+    double v = NAN;
+    if (!parseWholeNumber(item, &v) || !std::isfinite(v)) {
+      throw std::invalid_argument("coefficient '" + item + "' is not a finite number");
+    }
+    w.push_back(v);
+  }
+  if (!w.empty() && w.size() != 4) {
+    throw std::invalid_argument(std::to_string(w.size()) +
+                                " coefficients, expected 4 (bias w_confidence w_match w_held) or none");
+  }
+  return w;
+}
+
+double applyConfidenceModel(const std::vector<double>& model, const ConfidenceFeatures& f) {
+  if (model.empty()) return f.base_confidence;
+  // The base is clamped away from 0 and 1 so its logit stays finite (and a knot at 1.0
+  // still leaves the other features a say).
+  const double p = std::clamp(f.base_confidence, 1e-3, 1.0 - 1e-3);
+  const double z = model[0] + model[1] * std::log(p / (1.0 - p)) + model[2] * f.match_mean +
+                   model[3] * std::min(std::max(f.held_m, 0.0), kHeldCapM) / kHeldCapM;
+  return 1.0 / (1.0 + std::exp(-z));
+}
+
+void MatchMemory::add(double travel_m, double distance) {
+  if (empty_) {
+    mean_ = distance;
+    empty_ = false;
+    return;
+  }
+  mean_ += (1.0 - std::exp(-std::max(travel_m, 0.0) / kMatchMemoryM)) * (distance - mean_);
+}
+
+}  // namespace edenet

@@ -1,0 +1,80 @@
+"""scripts/fit_confidence_model.py: the logistic fit recovers a model that generated the
+data, prints it as the yaml takes it, scores it on held-out replays, and refuses replays
+without the features by name. (That its formula is the localizer's: test_localize_bag.py.)"""
+import csv
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from edenet_localization import online_metrics
+from tools import load_script
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SCRIPT = os.path.join(ROOT, "scripts", "fit_confidence_model.py")
+fit = load_script(SCRIPT)
+MODEL = [0.5, 0.8, -6.0, 2.0]
+
+
+def replay(path, base, match, held, error, confidence=None):
+    """A localize_bag CSV with these features and errors (the other columns filler)."""
+    conf = base if confidence is None else confidence
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(online_metrics.COLUMNS)
+        for k in range(len(base)):
+            w.writerow([k * 0.01, "tracking", 0, 0, "%.6f" % conf[k], 1.0, k, 0.3, 0, 0, error[k], 0.5, 0.5,
+                        "%.6f" % base[k], "%.6f" % match[k], "%.3f" % held[k]])
+    return str(path)
+
+
+def drawn(n, seed):
+    """Features drawn at random and outcomes drawn from MODEL: right ones 1 m off, wrong 9 m."""
+    rng = np.random.default_rng(seed)
+    base, match, held = rng.uniform(0.02, 0.98, n), rng.uniform(0.1, 0.8, n), rng.uniform(0, 80, n)
+    hit = rng.uniform(size=n) < fit.apply(MODEL, base, match, held)
+    return base, match, held, np.where(hit, 1.0, 9.0)
+
+
+def test_the_fit_recovers_the_model_that_drew_the_outcomes():
+    base, match, held, err = drawn(40000, 1)
+    w = fit.fit(fit.features(base, match, held), err <= 2.0)
+    assert w == pytest.approx(MODEL, abs=0.15)
+
+
+def test_apply_is_the_documented_formula():
+    # sigmoid(0.5 + 0.8 logit(0.8) - 6 x 0.3 + 2 x min(25, 50) / 50); held beyond the cap is the cap.
+    z = 0.5 + 0.8 * np.log(4.0) - 1.8 + 1.0
+    assert fit.apply(MODEL, [0.8], [0.3], [25.0])[0] == pytest.approx(1 / (1 + np.exp(-z)))
+    assert fit.apply(MODEL, [0.8], [0.3], [500.0])[0] == pytest.approx(fit.apply(MODEL, [0.8], [0.3], [50.0])[0])
+    assert np.isfinite(fit.apply(MODEL, [0.0, 1.0], [0.3, 0.3], [0.0, 0.0])).all()  # clamped logit
+
+
+def test_prints_the_model_and_scores_held_out_replays(tmp_path):
+    fit_csv = replay(tmp_path / "fit.csv", *drawn(40000, 2))
+    base, match, held, err = drawn(5000, 3)
+    held_out = replay(tmp_path / "held.csv", base, match, held, err)
+    r = subprocess.run([sys.executable, SCRIPT, fit_csv, "--score", held_out], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    line = next(s for s in r.stdout.splitlines() if s.startswith("filter_confidence_model:"))
+    printed = [float(v) for v in line.split('"')[1].split()]
+    assert printed == pytest.approx(MODEL, abs=0.2)
+    # The held-out file's base confidence is far from its outcomes, the fitted model close.
+    row = next(s for s in r.stdout.splitlines() if "held.csv" in s)
+    before, after = (float(v) for v in row.split("ECE ")[1].split(",")[0].split(" -> "))
+    assert before > 0.1 and after < 0.03, row
+
+
+def test_replays_without_the_features_or_with_one_answer_are_refused_by_name(tmp_path):
+    old = tmp_path / "old.csv"
+    cols = [c for c in online_metrics.COLUMNS if c not in online_metrics.OPTIONAL]
+    old.write_text(",".join(cols) + "\n" + "\n".join("%d,tracking,0,0,0.5,1,0,0.3,0,0,1,0.5,0.5" % k
+                                                      for k in range(200)) + "\n")
+    r = subprocess.run([sys.executable, SCRIPT, str(old)], capture_output=True, text=True)
+    assert r.returncode != 0 and "old.csv: no base_confidence, match_distance_mean, held_m values" in r.stderr
+    n = 300
+    right = replay(tmp_path / "right.csv", np.full(n, 0.9), np.full(n, 0.2), np.full(n, 10.0), np.full(n, 0.5))
+    r = subprocess.run([sys.executable, SCRIPT, right], capture_output=True, text=True)
+    assert r.returncode != 0 and "300 scored outputs, 300 within 2 m" in r.stderr

@@ -174,7 +174,7 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 # package folder, where rosrun would find each script twice more (relay and source) and ask
 # which to run; in the devel space rosrun runs the source script itself.
 catkin_install_python(PROGRAMS
-  scripts/calibrate_confidence.py scripts/diagnostics_summary.py scripts/eval_retrieval.py
+  scripts/calibrate_confidence.py scripts/fit_confidence_model.py scripts/diagnostics_summary.py scripts/eval_retrieval.py
   scripts/evaluate.py scripts/export_suite_windows.py scripts/generate_suite.py
   scripts/localization_monitor.py scripts/perturb_bag.py scripts/plot_bscan.py scripts/readme_table.py
   scripts/real_grids.py scripts/score_replay.py scripts/splice_bags.py scripts/train_edenet.py

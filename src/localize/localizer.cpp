@@ -104,6 +104,14 @@ std::string Localizer::setInitialPose(double easting, double northing, double ya
   if (!refused.empty()) return refused;
   since_global_ = 0;
   forgetWinner();
+  if (sigma <= config_.filter.cluster_radius_m) {
+    // The operator pins one place (amcl's convention: trusted until the evidence moves the
+    // estimate away, which resets the held travel in judge()).
+    have_winner_ = true;
+    winner_easting_ = array.x;
+    winner_northing_ = array.y;
+    held_m_ = kHeldCapM;
+  }
   last_status_ = FilterStatus::kInitializing;  // not lost: the next search stays near the seed
   if (pipeline_.distanceMode() && std::isfinite(distance_m)) {
     distance_at_update_ = distance_m;  // the seed stands for the place at that distance

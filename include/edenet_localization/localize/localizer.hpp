@@ -69,6 +69,9 @@ class Localizer {
   /// array's place (PlaceFilter::seedAround) with sigma_m, at least kMinInitialPoseSigmaM. `distance_m` is the travelled distance when the vehicle was
   /// there (NaN: unknown), so the next update moves the seed by what was driven since.
   /// The window is kept, and the search stays near the seed until the next global one.
+  /// A seed within cluster_radius_m (after the mounting's widening) vouches for its place
+  /// as a long drive would: the confidence model counts it as held over kHeldCapM, until
+  /// the estimate leaves it; a looser one is only where the search starts.
   /// Empty when applied; otherwise why not, and nothing changed.
   std::string setInitialPose(double easting, double northing, double yaw, double sigma_m, double distance_m);
   /// A click is no better than a metre, and a tighter seed would leave the evidence no

@@ -331,3 +331,37 @@ TEST_F(LocalizerTest, ThePublishedConfidenceIsTheModelOverTheFiltersAndTheStatus
   }
   EXPECT_DOUBLE_EQ(outs.front().confidence_features.base_confidence, outputs_.front().out.confidence_features.base_confidence);
 }
+
+TEST_F(LocalizerTest, ATightInitialPoseCountsAsAHeldPlaceALooseOneDoesNot) {
+  // Seeded where the unseeded localizer's first estimate is: with sigma 1 m (within the
+  // 3 m cluster radius) the first output's place is the seed's and has held over the cap;
+  // with sigma 5 m it starts from nothing, as without a seed.
+  feed(0, events_.size());
+  ASSERT_FALSE(outputs_.empty());
+  const edenet::FilterEstimate first = outputs_.front().out.estimate;
+  EXPECT_EQ(outputs_.front().out.confidence_features.held_m, 0.0);
+  for (const double sigma : {1.0, 5.0}) {
+    edenet::Localizer seeded(config(), model_.weights, model_.map);
+    ASSERT_EQ(seeded.setInitialPose(first.easting, first.northing, NAN, sigma, NAN), "");
+    edenet::LocalizerInput input(&seeded);
+    std::vector<LocalizerOutput> outs;
+    const edenet::LocalizerInput::Sink sink = [&](const edenet::LocalizerInput::Pushed& p) {
+      if (p.output) outs.push_back(*p.output);
+    };
+    for (size_t i = 0; i < events_.size() && outs.empty(); ++i) {
+      if (events_[i].is_sweep) {
+        input.addSweep(events_[i].sweep, sink);
+      } else {
+        input.addOdometry(events_[i].odom, sink);
+      }
+    }
+    ASSERT_EQ(outs.size(), 1u);
+    const LocalizerOutput& o = outs.front();
+    if (sigma == 1.0) {
+      EXPECT_LT(std::hypot(o.estimate.easting - first.easting, o.estimate.northing - first.northing), 3.0);
+      EXPECT_GE(o.confidence_features.held_m, edenet::kHeldCapM);
+    } else {
+      EXPECT_EQ(o.confidence_features.held_m, 0.0);
+    }
+  }
+}

@@ -230,23 +230,31 @@ TEST_F(LocalizerTest, TheOutputIsTheVehiclesPoseUnderTheMounting) {
 
 }  // namespace
 
-// The first output of a localizer with the given depth shifts (search_depth_shifts_ns).
-LocalizerOutput firstOutputWithShifts(const std::vector<double>& shifts, const std::vector<Event>& events,
-                                      const edenet::LocalizerModel& model, edenet::LocalizerConfig config) {
-  config.search.depth_shifts_ns = shifts;
-  edenet::Localizer localizer(config, model.weights, model.map);
-  edenet::LocalizerInput input(&localizer);
+// The first `count` outputs of `localizer` fed `events` from the start (fewer if the bag ends).
+std::vector<LocalizerOutput> firstOutputs(edenet::Localizer* localizer, const std::vector<Event>& events,
+                                          size_t count) {
+  edenet::LocalizerInput input(localizer);
   std::vector<LocalizerOutput> outputs;
   const edenet::LocalizerInput::Sink sink = [&](const edenet::LocalizerInput::Pushed& p) {
     if (p.output) outputs.push_back(*p.output);
   };
-  for (size_t i = 0; i < events.size() && outputs.empty(); ++i) {
+  for (size_t i = 0; i < events.size() && outputs.size() < count; ++i) {
     if (events[i].is_sweep) {
       input.addSweep(events[i].sweep, sink);
     } else {
       input.addOdometry(events[i].odom, sink);
     }
   }
+  if (outputs.size() > count) outputs.resize(count);
+  return outputs;
+}
+
+// The first output of a localizer with the given depth shifts (search_depth_shifts_ns).
+LocalizerOutput firstOutputWithShifts(const std::vector<double>& shifts, const std::vector<Event>& events,
+                                      const edenet::LocalizerModel& model, edenet::LocalizerConfig config) {
+  config.search.depth_shifts_ns = shifts;
+  edenet::Localizer localizer(config, model.weights, model.map);
+  const std::vector<LocalizerOutput> outputs = firstOutputs(&localizer, events, 1);
   return outputs.empty() ? LocalizerOutput{} : outputs.front();
 }
 
@@ -312,18 +320,7 @@ TEST_F(LocalizerTest, ThePublishedConfidenceIsTheModelOverTheFiltersAndTheStatus
   edenet::LocalizerConfig never = config();
   never.filter.confidence_model = {-30.0, 0.0, 0.0, 0.0};
   edenet::Localizer doubting(never, model_.weights, model_.map);
-  edenet::LocalizerInput input(&doubting);
-  std::vector<LocalizerOutput> outs;
-  const edenet::LocalizerInput::Sink sink = [&](const edenet::LocalizerInput::Pushed& p) {
-    if (p.output) outs.push_back(*p.output);
-  };
-  for (size_t i = 0; i < events_.size() && outs.size() < 200; ++i) {
-    if (events_[i].is_sweep) {
-      input.addSweep(events_[i].sweep, sink);
-    } else {
-      input.addOdometry(events_[i].odom, sink);
-    }
-  }
+  const std::vector<LocalizerOutput> outs = firstOutputs(&doubting, events_, 200);
   ASSERT_EQ(outs.size(), 200u);
   for (const LocalizerOutput& o : outs) {
     EXPECT_EQ(o.estimate.status, FilterStatus::kLost);
@@ -343,18 +340,7 @@ TEST_F(LocalizerTest, ATightInitialPoseCountsAsAHeldPlaceALooseOneDoesNot) {
   for (const double sigma : {1.0, 5.0}) {
     edenet::Localizer seeded(config(), model_.weights, model_.map);
     ASSERT_EQ(seeded.setInitialPose(first.easting, first.northing, NAN, sigma, NAN), "");
-    edenet::LocalizerInput input(&seeded);
-    std::vector<LocalizerOutput> outs;
-    const edenet::LocalizerInput::Sink sink = [&](const edenet::LocalizerInput::Pushed& p) {
-      if (p.output) outs.push_back(*p.output);
-    };
-    for (size_t i = 0; i < events_.size() && outs.empty(); ++i) {
-      if (events_[i].is_sweep) {
-        input.addSweep(events_[i].sweep, sink);
-      } else {
-        input.addOdometry(events_[i].odom, sink);
-      }
-    }
+    const std::vector<LocalizerOutput> outs = firstOutputs(&seeded, events_, 1);
     ASSERT_EQ(outs.size(), 1u);
     const LocalizerOutput& o = outs.front();
     if (sigma == 1.0) {

@@ -4,7 +4,7 @@
 // the calibrated mass alone puts a tenth of those outputs above 0.5 (docs/localizer.md).
 // What gives such a place away is that its matches have been poor for tens of metres and
 // that it has not held while the vehicle drove. A logistic model over those features,
-// fitted on validation replays (scripts/calibrate_confidence.py --model), gives the
+// fitted on validation replays (scripts/fit_confidence_model.py), gives the
 // probability of being within confidence_radius_m.
 #pragma once
 

@@ -77,13 +77,17 @@ filter_confidence_radius_m: 2.0    # raw confidence = posterior mass this close 
 # the weather queries, under-confident on clear ones. '' = raw.
 filter_confidence_calibration: "0.030:0.035 0.083:0.170 0.189:0.384 0.353:0.536 0.527:0.690 0.647:0.785 0.726:0.801 0.776:0.814 0.815:0.903 0.845:0.938 0.869:0.947 0.901:0.995"
 # The published confidence: a logistic model over the calibrated one, the estimate's match
-# distance averaged over the last 40 m of travel and how far its place has held (up to 50 m):
+# distance averaged over the last 40 m of travel (starting from filter_null_distance worth
+# filter_match_prior_m of travel) and how far its place has held (up to 50 m):
 # "bias w_confidence w_match w_held", scripts/fit_confidence_model.py on the same weights'
 # replays of validation worlds 301-304 (every condition, the unmapped lane and the kidnaps
 # included) with filter_confidence_model: ''. Off the map the filter still gathers on the
 # least-bad place; its matches have been poor for tens of metres, and this says so
 # (docs/localizer.md, "The confidence model"). '' = the calibrated confidence as it is.
 filter_confidence_model: "0.8925 0.6825 -9.5304 3.6174"
+filter_match_prior_m: 10.0         # a start-up's match history: a match no better than off-map
+                                   #   worth this much travel, so one good window is no
+                                   #   evidence (docs/localizer.md); 0: the first window's
 filter_tracking_confidence: 0.67   # status TRACKING at or above this (calibrated) confidence:
                                    #   raw 0.5, the trade of tracking against false fixes
                                    #   measured on the validation worlds (docs/localizer.md)

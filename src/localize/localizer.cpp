@@ -67,6 +67,7 @@ Localizer::Localizer(const LocalizerConfig& config, const WeightsFile& weights, 
                                 std::to_string(engines_[0].descriptorDim()));
   }
   descriptors_.resize(engines_.size() * static_cast<size_t>(map_.dim));
+  forgetWinner();
   shifted_column_.resize(static_cast<size_t>(config.preprocess.depth_bins) * engines_[0].arch().channels);
 }
 

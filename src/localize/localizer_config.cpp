@@ -53,6 +53,7 @@ FilterConfig readFilterConfig(ParamReader& p) {
   } catch (const std::invalid_argument& e) {
     throw ConfigError("parameter " + p.name("filter_confidence_model") + " = '" + model + "': " + e.what());
   }
+  c.match_prior_m = p.get("filter_match_prior_m", c.match_prior_m);
   c.tracking_confidence = p.get("filter_tracking_confidence", c.tracking_confidence);
   c.lost_confidence = p.get("filter_lost_confidence", c.lost_confidence);
   c.verify_length_m = p.get("filter_verify_length_m", c.verify_length_m);

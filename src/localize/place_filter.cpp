@@ -36,6 +36,8 @@ std::string FilterConfig::validate() const {
   if (!(confidence_radius_m > 0)) return bad("filter_confidence_radius_m", confidence_radius_m, "must be > 0");
   if (!(lost_confidence >= 0 && lost_confidence <= tracking_confidence && tracking_confidence <= 1))
     return bad("filter_lost_confidence", lost_confidence, "must satisfy 0 <= lost <= tracking <= 1");
+  if (!(match_prior_m >= 0 && match_prior_m <= 1000))
+    return bad("filter_match_prior_m", match_prior_m, "must be in [0, 1000]");
   if (!(verify_length_m >= 0 && verify_length_m <= 1000))
     return bad("filter_verify_length_m", verify_length_m, "must be in [0, 1000]");
   return "";

@@ -79,6 +79,22 @@ TEST(ConfidenceModel, MatchMemoryIsAnExponentialAverageOverTravel) {
   EXPECT_EQ(m.mean(), 0.25);
 }
 
+TEST(ConfidenceModel, MatchMemoryStartsFromItsPriorWorthItsTravel) {
+  edenet::MatchMemory m;
+  const double prior_m = 10.0;
+  m.reset(0.5, prior_m);
+  EXPECT_EQ(m.mean(), 0.5);  // nothing seen yet: the prior
+  m.add(prior_m, 0.2);
+  // After the prior's own worth of travel at 0.2 both weigh 1 - k, the prior decayed by k.
+  const double k = std::exp(-prior_m / edenet::kMatchMemoryM);
+  EXPECT_NEAR(m.mean(), (0.2 + k * 0.5) / (1.0 + k), 1e-12);
+  m.add(20.0 * edenet::kMatchMemoryM, 0.2);  // long after: the prior is forgotten
+  EXPECT_NEAR(m.mean(), 0.2, 1e-8);
+  m.reset(0.5, 0.0);  // a prior worth nothing: the first distance is the mean again
+  m.add(1.0, 0.3);
+  EXPECT_EQ(m.mean(), 0.3);
+}
+
 TEST(ConfidenceModel, TheShippedDefaultParses) {
   EXPECT_EQ(parseConfidenceModel(edenet::kDefaultConfidenceModel).size(), 4u);
   EXPECT_EQ(edenet::FilterConfig().confidence_model, parseConfidenceModel(edenet::kDefaultConfidenceModel));

@@ -313,8 +313,17 @@ TEST_F(LocalizerTest, ThePublishedConfidenceIsTheModelOverTheFiltersAndTheStatus
     tracking += e.status == FilterStatus::kTracking;
     lost += e.status == FilterStatus::kLost;
   }
-  // The first output's match history is its own match.
-  EXPECT_FLOAT_EQ(first_match, outputs_.front().out.descriptor_distance);
+  // The first output comes before any travel: its match history is still the prior, a
+  // match no better than the off-map hypothesis (its own match is better).
+  EXPECT_FLOAT_EQ(first_match, f.null_distance);
+  EXPECT_LT(outputs_.front().out.descriptor_distance, f.null_distance);
+  // Without the prior the first output's history is its own match.
+  edenet::LocalizerConfig no_prior = config();
+  no_prior.filter.match_prior_m = 0.0;
+  edenet::Localizer plain(no_prior, model_.weights, model_.map);
+  const std::vector<LocalizerOutput> first = firstOutputs(&plain, events_, 1);
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_FLOAT_EQ(first[0].confidence_features.match_mean, first[0].descriptor_distance);
   EXPECT_GT(tracking, 0);
   // A model that says "never": no output is TRACKING, every one LOST, the base unchanged.
   edenet::LocalizerConfig never = config();

@@ -322,6 +322,9 @@ TEST(FilterConfig, ValidateNamesTheParameter) {
   c = FilterConfig();
   c.lost_confidence = 0.9;
   EXPECT_NE(c.validate().find("filter_lost_confidence"), std::string::npos);
+  c = FilterConfig();
+  c.match_prior_m = -1.0;
+  EXPECT_NE(c.validate().find("filter_match_prior_m = -1"), std::string::npos) << c.validate();
 }
 
 TEST(PlaceFilter, GpsPriorPicksTheRightOneOfTwoIdenticalRoads) {

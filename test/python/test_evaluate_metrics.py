@@ -221,3 +221,23 @@ def test_polarity_blind_ncc_finds_an_inverted_copy_that_ncc_ranks_last():
     assert top[0, -1] == 0 and score[0, -1] == pytest.approx(-1.0, abs=1e-5)
     top, score = retrieve(make("ncc_abs"), WS(), m, q, k=5)
     assert top[0, 0] == 0 and score[0, 0] == pytest.approx(1.0, abs=1e-5)
+
+
+def test_cached_online_results_follow_the_build(tmp_path):
+    # A localize_bag CSV or a map cached from an older build must not stand for a new one:
+    # the cache key changes when the tool or one of the package's libraries is rebuilt.
+    import os
+
+    from edenet_localization.evaluation import data
+
+    tools = tmp_path / data.TOOLS
+    tools.mkdir(parents=True)
+    (tools / "localize_bag").write_bytes(b"tool")
+    lib = tmp_path / "devel" / "lib" / "libedenet_localize.so"
+    lib.write_bytes(b"lib")
+    before = data.build_identity(str(tmp_path), "localize_bag")
+    assert str(lib) in before and str(tools / "localize_bag") in before
+    assert data.build_identity(str(tmp_path), "localize_bag") == before
+    st = os.stat(lib)
+    os.utime(lib, ns=(st.st_atime_ns, st.st_mtime_ns + 10**9))  # the library rebuilt
+    assert data.build_identity(str(tmp_path), "localize_bag") != before

@@ -15,6 +15,7 @@ from tools import devel_tool
 
 from edenet_localization.edenet import training
 from edenet_localization.edenet.weights_io import load_model
+from edenet_localization.evaluation import metrics
 
 
 def survey_windows(tmp_path, world_name, names):
@@ -68,14 +69,16 @@ def test_training_writes_weights_the_engine_runs(tmp_path):
 
 def test_chance_level_on_a_known_layout():
     # Map windows at x = 0..9 m; queries at 0 and 5; R = 1.5 m: 2 of 10 and 3 of 10 map
-    # windows are within R, so chance = (0.2 + 0.3) / 2 = 0.25. With the first query's own
-    # run (map windows 0-4) left out: 0 of 5 and 3 of 10 -> 0.15.
+    # windows are within R, so chance recall@1 = (0.2 + 0.3) / 2 = 0.25. With the first
+    # query's own run (map windows 0-4) left out: 0 of 5 and 3 of 10 -> 0.15; recall@2 then
+    # (0 + 1 - 7/10 x 6/9) / 2 = 0.2667 (two distinct draws).
     map_xy = np.stack([np.arange(10.0), np.zeros(10)], axis=1)
     query_xy = np.array([[0.0, 0.0], [5.0, 0.0]])
-    assert abs(training.chance_level(query_xy, map_xy, 1.5) - 0.25) < 1e-12
+    assert abs(metrics.chance_recall(query_xy, map_xy, 1.5, 1) - 0.25) < 1e-12
     allowed = np.ones((2, 10), bool)
     allowed[0, :5] = False
-    assert abs(training.chance_level(query_xy, map_xy, 1.5, allowed) - 0.15) < 1e-12
+    assert abs(metrics.chance_recall(query_xy, map_xy, 1.5, 1, allowed) - 0.15) < 1e-12
+    assert abs(metrics.chance_recall(query_xy, map_xy, 1.5, 2, allowed) - (1 - 0.7 * 6 / 9) / 2) < 1e-12
 
 
 class _Layout:

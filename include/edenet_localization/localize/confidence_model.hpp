@@ -38,15 +38,19 @@ double applyConfidenceModel(const std::vector<double>& model, const ConfidenceFe
 /// The exponential average of the match distance over kMatchMemoryM of travel.
 class MatchMemory {
  public:
-  void reset() { empty_ = true; }
-  /// One update: `travel_m` moved since the last (>= 0), `distance` its match. The first
-  /// after a reset is the mean.
+  /// Forget the history. The average then starts at `prior` as if `prior_m` of travel had
+  /// matched that well: one good window is no evidence, so a fresh start earns its match
+  /// over the first metres instead of inheriting its first window's (validation worlds: in
+  /// snow every confident false fix was in the first 5 s; docs/localizer.md, "The match
+  /// history starts from a prior"). prior_m 0: start at the first distance added.
+  void reset(double prior = 0.0, double prior_m = 0.0);
+  /// One update: `travel_m` moved since the last (>= 0), `distance` its match.
   void add(double travel_m, double distance);
-  double mean() const { return mean_; }
+  double mean() const;
 
  private:
-  bool empty_ = true;
-  double mean_ = 0.0;
+  // Decayed sums: the data's weighted distances and weights, and the prior's weight.
+  double sum_ = 0.0, weight_ = 0.0, prior_ = 0.0, prior_weight_ = 0.0;
 };
 
 }  // namespace edenet

@@ -103,7 +103,8 @@ class Localizer {
   void judge(double moved, LocalizerOutput* out);
   void forgetWinner() {
     have_winner_ = false, held_m_ = 0.0;
-    matches_.reset();
+    // A match no better than the off-map hypothesis's until the drive shows otherwise.
+    matches_.reset(config_.filter.null_distance, config_.filter.null_distance > 0 ? config_.filter.match_prior_m : 0.0);
   }
   void resetEngines();
 

@@ -69,6 +69,9 @@ struct FilterConfig {
   /// The calibrated confidence with the match history and the held travel -> the published
   /// one (the Localizer applies it; empty: the calibrated confidence as it is).
   std::vector<double> confidence_model = parseConfidenceModel(kDefaultConfidenceModel);
+  /// The model's match history starts from null_distance worth this much travel (Localizer):
+  /// one good window is no evidence. 0: from the first window's match.
+  double match_prior_m = 10.0;
   double tracking_confidence = 0.67;  ///< at or above: TRACKING
   double lost_confidence = 0.3;       ///< below: LOST (between: RELOCALIZING)
   /// TRACKING only once the winning place has held, moving as the odometry says, over this

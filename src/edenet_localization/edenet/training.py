@@ -4,6 +4,8 @@ level, the triplet loss, and the warning for collapsed descriptors."""
 import numpy as np
 import torch
 
+from edenet_localization.evaluation.metrics import chance_recall
+
 KS = (1, 5, 10)
 
 
@@ -20,17 +22,9 @@ def embed(model, ws, indices, batch=64):
     return np.concatenate(out) if out else np.zeros((0, model.cfg.descriptor_dim), np.float32)
 
 
-def chance_level(query_xy, map_xy, radius, allowed=None):
-    """The fraction of the (allowed) map windows within `radius` of each query, averaged:
-    recall@1 of a retrieval that picks a map window at random."""
-    d = np.hypot(*(map_xy[None, :, :] - query_xy[:, None, :]).transpose(2, 0, 1))
-    allowed = np.ones_like(d, bool) if allowed is None else allowed
-    return float((((d <= radius) & allowed).sum(1) / np.maximum(allowed.sum(1), 1)).mean())
-
-
 def recall(model, val, map_idx, query_idx, radii=(3.0, 1.0), ks=KS):
     """recall@k of each query against the map (the retrieved entry within R of the truth;
-    a query's own run excluded from its map) and chance_r@1_<R>m beside each radius."""
+    a query's own run excluded from its map) and chance_r@<k>_<R>m beside each."""
     m = embed(model, val, map_idx)
     q = embed(model, val, query_idx)
     d = ((q[:, None, :] - m[None, :, :]) ** 2).sum(-1)
@@ -40,7 +34,8 @@ def recall(model, val, map_idx, query_idx, radii=(3.0, 1.0), ks=KS):
     err = np.hypot(*(val.xy[map_idx][order] - val.xy[query_idx][:, None, :]).transpose(2, 0, 1))
     out = {f"r@{k}_{r:g}m": float((err[:, :k] <= r).any(axis=1).mean()) for r in radii for k in ks}
     for r in radii:
-        out[f"chance_r@1_{r:g}m"] = chance_level(val.xy[query_idx], val.xy[map_idx], r, allowed)
+        for k in ks:
+            out[f"chance_r@{k}_{r:g}m"] = chance_recall(val.xy[query_idx], val.xy[map_idx], r, k, allowed)
     return out
 
 
@@ -54,7 +49,7 @@ def triplet_loss(f, margin):
 
 def with_chance(scores, radii):
     """'r@1_3m 0.412 (chance 0.031) r@5_3m ...': every recall beside its radius' chance level."""
-    return " ".join(f"r@{k}_{r:g}m {scores[f'r@{k}_{r:g}m']:.3f} (chance {scores[f'chance_r@1_{r:g}m']:.3f})"
+    return " ".join(f"r@{k}_{r:g}m {scores[f'r@{k}_{r:g}m']:.3f} (chance {scores[f'chance_r@{k}_{r:g}m']:.3f})"
                     for r in radii for k in KS)
 
 

@@ -2,6 +2,7 @@
 builder and the localizer run, so every method sees the same windows); an export_windows
 file (.h5) is taken as it is. Suites (scripts/generate_suite.py) are read from their
 manifest."""
+import glob
 import hashlib
 import os
 import subprocess
@@ -23,6 +24,20 @@ REVERSED_SUFFIX = "@reversed"
 
 def tool(build, name):
     return os.path.join(build, TOOLS, name)
+
+
+def tool_files(build, name):
+    """The files a tool's output depends on: the tool and the package's libraries (a
+    result cached from an older build must not stand for this one's)."""
+    libs = sorted(glob.glob(os.path.join(build, "devel", "lib", "libedenet*.so*")))
+    return [tool(build, name)] + libs
+
+
+def build_identity(build, *names):
+    """Text that changes whenever one of the named tools or the package's libraries is
+    rebuilt (their paths, sizes and modification times), for the caches' keys."""
+    files = dict.fromkeys(f for n in names for f in tool_files(build, n))
+    return ";".join(f"{f} {os.stat(f).st_size} {os.stat(f).st_mtime_ns}" for f in files if os.path.exists(f))
 
 
 def run_tool(build, name, args):

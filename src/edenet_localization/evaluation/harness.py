@@ -325,8 +325,9 @@ def evaluate_group(a, world, maps, queries, specs, progress, keep):
 def localize_cached(a, map_file, weights, bag):
     """Path of localize_bag's CSV for one query bag (in the cache: one row per sweep is too
     big for the results folder); with --reuse an existing one is taken when the map file,
-    weights, bag, config content and overrides are unchanged."""
+    weights, bag, config content, overrides and the build of localize_bag are unchanged."""
     h = hashlib.sha256()
+    h.update(data.build_identity(a.build, "localize_bag").encode())
     for p in (map_file, weights, bag):
         st = os.stat(p)
         h.update(f"{os.path.abspath(p)} {st.st_size} {st.st_mtime_ns};".encode())

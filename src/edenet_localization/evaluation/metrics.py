@@ -40,13 +40,16 @@ def recall_at(errors, radii, ks=(1, 5, 10)):
     return out
 
 
-def chance_recall(query_xy, map_xy, radius_m, k):
-    """Expected recall@k of a retrieval that draws k distinct map windows at random."""
+def chance_recall(query_xy, map_xy, radius_m, k, allowed=None):
+    """Expected recall@k of a retrieval that draws k distinct map windows at random (of
+    those `allowed` [queries x map] for each query, e.g. all but its own run's)."""
     d = np.hypot(*(map_xy[None, :, :] - query_xy[:, None, :]).transpose(2, 0, 1))
-    good = (d <= radius_m).sum(axis=1)
-    m = len(map_xy)
+    allowed = np.ones_like(d, bool) if allowed is None else allowed
+    good = ((d <= radius_m) & allowed).sum(axis=1)
+    m = allowed.sum(axis=1)
     # P(no good one among k draws without replacement) = prod_i (m - g - i) / (m - i)
     miss = np.ones(len(good))
     for i in range(k):
-        miss *= np.clip((m - good - i) / (m - i), 0.0, None)
+        # once all m are drawn (i >= m) nothing changes: a query with no window misses
+        miss *= np.where(m > i, np.clip((m - good - i) / np.maximum(m - i, 1), 0.0, None), 1.0)
     return float(1.0 - miss.mean()) if len(miss) else 0.0

@@ -3,7 +3,7 @@ localizer core the nodelet runs, driven from a bag) writes one CSV row per outpu
 edenet_localization.online_metrics scores it."""
 import os
 
-from .data import run_tool, tool
+from .data import run_tool, tool, tool_files
 
 
 def available(build):
@@ -20,7 +20,8 @@ def _common(config, sets, overlays=()):
 
 
 def build_map(build, bags, weights, out, config, sets, utm_zone=None, overlays=(), both_directions=False):
-    if os.path.exists(out) and all(os.path.getmtime(out) > os.path.getmtime(p) for p in list(bags) + [weights]):
+    inputs = list(bags) + [weights] + [f for f in tool_files(build, "build_map") if os.path.exists(f)]
+    if os.path.exists(out) and all(os.path.getmtime(out) > os.path.getmtime(p) for p in inputs):
         return out
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     args = sum((["--bag", b] for b in bags), []) + ["--weights", weights, "--out", out]

@@ -4,8 +4,8 @@ lines (build_map), the retrieval columns' leave-own-line-out protocol, and score
 online_metrics per column (site, cross-day) and pooled, with the suite's radius for a
 correct output (the real overlay's confidence radius) and its false-fix distance.
 
-A line's CSV is kept in the cache under the hash of everything it depends on (weights,
-config and overlay contents, settings, the map's bags and the query bag); the map file is
+A line's CSV is kept in the cache under the hash of everything it depends on (the build
+of the tools, weights, config and overlay contents, settings, the map's bags and the query bag); the map file is
 removed once its line is localized (one per line would fill gigabytes)."""
 import hashlib
 import os
@@ -16,8 +16,9 @@ from . import data, online
 from ..atomic import atomic_path
 
 
-def _identity(weights, config, overlays, sets, utm_zone, maps, query):
+def _identity(build, weights, config, overlays, sets, utm_zone, maps, query):
     h = hashlib.sha256()
+    h.update(data.build_identity(build, "build_map", "localize_bag").encode())
     for path in [weights, config] + list(overlays):
         h.update(open(path, "rb").read())
     h.update(f"sets {' '.join(sets)} zone {utm_zone} v1;".encode())
@@ -36,7 +37,7 @@ def localize_groups(build, cache, groups_yaml, weights, config, sets, overlays, 
             own = [m for m in maps if os.path.abspath(m) != os.path.abspath(q)]
             if not own:
                 raise ValueError(f"{groups_yaml}: {q} has no other line to map")
-            key = _identity(weights, config, overlays, sets, utm_zone, own, q)
+            key = _identity(build, weights, config, overlays, sets, utm_zone, own, q)
             csv = os.path.join(cache, key + ".csv")
             if not os.path.exists(csv):
                 map_file = os.path.join(cache, key + ".map.h5")

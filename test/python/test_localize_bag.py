@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from edenet_localization import online_metrics
+from edenet_localization.defaults import localizer_defaults
 from edenet_localization.evaluation import nodelet_replay
 from tools import devel_tool, load_script
 
@@ -57,7 +58,9 @@ def test_a_sunny_revisit_localizes_within_a_metre(survey):
     # 100 m driven, the first window full after 5 m: ~95 m of estimates at ~8 m/s, 126 Hz.
     assert 1000 < len(rows) < 1700
     tracking = [r for r in rows if r["status"] == "tracking"]
-    assert len(tracking) >= 0.9 * len(rows)
+    # Measured 79 % (above 90 % before the confidence model's match history started from its prior:
+    # the first ~20 m now earn their confidence).
+    assert len(tracking) >= 0.7 * len(rows)
     assert statistics.median(float(r["error_m"]) for r in tracking) < 1.0
     assert max(float(r["error_m"]) for r in rows[len(rows) // 2:]) < 3.0  # converged, stays
     assert all(0.0 <= float(r["confidence"]) <= 1.0 for r in rows)
@@ -79,7 +82,7 @@ def test_the_csv_is_the_online_metrics_schema_and_scores(survey):
                         "--json", str(summary), "--png", str(figure)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     s = json.load(open(summary))
-    assert s["outputs"] > 1000 and s["fraction_localized"] >= 0.9 and s["error_p50_m"] < 1.0, r.stdout
+    assert s["outputs"] > 1000 and s["fraction_localized"] >= 0.7 and s["error_p50_m"] < 1.0, r.stdout
     assert "error while tracking" in r.stdout
     with open(figure, "rb") as f:  # the demo's picture: a PNG, two panels' worth of pixels
         head = f.read(24)
@@ -111,8 +114,8 @@ def test_fit_confidence_model_applies_a_model_as_the_localizer_does(survey):
     model, its value on each output's recorded features is the confidence published (where
     the base is in [0.05, 0.95], the CSV's rounding of base, match distance and held travel
     moves it by at most 3e-4), and the features are what they say: the match history starts
-    at the first output's own match, the held travel grows by at most a window's travel per
-    output."""
+    at the prior (filter_null_distance: the first output comes before any travel), the held
+    travel grows by at most a window's travel per output."""
     fit = load_script(os.path.join(ROOT, "scripts", "fit_confidence_model.py"))
     model = [0.3, 0.5, -2.0, 1.5]
     out = survey / "modelled.csv"
@@ -124,7 +127,8 @@ def test_fit_confidence_model_applies_a_model_as_the_localizer_does(survey):
     inner = (base >= 0.05) & (base <= 0.95)
     assert inner.sum() > 50
     assert np.abs(fit.apply(model, base, match, held) - cols["confidence"])[inner].max() <= 3e-4
-    assert match[0] == cols["descriptor_distance"][0]
+    assert match[0] == pytest.approx(localizer_defaults()["filter_null_distance"], abs=1e-4)
+    assert cols["descriptor_distance"][0] < match[0]
     assert held.max() > fit.HELD_CAP_M and np.all(np.diff(held)[np.diff(held) > 0] < 1.0)
     # The held cap is the localizer's: beyond it the confidence no longer rises with held.
     far = (held > fit.HELD_CAP_M) & inner

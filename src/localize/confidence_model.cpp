@@ -38,23 +38,17 @@ double applyConfidenceModel(const std::vector<double>& model, const ConfidenceFe
 }
 
 void MatchMemory::reset(double prior, double prior_m) {
-  sum_ = weight_ = 0.0;
-  prior_ = prior;
-  prior_weight_ = 1.0 - std::exp(-std::max(prior_m, 0.0) / kMatchMemoryM);
+  weight_ = 1.0 - std::exp(-std::max(prior_m, 0.0) / kMatchMemoryM);
+  sum_ = weight_ * prior;
 }
 
 void MatchMemory::add(double travel_m, double distance) {
   // The first distance after a reset without prior is the whole average.
-  const double keep = weight_ + prior_weight_ > 0 ? std::exp(-std::max(travel_m, 0.0) / kMatchMemoryM) : 0.0;
+  const double keep = weight_ > 0 ? std::exp(-std::max(travel_m, 0.0) / kMatchMemoryM) : 0.0;
   sum_ = keep * sum_ + (1.0 - keep) * distance;
   weight_ = keep * weight_ + (1.0 - keep);
-  prior_weight_ *= keep;
 }
 
-double MatchMemory::mean() const {
-  const double w = weight_ + prior_weight_;
-  if (!(w > 0)) return 0.0;
-  return (sum_ + (prior_weight_ > 0 ? prior_weight_ * prior_ : 0.0)) / w;
-}
+double MatchMemory::mean() const { return weight_ > 0 ? sum_ / weight_ : 0.0; }
 
 }  // namespace edenet

@@ -49,8 +49,9 @@ class MatchMemory {
   double mean() const;
 
  private:
-  // Decayed sums: the data's weighted distances and weights, and the prior's weight.
-  double sum_ = 0.0, weight_ = 0.0, prior_ = 0.0, prior_weight_ = 0.0;
+  // Decayed sums of the weighted distances and of the weights (the prior's included: it
+  // decays as data does).
+  double sum_ = 0.0, weight_ = 0.0;
 };
 
 }  // namespace edenet

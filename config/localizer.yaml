@@ -78,23 +78,31 @@ filter_confidence_radius_m: 2.0    # raw confidence = posterior mass this close 
 filter_confidence_calibration: "0.030:0.035 0.083:0.170 0.189:0.384 0.353:0.536 0.527:0.690 0.647:0.785 0.726:0.801 0.776:0.814 0.815:0.903 0.845:0.938 0.869:0.947 0.901:0.995"
 # The published confidence: a logistic model over the calibrated one, the estimate's match
 # distance averaged over the last 40 m of travel (starting from filter_null_distance worth
-# filter_match_prior_m of travel) and how far its place has held (up to 50 m):
-# "bias w_confidence w_match w_held", scripts/fit_confidence_model.py on the same weights'
-# replays of validation worlds 301-304 (every condition, the unmapped lane and the kidnaps
-# included) with filter_confidence_model: ''. Off the map the filter still gathers on the
-# least-bad place; its matches have been poor for tens of metres, and this says so
-# (docs/localizer.md, "The confidence model"). '' = the calibrated confidence as it is.
-filter_confidence_model: "0.8925 0.6825 -9.5304 3.6174"
+# filter_match_prior_m of travel), how far its place has held (up to 50 m; see
+# filter_hold_baseline_m) and the match gap (how much better the best retrieval more than
+# filter_null_alternative_radius_m away matched than the estimate's entry, over 40 m):
+# "bias w_confidence w_match w_held w_gap", scripts/fit_confidence_model.py --false-weight 3
+# on the same weights' replays of validation worlds 301-304 (every condition, the unmapped
+# lane and the kidnaps included). Off the map the filter still gathers on the least-bad
+# place; its matches have been poor for tens of metres and the ground elsewhere matches
+# better, and this says so (docs/localizer.md, "The confidence model", "The match gap").
+# '' = the calibrated confidence as it is.
+filter_confidence_model: "1.5038 0.5564 -8.8090 2.8669 9.9514"
 filter_match_prior_m: 10.0         # a start-up's match history: a match no better than off-map
                                    #   worth this much travel, so one good window is no
                                    #   evidence (docs/localizer.md); 0: the first window's
-filter_tracking_confidence: 0.67   # status TRACKING at or above this (calibrated) confidence:
-                                   #   raw 0.5, the trade of tracking against false fixes
-                                   #   measured on the validation worlds (docs/localizer.md)
+filter_tracking_confidence: 0.6    # status TRACKING at or above this (calibrated) confidence:
+                                   #   the trade of tracking against false TRACKING measured
+                                   #   on the validation worlds with the model above
+                                   #   (docs/localizer.md, "The match gap")
 filter_lost_confidence: 0.3        # status LOST below (RELOCALIZING in between)
 filter_verify_length_m: 3.0        # TRACKING only after the winning place held over this much
                                    #   travel, moving as the odometry says (RELOCALIZING before);
                                    #   chosen on validation worlds (docs/localizer.md)
+filter_hold_baseline_m: 10.0       # a place holds while over this much travel the estimate
+                                   #   moved as far as the odometry (within the cluster
+                                   #   radius): a slow slip to a look-alike breaks it, as a
+                                   #   jump does (docs/localizer.md); 0: only jumps
 filter_seed: 1                     # random seed: a replay gives the same answers
 
 # --- GPS as a weak prior (sensor_msgs/NavSatFix on `gps/fix`) --------------------------

@@ -108,10 +108,7 @@ std::string Localizer::setInitialPose(double easting, double northing, double ya
   if (sigma <= config_.filter.cluster_radius_m) {
     // The operator pins one place (amcl's convention: trusted until the evidence moves the
     // estimate away, which resets the held travel in judge()).
-    have_winner_ = true;
-    winner_easting_ = array.x;
-    winner_northing_ = array.y;
-    held_m_ = kHeldCapM;
+    held_.pin(array.x, array.y, kHeldCapM);
   }
   last_status_ = FilterStatus::kInitializing;  // not lost: the next search stays near the seed
   if (pipeline_.distanceMode() && std::isfinite(distance_m)) {
@@ -217,24 +214,34 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
 
 void Localizer::judge(double moved, LocalizerOutput* out) {
   FilterEstimate* e = &out->estimate;
-  const bool held = have_winner_ && std::hypot(e->easting - winner_easting_, e->northing - winner_northing_) <=
-                                        moved + config_.filter.cluster_radius_m;
-  held_m_ = held ? held_m_ + moved : 0.0;
-  have_winner_ = true;
-  winner_easting_ = e->easting;
-  winner_northing_ = e->northing;
+  const double held_m =
+      held_.update(moved, e->easting, e->northing, config_.filter.cluster_radius_m, config_.filter.hold_baseline_m);
   matches_.add(moved, out->descriptor_distance);
+  gaps_.add(moved, alternativeDistance(e->easting, e->northing) - out->descriptor_distance);
   ConfidenceFeatures& f = out->confidence_features;
   f.base_confidence = e->confidence;
   f.match_mean = matches_.mean();
-  f.held_m = held_m_;
+  f.match_gap = gaps_.mean();
+  f.held_m = held_m;
   if (!config_.filter.confidence_model.empty()) {
     e->confidence = applyConfidenceModel(config_.filter.confidence_model, f);
     e->status = statusOfConfidence(config_.filter, e->confidence);
   }
-  if (e->status == FilterStatus::kTracking && held_m_ < config_.filter.verify_length_m) {
+  if (e->status == FilterStatus::kTracking && held_m < config_.filter.verify_length_m) {
     e->status = FilterStatus::kRelocalizing;  // confident, but not yet borne out by the drive
   }
+}
+
+double Localizer::alternativeDistance(double easting, double northing) const {
+  // neighbors_ is best first; none far enough: every retrieval is the estimate's place, and
+  // the farthest of them is the best bound on an alternative there is.
+  for (const Neighbor& n : neighbors_) {
+    if (std::hypot(map_.easting[n.index] - easting, map_.northing[n.index] - northing) >
+        config_.filter.null_alternative_radius_m) {
+      return n.distance;
+    }
+  }
+  return neighbors_.empty() ? 0.0 : neighbors_.back().distance;
 }
 
 void Localizer::toBaseFrame(FilterEstimate* e) const {

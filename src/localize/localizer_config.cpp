@@ -57,6 +57,7 @@ FilterConfig readFilterConfig(ParamReader& p) {
   c.tracking_confidence = p.get("filter_tracking_confidence", c.tracking_confidence);
   c.lost_confidence = p.get("filter_lost_confidence", c.lost_confidence);
   c.verify_length_m = p.get("filter_verify_length_m", c.verify_length_m);
+  c.hold_baseline_m = p.get("filter_hold_baseline_m", c.hold_baseline_m);
   c.seed = static_cast<unsigned>(p.get("filter_seed", static_cast<int>(c.seed)));
   const std::string error = c.validate();
   if (!error.empty()) throw ConfigError("parameter " + p.name(error));

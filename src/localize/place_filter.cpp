@@ -40,6 +40,8 @@ std::string FilterConfig::validate() const {
     return bad("filter_match_prior_m", match_prior_m, "must be in [0, 1000]");
   if (!(verify_length_m >= 0 && verify_length_m <= 1000))
     return bad("filter_verify_length_m", verify_length_m, "must be in [0, 1000]");
+  if (!(hold_baseline_m >= 0 && hold_baseline_m <= 1000))
+    return bad("filter_hold_baseline_m", hold_baseline_m, "must be in [0, 1000]");
   return "";
 }
 

@@ -324,6 +324,18 @@ TEST_F(LocalizerTest, ThePublishedConfidenceIsTheModelOverTheFiltersAndTheStatus
   const std::vector<LocalizerOutput> first = firstOutputs(&plain, events_, 1);
   ASSERT_EQ(first.size(), 1u);
   EXPECT_FLOAT_EQ(first[0].confidence_features.match_mean, first[0].descriptor_distance);
+  // The match gap starts at the first update's own: the best retrieval farther than
+  // null_alternative_radius_m from the estimate, less the estimate's distance.
+  const LocalizerOutput& o = outputs_.front().out;
+  double alternative = o.candidates.back().distance;
+  for (const edenet::LocalizerCandidate& c : o.candidates) {
+    if (std::hypot(model_.map.easting[c.entry] - o.estimate.easting, model_.map.northing[c.entry] - o.estimate.northing) >
+        f.null_alternative_radius_m) {
+      alternative = c.distance;
+      break;
+    }
+  }
+  EXPECT_FLOAT_EQ(o.confidence_features.match_gap, alternative - o.descriptor_distance);
   EXPECT_GT(tracking, 0);
   // A model that says "never": no output is TRACKING, every one LOST, the base unchanged.
   edenet::LocalizerConfig never = config();

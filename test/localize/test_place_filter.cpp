@@ -325,6 +325,9 @@ TEST(FilterConfig, ValidateNamesTheParameter) {
   c = FilterConfig();
   c.match_prior_m = -1.0;
   EXPECT_NE(c.validate().find("filter_match_prior_m = -1"), std::string::npos) << c.validate();
+  c = FilterConfig();
+  c.hold_baseline_m = NAN;
+  EXPECT_NE(c.validate().find("filter_hold_baseline_m = nan"), std::string::npos) << c.validate();
 }
 
 TEST(PlaceFilter, GpsPriorPicksTheRightOneOfTwoIdenticalRoads) {

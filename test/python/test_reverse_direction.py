@@ -120,15 +120,15 @@ def localize(survey, map_name):
 
 
 def test_driving_back_localizes_on_the_two_way_map_and_not_on_the_one_way_map(survey):
-    # Measured (world 3, the default weights, grounded_v2): two-way map median error 0.57 m
-    # over all outputs, 0.38 m while TRACKING, 52 % TRACKING (37 % since the confidence
-    # model's match history starts from its prior); one-way map median 82 m, 1.2 % TRACKING
-    # (grounded_v1: 1.33 m, 0.54 m, 48 %; 82 m, 0.1 %).
+    # Measured (world 3, the default weights, grounded_v2): two-way map median error 0.66 m
+    # over all outputs, 0.50 m while TRACKING, 58 % TRACKING (with the four-input confidence
+    # model: 52 %, 37 % once its match history started from a prior); one-way map median
+    # 82 m, 1.2 % TRACKING (grounded_v1: 1.33 m, 0.54 m, 48 %; 82 m, 0.1 %).
     rows = localize(survey, "both.h5")
     tracking = [r for r in rows if r["status"] == "tracking"]
     assert statistics.median(float(r["error_m"]) for r in rows) < 0.9
     assert statistics.median(float(r["error_m"]) for r in tracking) < 0.6
-    assert len(tracking) >= 0.33 * len(rows)
+    assert len(tracking) >= 0.45 * len(rows)
     rows = localize(survey, "oneway.h5")
     assert statistics.median(float(r["error_m"]) for r in rows) > 20.0
     assert sum(r["status"] == "tracking" for r in rows) <= 0.02 * len(rows)

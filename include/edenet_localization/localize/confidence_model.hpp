@@ -8,6 +8,7 @@
 // probability of being within confidence_radius_m.
 #pragma once
 
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -24,11 +25,19 @@ struct ConfidenceFeatures {
   double base_confidence = 0.0;  ///< the filter's calibrated confidence (its knots)
   double match_mean = 0.0;       ///< descriptor distance to the estimate's entry, over kMatchMemoryM
   double held_m = 0.0;           ///< travel over which the winning place has held
+  /// How much closer the window's best retrieval away from the estimate (beyond
+  /// null_alternative_radius_m) is than the estimate's own entry (descriptor distance
+  /// alternative - estimate), over kMatchMemoryM: near zero or above where the estimate is
+  /// the place, negative where the ground matches elsewhere better than the place followed
+  /// (validation worlds: right places -0.03..0.06 (p10-p90), the unmapped lane's confident
+  /// outputs -0.14..-0.08).
+  double match_gap = 0.0;
 };
 
-/// "bias w_confidence w_match w_held" (what filter_confidence_model holds): the confidence
-/// is sigmoid(bias + w_confidence logit(base) + w_match match_mean + w_held min(held,
-/// kHeldCapM) / kHeldCapM). Empty text: no model (the base confidence).
+/// "bias w_confidence w_match w_held [w_gap]" (what filter_confidence_model holds): the
+/// confidence is sigmoid(bias + w_confidence logit(base) + w_match match_mean + w_held
+/// min(held, kHeldCapM) / kHeldCapM + w_gap match_gap); four coefficients: w_gap 0 (a
+/// model fitted before the gap was a feature). Empty text: no model (the base confidence).
 /// Throws std::invalid_argument naming the fault.
 std::vector<double> parseConfidenceModel(const std::string& text);
 
@@ -52,6 +61,32 @@ class MatchMemory {
   // Decayed sums of the weighted distances and of the weights (the prior's included: it
   // decays as data does).
   double sum_ = 0.0, weight_ = 0.0;
+};
+
+/// How far the winning place has held: the travel over which the estimate moved as the
+/// odometry says. A place breaks when one update jumps further than the travel plus
+/// `radius_m`, or when over the last `baseline_m` of travel the estimate's displacement and
+/// the travel differ by more than `radius_m`: a slip along the road to a look-alike a few
+/// metres away moves the estimate a little at each update, never a jump, and the old rule
+/// let such a place keep its held travel, and its confidence, after it had slipped
+/// (validation worlds: rain's 4-5 m slips at 0.9 confidence; docs/localizer.md, "A place
+/// holds while it moves as the odometry says").
+class HeldTravel {
+ public:
+  /// No place yet.
+  void reset();
+  /// `easting, northing` vouched for as if it had held over `held_m` (an operator's seed).
+  void pin(double easting, double northing, double held_m);
+  /// The estimate after `moved` (>= 0) of travel; returns the held travel.
+  double update(double moved, double easting, double northing, double radius_m, double baseline_m);
+  double held() const { return held_; }
+
+ private:
+  struct Sample {
+    double travel, easting, northing;  // the hold's travel when the estimate was there
+  };
+  std::deque<Sample> recent_;  // the hold's last baseline_m (and the sample just before)
+  double travel_ = 0.0, held_ = 0.0;
 };
 
 }  // namespace edenet

@@ -96,15 +96,19 @@ class Localizer {
   void search(LocalizerOutput* out);
   const float* descriptor(size_t shift) const { return &descriptors_[shift * static_cast<size_t>(map_.dim)]; }
   void toBaseFrame(FilterEstimate* estimate) const;
+  /// The descriptor distance of this update's best retrieval farther than
+  /// null_alternative_radius_m from (easting, northing), the array's place.
+  double alternativeDistance(double easting, double northing) const;
   /// The published confidence (confidence model over the filter's, the match history and
   /// the held travel) and status: TRACKING only once the winner has held over
   /// verify_length_m. `moved`: the travel since the last update (distance mode: odometry;
   /// time mode: the window's new fraction).
   void judge(double moved, LocalizerOutput* out);
   void forgetWinner() {
-    have_winner_ = false, held_m_ = 0.0;
+    held_.reset();
     // A match no better than the off-map hypothesis's until the drive shows otherwise.
     matches_.reset(config_.filter.null_distance, config_.filter.null_distance > 0 ? config_.filter.match_prior_m : 0.0);
+    gaps_.reset();  // from the first update's (a prior of 0, no better than elsewhere, measured no better)
   }
   void resetEngines();
 
@@ -129,10 +133,9 @@ class Localizer {
   double fix_stamp_ = 0.0, fix_easting_ = 0.0, fix_northing_ = 0.0, fix_sigma_ = 0.0;
   FilterStatus last_status_ = FilterStatus::kInitializing;  // of the previous update
   Mounting mounting_;
-  // The filter's winning place at the last update and the travel it has held over.
-  bool have_winner_ = false;
-  double winner_easting_ = 0.0, winner_northing_ = 0.0, held_m_ = 0.0;
+  HeldTravel held_;  // the travel over which the filter's winning place has held
   MatchMemory matches_;  // the estimates' match distances since the winner was last forgotten
+  MatchMemory gaps_;     // the alternatives' distances less the estimates' (ConfidenceFeatures::match_gap)
   uint64_t global_searches_ = 0, since_global_ = 0;
 };
 

@@ -40,9 +40,9 @@ constexpr char kDefaultConfidenceCalibration[] =
     "0.815:0.903 0.845:0.938 0.869:0.947 0.901:0.995";
 
 /// The default weights' confidence model (confidence_model.hpp), fitted by
-/// scripts/fit_confidence_model.py on their replays of validation worlds 301-304 with the
-/// knots above and no model (docs/localizer.md).
-constexpr char kDefaultConfidenceModel[] = "0.8925 0.6825 -9.5304 3.6174";
+/// scripts/fit_confidence_model.py --false-weight 3 on their replays of validation worlds
+/// 301-304 with the knots above (docs/localizer.md, "The match gap").
+constexpr char kDefaultConfidenceModel[] = "1.5038 0.5564 -8.8090 2.8669 9.9514";
 
 struct FilterConfig {
   int particles = 400;
@@ -72,11 +72,15 @@ struct FilterConfig {
   /// The model's match history starts from null_distance worth this much travel (Localizer):
   /// one good window is no evidence. 0: from the first window's match.
   double match_prior_m = 10.0;
-  double tracking_confidence = 0.67;  ///< at or above: TRACKING
+  double tracking_confidence = 0.6;   ///< at or above: TRACKING
   double lost_confidence = 0.3;       ///< below: LOST (between: RELOCALIZING)
   /// TRACKING only once the winning place has held, moving as the odometry says, over this
   /// much travel (Localizer): one window's match cannot tell a place from its look-alikes.
   double verify_length_m = 3.0;
+  /// A place holds while, over this much travel, the estimate moved as far as the odometry
+  /// (within cluster_radius_m; Localizer, HeldTravel): a slow slip to a look-alike breaks
+  /// it as a jump does. 0: only jumps break it.
+  double hold_baseline_m = 10.0;
   unsigned seed = 1;
 
   /// Empty when valid, otherwise "name = value: what is allowed".

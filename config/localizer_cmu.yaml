@@ -24,7 +24,7 @@ filter_confidence_calibration: "0.028:0.180 0.066:0.501 0.119:0.731 0.178:0.834 
 # multi-lane confident false fixes 2.8 -> 1.9 %, none in the other three; docs/localizer.md,
 # "The confidence model", "The match gap").
 filter_confidence_model: "1.8980 0.2344 -8.5239 4.4595 2.6607"
-# TRACKING at cmu_v1's threshold; the off-map blend is the shipped one (0.5): against the
-# fixed distance (0.0) it cut world 2006's multi-lane false TRACKING 12.2 -> 8.0 % of outputs
-# and rainy confident false fixes 4.6 -> 3.6 %, for 3 points of rainy TRACKING (0.94 -> 0.91).
-filter_tracking_confidence: 0.6
+# TRACKING at cmu_v1's threshold (0.6: the default since 24 Dec 2026); the off-map blend is
+# the shipped one (0.5): against the fixed distance (0.0) it cut world 2006's multi-lane
+# false TRACKING 12.2 -> 8.0 % of outputs and rainy confident false fixes 4.6 -> 3.6 %, for 3
+# points of rainy TRACKING (0.94 -> 0.91).

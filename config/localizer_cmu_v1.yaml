@@ -21,9 +21,8 @@ filter_confidence_calibration: "0.031:0.161 0.159:0.558 0.373:0.701 0.541:0.818 
 # not for these (none fitted yet).
 filter_confidence_model: ''
 # The off-map hypothesis keeps its fixed distance and TRACKING its threshold (these weights
-# were measured with them).
+# were measured with them; the threshold, 0.6, is the default since 24 Dec 2026).
 filter_null_alternative_weight: 0.0
-filter_tracking_confidence: 0.6
 
 # The depth shift search was chosen for the default grounded weights on their validation
 # worlds; these weights were measured without it.

@@ -13,12 +13,11 @@ filter_null_distance: 0.32
 filter_null_alternative_weight: 0.0
 # Their confidence calibration (scripts/calibrate_confidence.py on replays of simulator
 # worlds 5 and 7: rainy, snowy, lane-offset and multi-lane queries against a sunny map) and
-# the tracking threshold it was used with.
+# the tracking threshold it was used with (0.6: the default since 24 Dec 2026).
 filter_confidence_calibration: "0.021:0.012 0.048:0.154 0.084:0.176 0.143:0.314 0.259:0.427 0.431:0.587 0.594:0.616 0.702:0.623 0.783:0.661 0.837:0.689 0.876:0.770 0.910:0.822"
 # The shipped confidence model was fitted for the default weights' descriptor distances:
 # not for these (none fitted yet).
 filter_confidence_model: ''
-filter_tracking_confidence: 0.6
 
 # The depth shift search was chosen for the default grounded weights on their validation
 # worlds; these weights were measured without it.

@@ -45,8 +45,8 @@ filter_confidence_model: ''
 # GPR_SEAL: weight 0 0.50 / 0.3 % / 0.10, 0.59 / 0.2 % / 0.21, 0.16 / 14.9 % / 0.30; 0.5
 # 0.50 / 0.3 % / 0.09, 0.89 / 0.2 % / 0.05, 0.18 / 14.6 % / 0.29 (TRACKING > 2 m off on
 # GPR_SEAL 3.0 -> 3.7 %); 0.7 and 1 give flagogna 0.93 and GPR_SEAL 4.5-4.6 %
-# (docs/evaluation.md, "Real grids"). TRACKING keeps its threshold.
-filter_tracking_confidence: 0.6
+# (docs/evaluation.md, "Real grids"). TRACKING keeps its threshold (0.6: the default since
+# 24 Dec 2026).
 
 # No depth shift search: on the real train lines it gains nothing and costs up to 0.05 of
 # R@1 on the same day (0 -1 0.5, 0 -1.5 1.5, 0 -3 3 ns measured; docs/evaluation.md, "Real grids").

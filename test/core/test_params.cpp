@@ -346,6 +346,6 @@ TEST(ParamReader, ABadConfidenceModelIsNamedAndAnEmptyOneSwitchesItOff) {
   EXPECT_EQ(read("filter_confidence_model: '1 2 -3 4'\n", &c), "");
   EXPECT_EQ(c.filter.confidence_model, (std::vector<double>{1, 2, -3, 4}));
   const std::string three = read("filter_confidence_model: '1 2 3'\n", &c);
-  EXPECT_NE(three.find("test.yaml/filter_confidence_model = '1 2 3': 3 coefficients, expected 4"), std::string::npos)
+  EXPECT_NE(three.find("test.yaml/filter_confidence_model = '1 2 3': 3 coefficients, expected 5"), std::string::npos)
       << three;
 }

@@ -103,9 +103,7 @@ def main(argv=None):
         p.error(f"--false-weight {a.false_weight}: must be > 0")
     gap = not a.without_gap
     parts = [scored(path, a.radius, gap) for path in a.csv]
-    base, match, held, gaps, hit, err = ([x for x in c] for c in zip(*parts))
-    base, match, held, hit, err = (np.concatenate(c) for c in (base, match, held, hit, err))
-    gaps = np.concatenate(gaps) if gap else None
+    base, match, held, gaps, hit, err = (None if c[0] is None else np.concatenate(c) for c in zip(*parts))
     if len(base) < 100 or hit.all() or not hit.any():
         sys.exit("fit_confidence_model: %d scored outputs, %d within %g m: need at least 100 with both "
                  "answers" % (len(base), int(hit.sum()), a.radius))

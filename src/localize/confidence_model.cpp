@@ -81,9 +81,10 @@ double HeldTravel::update(double moved, double easting, double northing, double 
       held = false;
     }
   }
-  if (!held) {
+  if (!held || baseline_m <= 0) {
+    // A broken place starts again; without a baseline only the last sample is compared.
     recent_.clear();
-    travel_ = 0.0;
+    if (!held) travel_ = 0.0;
   }
   held_ = held ? held_ + moved : 0.0;
   recent_.push_back({travel_, easting, northing});

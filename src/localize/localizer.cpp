@@ -217,7 +217,11 @@ void Localizer::judge(double moved, LocalizerOutput* out) {
   const double held_m =
       held_.update(moved, e->easting, e->northing, config_.filter.cluster_radius_m, config_.filter.hold_baseline_m);
   matches_.add(moved, out->descriptor_distance);
-  gaps_.add(moved, alternativeDistance(e->easting, e->northing) - out->descriptor_distance);
+  if (!neighbors_.empty()) {
+    gaps_.add(moved, alternativeDistance(map_, neighbors_, e->easting, e->northing,
+                                         config_.filter.null_alternative_radius_m) -
+                         out->descriptor_distance);
+  }
   ConfidenceFeatures& f = out->confidence_features;
   f.base_confidence = e->confidence;
   f.match_mean = matches_.mean();
@@ -230,18 +234,6 @@ void Localizer::judge(double moved, LocalizerOutput* out) {
   if (e->status == FilterStatus::kTracking && held_m < config_.filter.verify_length_m) {
     e->status = FilterStatus::kRelocalizing;  // confident, but not yet borne out by the drive
   }
-}
-
-double Localizer::alternativeDistance(double easting, double northing) const {
-  // neighbors_ is best first; none far enough: every retrieval is the estimate's place, and
-  // the farthest of them is the best bound on an alternative there is.
-  for (const Neighbor& n : neighbors_) {
-    if (std::hypot(map_.easting[n.index] - easting, map_.northing[n.index] - northing) >
-        config_.filter.null_alternative_radius_m) {
-      return n.distance;
-    }
-  }
-  return neighbors_.empty() ? 0.0 : neighbors_.back().distance;
 }
 
 void Localizer::toBaseFrame(FilterEstimate* e) const {

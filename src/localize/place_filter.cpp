@@ -91,6 +91,14 @@ const char* filterStatusName(FilterStatus status) {
   return "unknown";
 }
 
+double alternativeDistance(const DescriptorMap& map, const std::vector<Neighbor>& retrieved, double x, double y,
+                           double radius_m) {
+  for (const Neighbor& n : retrieved) {  // best first
+    if (std::hypot(map.easting[n.index] - x, map.northing[n.index] - y) > radius_m) return n.distance;
+  }
+  return retrieved.back().distance;
+}
+
 FilterStatus statusOfConfidence(const FilterConfig& config, double confidence) {
   return confidence >= config.tracking_confidence ? FilterStatus::kTracking
          : confidence < config.lost_confidence    ? FilterStatus::kLost
@@ -193,14 +201,7 @@ double PlaceFilter::nullSquaredDistance(const std::vector<Neighbor>& retrieved) 
   }
   double x = 0.0, y = 0.0;
   track_.positionAt(lead->run, lead->arc, &x, &y);
-  const DescriptorMap& map = track_.map();
-  double alternative = retrieved.back().distance;  // every retrieval near the lead: farther ones are worse
-  for (const Neighbor& n : retrieved) {  // best first
-    if (std::hypot(map.easting[n.index] - x, map.northing[n.index] - y) > config_.null_alternative_radius_m) {
-      alternative = n.distance;
-      break;
-    }
-  }
+  const double alternative = alternativeDistance(track_.map(), retrieved, x, y, config_.null_alternative_radius_m);
   const double d = (1.0 - w) * fixed + w * alternative;
   return d * d;
 }

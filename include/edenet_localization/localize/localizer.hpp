@@ -96,9 +96,6 @@ class Localizer {
   void search(LocalizerOutput* out);
   const float* descriptor(size_t shift) const { return &descriptors_[shift * static_cast<size_t>(map_.dim)]; }
   void toBaseFrame(FilterEstimate* estimate) const;
-  /// The descriptor distance of this update's best retrieval farther than
-  /// null_alternative_radius_m from (easting, northing), the array's place.
-  double alternativeDistance(double easting, double northing) const;
   /// The published confidence (confidence model over the filter's, the match history and
   /// the held travel) and status: TRACKING only once the winner has held over
   /// verify_length_m. `moved`: the travel since the last update (distance mode: odometry;

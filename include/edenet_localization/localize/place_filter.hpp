@@ -95,6 +95,13 @@ const char* filterStatusName(FilterStatus status);
 /// TRACKING at or above tracking_confidence, LOST below lost_confidence, RELOCALIZING between.
 FilterStatus statusOfConfidence(const FilterConfig& config, double confidence);
 
+/// The descriptor distance of the best of `retrieved` (best first, not empty) farther than
+/// `radius_m` from (x, y): how well the ground matches away from that place. None so far
+/// away: every retrieval is that place's, and the farthest of them is the best bound there
+/// is. The off-map hypothesis (PlaceFilter) and the match gap (Localizer) both weigh it.
+double alternativeDistance(const DescriptorMap& map, const std::vector<Neighbor>& retrieved, double x, double y,
+                           double radius_m);
+
 struct FilterEstimate {
   FilterStatus status = FilterStatus::kInitializing;
   double easting = 0.0, northing = 0.0;

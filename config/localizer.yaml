@@ -78,16 +78,16 @@ filter_confidence_radius_m: 2.0    # raw confidence = posterior mass this close 
 filter_confidence_calibration: "0.030:0.035 0.083:0.170 0.189:0.384 0.353:0.536 0.527:0.690 0.647:0.785 0.726:0.801 0.776:0.814 0.815:0.903 0.845:0.938 0.869:0.947 0.901:0.995"
 # The published confidence: a logistic model over the calibrated one, the estimate's match
 # distance averaged over the last 40 m of travel (starting from filter_null_distance worth
-# filter_match_prior_m of travel), how far its place has held (up to 50 m; see
+# filter_match_prior_m of travel), how far its place has held (up to 100 m; see
 # filter_hold_baseline_m) and the match gap (how much better the best retrieval more than
 # filter_null_alternative_radius_m away matched than the estimate's entry, over 40 m):
 # "bias w_confidence w_match w_held w_gap", scripts/fit_confidence_model.py --false-weight 3
-# on the same weights' replays of validation worlds 301-304 (every condition, the unmapped
+# on the same weights' replays of validation worlds 301-316 (every condition, the unmapped
 # lane and the kidnaps included). Off the map the filter still gathers on the least-bad
 # place; its matches have been poor for tens of metres and the ground elsewhere matches
 # better, and this says so (docs/localizer.md, "The confidence model", "The match gap").
 # '' = the calibrated confidence as it is.
-filter_confidence_model: "1.5038 0.5564 -8.8090 2.8669 9.9514"
+filter_confidence_model: "2.3702 0.6428 -10.1267 2.8006 7.6313"
 filter_match_prior_m: 10.0         # a start-up's match history: a match no better than off-map
                                    #   worth this much travel, so one good window is no
                                    #   evidence (docs/localizer.md); 0: the first window's

@@ -20,10 +20,11 @@ filter_null_distance: 0.54
 filter_confidence_calibration: "0.028:0.180 0.066:0.501 0.119:0.731 0.178:0.834 0.244:0.876 0.321:0.904 0.407:0.904 0.507:0.904 0.634:0.904 0.751:0.950 0.822:0.950 0.874:0.972"
 # The confidence model (config/localizer.yaml) for these weights: scripts/fit_confidence_model.py
 # --false-weight 3 on world 2005's sunny / rainy / snowy / multi-lane replays with the values
-# above (in sample there, against the four-coefficient model fitted before the match gap:
-# multi-lane confident false fixes 2.8 -> 1.9 %, none in the other three; docs/localizer.md,
-# "The confidence model", "The match gap").
-filter_confidence_model: "1.8980 0.2344 -8.5239 4.4595 2.6607"
+# above (held travel counted to 100 m since 24 Dec 2026; against the model it replaces,
+# counted to 50 m, on world 2006, out of sample: calibration error rainy 0.081 -> 0.062,
+# snowy 0.055 -> 0.046, multi-lane confident false fixes 1.80 -> 1.07 %; docs/localizer.md,
+# "The confidence model", "The match gap", "Sixteen validation worlds").
+filter_confidence_model: "1.6466 0.2864 -7.8243 5.2034 0.7406"
 # TRACKING at cmu_v1's threshold (0.6: the default since 24 Dec 2026); the off-map blend is
 # the shipped one (0.5): against the fixed distance (0.0) it cut world 2006's multi-lane
 # false TRACKING 12.2 -> 8.0 % of outputs and rainy confident false fixes 4.6 -> 3.6 %, for 3

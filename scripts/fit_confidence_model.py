@@ -14,19 +14,24 @@ judge (the unmapped lane included), never on evaluation worlds. --false-weight c
 output more than 5 m off that many times: the likelihood alone weighs a 100 m miss like a
 2.1 m one, while a confident false fix is what a consumer pays for. --score scores the fit
 on other replays: expected calibration error and confident false fixes (confidence >= 0.5,
-more than 5 m off) of each file, base -> modelled.
+more than 5 m off) of each file, base -> modelled. --cross-validate estimates how the fit
+does on a world it has not seen: the replays are named WORLD_CONDITION.csv (as
+scripts/validation_worlds.sh writes them); each world is scored by the model fitted on
+the others, and each condition's held-out outputs are pooled.
 
 Usage: fit_confidence_model.py RUN.csv [RUN.csv ...] [--radius 2.0] [--false-weight 1]
-       [--without-gap] [--score HELD_OUT.csv ...]
+       [--without-gap] [--score HELD_OUT.csv ...] [--cross-validate]
 """
 import argparse
+import collections
+import os
 import sys
 
 import numpy as np
 
 from edenet_localization import online_metrics
 
-HELD_CAP_M = 50.0   # confidence_model.hpp, kHeldCapM (a test holds the two equal)
+HELD_CAP_M = 100.0  # confidence_model.hpp, kHeldCapM (a test holds the two equal)
 CLAMP = 1e-3        # the base confidence is clamped to [CLAMP, 1 - CLAMP] before its logit
 L2 = 1e-4           # ridge on the standardised features: keeps the Newton steps finite
 
@@ -90,6 +95,38 @@ def summary(conf, hit, err):
     return ece, false
 
 
+def world_and_condition(path):
+    """"301_rainy.csv" -> ("301", "rainy"): the names scripts/validation_worlds.sh gives replays."""
+    world, sep, condition = os.path.splitext(os.path.basename(path))[0].partition("_")
+    if not sep or not world or not condition:
+        raise SystemExit(f"fit_confidence_model: {path}: --cross-validate needs replays named "
+                         "WORLD_CONDITION.csv (e.g. 301_rainy.csv)")
+    return world, condition
+
+
+def cross_validate(paths, parts, radius, false_weight):
+    """Leave one world out: per condition, the ECE and confident false fixes of every world's
+    outputs under the model fitted on the other worlds; rows (condition, outputs, ece, false)."""
+    names = [world_and_condition(p) for p in paths]
+    worlds = sorted({w for w, _ in names})
+    if len(worlds) < 2:
+        raise SystemExit(f"fit_confidence_model: --cross-validate needs replays of two worlds or more, got {worlds}")
+    held_out = collections.defaultdict(lambda: ([], [], []))
+    for world in worlds:
+        train = [part for (w, _), part in zip(names, parts) if w != world]
+        base, match, held, gaps, hit, err = (None if c[0] is None else np.concatenate(c) for c in zip(*train))
+        model = fit(features(base, match, held, gaps), hit, np.where(err > online_metrics.FALSE_FIX_M, false_weight, 1.0))
+        for (w, condition), (b, m, h, g, hit, err) in zip(names, parts):
+            if w == world:
+                conf, hits, errs = held_out[condition]
+                conf.append(apply(model, b, m, h, g)), hits.append(hit), errs.append(err)
+    rows = []
+    for condition in sorted(held_out):
+        conf, hit, err = (np.concatenate(c) for c in held_out[condition])
+        rows.append((condition, len(conf)) + summary(conf, hit, err))
+    return worlds, rows
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("csv", nargs="+")
@@ -98,6 +135,8 @@ def main(argv=None):
                    help="count each output more than 5 m off this many times [1]")
     p.add_argument("--without-gap", action="store_true", help="fit the four-coefficient model (no match gap)")
     p.add_argument("--score", nargs="+", default=[], metavar="CSV", help="replays to score the fit on")
+    p.add_argument("--cross-validate", action="store_true",
+                   help="score each world (WORLD_CONDITION.csv) with the model fitted on the others")
     a = p.parse_args(argv)
     if not a.false_weight > 0:
         p.error(f"--false-weight {a.false_weight}: must be > 0")
@@ -119,6 +158,11 @@ def main(argv=None):
             (e0, f0), (e1, f1) = summary(b, hit, err), summary(apply(model, b, m, h, g), hit, err)
             print("#   %s: %d outputs, ECE %.3f -> %.3f, confident false %.2f -> %.2f %%"
                   % (path, len(b), e0, e1, 100 * f0, 100 * f1))
+    if a.cross_validate:
+        worlds, rows = cross_validate(a.csv, parts, a.radius, a.false_weight)
+        print("# leave one world out (%d worlds: %s): per condition, ECE, confident false fixes" % (len(worlds), " ".join(worlds)))
+        for condition, n, ece, false in rows:
+            print("#   %s: %d outputs, ECE %.3f, confident false %.2f %%" % (condition, n, ece, 100 * false))
 
 
 if __name__ == "__main__":

@@ -1,5 +1,5 @@
 #!/bin/bash
-# The localizer on the validation worlds (301-304): the worlds every filter setting and
+# The localizer on the validation worlds (301-316): the worlds every filter setting and
 # every candidate's scales were chosen on; make eval's test worlds are never used for a
 # choice. Per world a 600 m sunny map run (RTK) and 450 m queries on the mapped stretch:
 # sunny 0.3 m off the map's lane, rainy, snowy, and a lane 3.5 m over that the map never
@@ -7,7 +7,7 @@
 # spliced from them (splice_bags.py): the sunny drive jumps 100 m ahead after 15 s, the rainy
 # one 240 m back after 35 s (re-localized after how many metres: the pooled kidnap line). Simulates each
 # world once into DIR, builds its map with WEIGHTS (once per weights file and MAP_ARGS),
-# replays every query with localize_bag and scores each condition over the four worlds
+# replays every query with localize_bag and scores each condition over the worlds
 # (score_replay.py: per run, then pooled).
 #
 #   scripts/validation_worlds.sh DIR WEIGHTS TAG [localize_bag options, e.g. --set key=value]
@@ -20,7 +20,9 @@ DIR=$1; W=$(realpath "$2"); TAG=$3; shift 3
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 E=$ROOT/build/devel/env.sh; T=$ROOT/build/devel/lib/edenet_localization
 [ -f "$W" ] || { echo "validation_worlds: weights $W: no such file" >&2; exit 1; }
-WORLDS=${WORLDS:-301 302 303 304}
+# Sixteen since 24 Dec 2026: on 301-304 alone the unmapped lane's confident false fixes read a
+# third of what 305-316 showed (docs/localizer.md, "Sixteen validation worlds").
+WORLDS=${WORLDS:-$(seq -s' ' 301 316)}
 CONDITIONS="sunny rainy snowy multilane kidnap_sunny kidnap_rainy"
 MAP_KEY=$(echo "$(sha256sum "$W" | cut -c1-16) ${MAP_ARGS:-}" | sha256sum | cut -c1-12)
 OUT=$DIR/replays/$TAG; mkdir -p "$OUT"

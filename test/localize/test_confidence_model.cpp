@@ -48,11 +48,12 @@ TEST(ConfidenceModel, IsTheLogisticOfItsFeatures) {
   ConfidenceFeatures f;
   f.base_confidence = 0.8;
   f.match_mean = 0.3;
-  f.held_m = 25.0;
+  f.held_m = 50.0;
+  static_assert(edenet::kHeldCapM == 100.0, "the expectations below count held travel to 100 m");
   EXPECT_EQ(applyConfidenceModel({}, f), 0.8);  // no model: the base as it is
   // Identity: logit then sigmoid.
   EXPECT_NEAR(applyConfidenceModel({0.0, 1.0, 0.0, 0.0}, f), 0.8, 1e-12);
-  // 0.5 + 2 logit(0.8) - 4 x 0.3 + 1 x 25 / 50.
+  // 0.5 + 2 logit(0.8) - 4 x 0.3 + 1 x 50 / 100.
   EXPECT_NEAR(applyConfidenceModel({0.5, 2.0, -4.0, 1.0}, f), sigmoid(0.5 + 2.0 * std::log(4.0) - 1.2 + 0.5), 1e-12);
   // The fifth coefficient weighs the match gap; four coefficients leave it out.
   f.match_gap = -0.1;
@@ -61,7 +62,7 @@ TEST(ConfidenceModel, IsTheLogisticOfItsFeatures) {
   EXPECT_NEAR(applyConfidenceModel({0.5, 2.0, -4.0, 1.0}, f), sigmoid(0.5 + 2.0 * std::log(4.0) - 1.2 + 0.5), 1e-12);
   f.match_gap = 0.0;
   // Held beyond the cap counts as the cap; a negative held (never produced) as none.
-  f.held_m = 80.0;
+  f.held_m = 160.0;
   EXPECT_NEAR(applyConfidenceModel({0.0, 0.0, 0.0, 2.0}, f), sigmoid(2.0), 1e-12);
   f.held_m = -3.0;
   EXPECT_NEAR(applyConfidenceModel({0.0, 0.0, 0.0, 2.0}, f), 0.5, 1e-12);

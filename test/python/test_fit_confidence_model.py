@@ -62,11 +62,14 @@ def test_a_false_weight_counts_the_far_misses_that_many_times():
 
 
 def test_apply_is_the_documented_formula():
-    # sigmoid(0.5 + 0.8 logit(0.8) - 6 x 0.3 + 2 x min(25, 50) / 50 + 8 x -0.05); held beyond the cap is the cap.
-    z = 0.5 + 0.8 * np.log(4.0) - 1.8 + 1.0
+    # sigmoid(0.5 + 0.8 logit(0.8) - 6 x 0.3 + 2 x min(25, cap) / cap + 8 x -0.05); held beyond the cap is the cap.
+    cap = fit.HELD_CAP_M
+    assert cap == 100.0  # confidence_model.hpp's kHeldCapM (test_localize_bag holds the localizer to it)
+    z = 0.5 + 0.8 * np.log(4.0) - 1.8 + 2.0 * 25.0 / cap
     assert fit.apply(MODEL, [0.8], [0.3], [25.0], [-0.05])[0] == pytest.approx(1 / (1 + np.exp(-(z - 0.4))))
     assert fit.apply(MODEL[:4], [0.8], [0.3], [25.0])[0] == pytest.approx(1 / (1 + np.exp(-z)))
-    assert fit.apply(MODEL, [0.8], [0.3], [500.0], [0])[0] == pytest.approx(fit.apply(MODEL, [0.8], [0.3], [50.0], [0])[0])
+    assert fit.apply(MODEL, [0.8], [0.3], [500.0], [0])[0] == pytest.approx(fit.apply(MODEL, [0.8], [0.3], [cap], [0])[0])
+    assert fit.apply(MODEL, [0.8], [0.3], [0.9 * cap], [0])[0] < fit.apply(MODEL, [0.8], [0.3], [cap], [0])[0]
     assert np.isfinite(fit.apply(MODEL, [0.0, 1.0], [0.3, 0.3], [0.0, 0.0], [0, 0])).all()  # clamped logit
     with pytest.raises(ValueError, match="match gap"):
         fit.apply(MODEL, [0.8], [0.3], [25.0])
@@ -109,3 +112,30 @@ def test_replays_without_the_features_or_with_one_answer_are_refused_by_name(tmp
                    np.full(n, 0.02))
     r = subprocess.run([sys.executable, SCRIPT, right], capture_output=True, text=True)
     assert r.returncode != 0 and "300 scored outputs, 300 within 2 m" in r.stderr
+
+
+def test_cross_validation_scores_each_world_with_the_model_fitted_on_the_others(tmp_path):
+    # Three worlds drawn from one model: every world's held-out outputs are calibrated; a
+    # world drawn from another model (every far miss confident) is not, as no other world
+    # taught the fit that.
+    paths = [replay(tmp_path / ("%d_%s.csv" % (w, c)), *drawn(15000, 10 * w + k))
+             for w in (1, 2, 3) for k, c in enumerate(("sunny", "rainy"))]
+    r = subprocess.run([sys.executable, SCRIPT, *paths, "--cross-validate"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "leave one world out (3 worlds: 1 2 3)" in r.stdout
+    rows = {s.split(":")[0].strip("# "): s for s in r.stdout.splitlines() if "outputs, ECE" in s}
+    assert set(rows) == {"sunny", "rainy"} and "45000 outputs" in rows["rainy"]
+    assert all(float(s.split("ECE ")[1].split(",")[0]) < 0.02 for s in rows.values()), rows
+    other = replay(tmp_path / "4_snowy.csv", *drawn(15000, 99, [4.0, 0.0, 0.0, 0.0, 0.0]))
+    r = subprocess.run([sys.executable, SCRIPT, *paths, other, "--cross-validate"], capture_output=True, text=True)
+    snowy = next(s for s in r.stdout.splitlines() if "snowy:" in s)
+    assert float(snowy.split("ECE ")[1].split(",")[0]) > 0.1, snowy
+
+
+def test_cross_validation_needs_world_names_and_two_worlds(tmp_path):
+    one = replay(tmp_path / "1_sunny.csv", *drawn(2000, 6))
+    r = subprocess.run([sys.executable, SCRIPT, one, "--cross-validate"], capture_output=True, text=True)
+    assert r.returncode != 0 and "two worlds or more, got ['1']" in r.stderr
+    unnamed = replay(tmp_path / "sunny.csv", *drawn(2000, 7))
+    r = subprocess.run([sys.executable, SCRIPT, one, unnamed, "--cross-validate"], capture_output=True, text=True)
+    assert r.returncode != 0 and "sunny.csv: --cross-validate needs replays named WORLD_CONDITION.csv" in r.stderr

@@ -30,15 +30,22 @@ def run(tool, *args):
     return subprocess.run([devel_tool(tool), *args], capture_output=True, text=True)
 
 
+SIM = ["--world-seed", "3", "--sensor", "grounded", "--quiet"]  # the survey's world
+
+
+def simulate_query(path, length_m):
+    """The survey's query drive (run 9 from 70 m along the map's 150 m), length_m long."""
+    return run("gpr_simulate", *SIM, "--run-seed", "9", "--start", "70", "--length", str(length_m), "--mount",
+               f"{QUERY_MOUNT_X},0", "--out", str(path))
+
+
 @pytest.fixture(scope="module")
 def survey(tmp_path_factory):
     d = tmp_path_factory.mktemp("localize_bag")
-    sim = ["--world-seed", "3", "--sensor", "grounded", "--quiet"]
-    r = run("gpr_simulate", *sim, "--run-seed", "1", "--start", "50", "--length", "150", "--mount", f"{MAP_MOUNT_X},0",
+    r = run("gpr_simulate", *SIM, "--run-seed", "1", "--start", "50", "--length", "150", "--mount", f"{MAP_MOUNT_X},0",
             "--out", str(d / "map.bag"))
     assert r.returncode == 0, r.stderr
-    r = run("gpr_simulate", *sim, "--run-seed", "9", "--start", "70", "--length", "100", "--mount",
-            f"{QUERY_MOUNT_X},0", "--out", str(d / "query.bag"))
+    r = simulate_query(d / "query.bag", 100)
     assert r.returncode == 0, r.stderr
     r = run("build_map", "--bag", str(d / "map.bag"), "--weights", WEIGHTS, "--out", str(d / "map.h5"),
             "--utm-zone", "19N", "--quiet")
@@ -115,11 +122,15 @@ def test_fit_confidence_model_applies_a_model_as_the_localizer_does(survey):
     the base is in [0.05, 0.95], the CSV's rounding of base, match distance and held travel
     moves it by at most 3e-4), and the features are what they say: the match history starts
     at the prior (filter_null_distance: the first output comes before any travel), the held
-    travel grows by at most a window's travel per output."""
+    travel grows by at most a window's travel per output. The query drives 125 m: past the
+    held cap (100 m), from where the confidence no longer rises with held travel."""
     fit = load_script(os.path.join(ROOT, "scripts", "fit_confidence_model.py"))
     model = [0.3, 0.5, -2.0, 1.5]
     out = survey / "modelled.csv"
-    r = run("localize_bag", "--map", str(survey / "map.h5"), "--weights", WEIGHTS, "--bag", str(survey / "query.bag"),
+    long_query = survey / "long_query.bag"
+    r = simulate_query(long_query, 125)
+    assert r.returncode == 0, r.stderr
+    r = run("localize_bag", "--map", str(survey / "map.h5"), "--weights", WEIGHTS, "--bag", str(long_query),
             "--out", str(out), "--quiet", "--set", "filter_confidence_model=" + " ".join("%g" % w for w in model))
     assert r.returncode == 0, r.stderr
     cols = online_metrics.read_csv(out)
@@ -131,7 +142,9 @@ def test_fit_confidence_model_applies_a_model_as_the_localizer_does(survey):
     assert cols["descriptor_distance"][0] < match[0]
     assert held.max() > fit.HELD_CAP_M and np.all(np.diff(held)[np.diff(held) > 0] < 1.0)
     # The held cap is the localizer's: beyond it the confidence no longer rises with held.
-    far = (held > fit.HELD_CAP_M) & inner
+    # (There the base sits at the knots' top, 0.995: its rounding moves the confidence by
+    # ~5e-5, against ~2.6e-3 between capped and uncapped at 90 m.)
+    far = held > fit.HELD_CAP_M
     capped = fit.apply(model, base[far], match[far], np.full(far.sum(), 1e3))
     assert far.sum() > 10 and np.abs(capped - cols["confidence"][far]).max() <= 3e-4
 

@@ -18,8 +18,12 @@ namespace edenet {
 /// that a few bad windows do not look like another road, short enough that leaving the
 /// map shows within tens of metres (validation worlds: 10-160 m measured, docs/localizer.md).
 constexpr double kMatchMemoryM = 40.0;
-/// The held distance counts up to this much travel.
-constexpr double kHeldCapM = 50.0;
+/// The held distance counts up to this much travel: on the unmapped lane of the validation
+/// worlds look-alikes held 15-60 m with good matches, right places mostly hundreds, so
+/// the model must tell 50 m from 100 m (a cap of 50 m: confident false fixes on that lane
+/// 1.95 % of outputs, 100 m: 1.55 %, at calibration errors no worse; docs/localizer.md,
+/// "Sixteen validation worlds").
+constexpr double kHeldCapM = 100.0;
 
 struct ConfidenceFeatures {
   double base_confidence = 0.0;  ///< the filter's calibrated confidence (its knots)

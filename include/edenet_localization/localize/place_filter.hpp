@@ -41,8 +41,8 @@ constexpr char kDefaultConfidenceCalibration[] =
 
 /// The default weights' confidence model (confidence_model.hpp), fitted by
 /// scripts/fit_confidence_model.py --false-weight 3 on their replays of validation worlds
-/// 301-304 with the knots above (docs/localizer.md, "The match gap").
-constexpr char kDefaultConfidenceModel[] = "1.5038 0.5564 -8.8090 2.8669 9.9514";
+/// 301-316 with the knots above (docs/localizer.md, "Sixteen validation worlds").
+constexpr char kDefaultConfidenceModel[] = "2.3702 0.6428 -10.1267 2.8006 7.6313";
 
 struct FilterConfig {
   int particles = 400;

@@ -101,19 +101,44 @@ def chi2_quantile(k, z):
     return k * (1.0 - a + z * math.sqrt(a)) ** 3
 
 
+SOKAL_WINDOW = 5.0  # effective_samples: the window spans this many autocorrelation times
+
+
+def effective_samples(v):
+    """How many independent values a series v is worth: len(v) / tau, tau = 1 + 2 sum_k rho_k
+    its integrated autocorrelation time, the autocorrelations summed over the smallest window
+    M >= 5 tau(M) (Sokal's automatic window, as MCMC diagnostics estimate it). Consecutive
+    outputs share all but a few columns of their window, so 5000 outputs of one drive hold
+    far fewer independent errors; at least 1."""
+    v = np.asarray(v, dtype=np.float64)
+    n = len(v)
+    x = v - v.mean()
+    var = float(x @ x)
+    if n < 3 or var <= 0.0:
+        return float(n)
+    f = np.fft.rfft(x, 2 * n)
+    rho = np.fft.irfft(f * np.conj(f))[1:n] / var
+    taus = 1.0 + 2.0 * np.cumsum(rho)  # tau(M) for M = 1 .. n - 1
+    window = np.flatnonzero(np.arange(1, n) >= SOKAL_WINDOW * taus)
+    tau = taus[window[0]] if len(window) else taus[-1]
+    return float(n) if tau <= 1.0 else max(1.0, n / tau)  # anti-correlated (tau < 1): counted as n
+
+
 def nees(cols):
     """NEES of the TRACKING outputs with a truth: mean, median, the fraction above CHI2_2_P95,
-    the 95 % band of the mean and whether the mean lies in it (None where nothing tracked)."""
+    the 95 % band of the mean over the effective number of independent outputs
+    (effective_samples) and whether the mean lies in it (None where nothing tracked)."""
     err, sd = cols["error_m"], cols["stddev_m"]
     sel = (cols["status"] == TRACKING) & np.isfinite(err) & np.isfinite(sd)
     n = int(sel.sum())
     if not n:
-        return {"nees_outputs": 0, "nees_mean": None, "nees_p50": None, "nees_above_p95": None,
-                "nees_band": None, "nees_consistent": None}
+        return {"nees_outputs": 0, "nees_effective_outputs": None, "nees_mean": None, "nees_p50": None,
+                "nees_above_p95": None, "nees_band": None, "nees_consistent": None}
     v = err[sel] ** 2 / np.maximum(sd[sel] ** 2, POSITION_VARIANCE_FLOOR_M2)
-    band = [chi2_quantile(2 * n, -1.96) / n, chi2_quantile(2 * n, 1.96) / n]
+    k = effective_samples(v)
+    band = [chi2_quantile(2 * k, -1.96) / k, chi2_quantile(2 * k, 1.96) / k]
     mean = float(v.mean())
-    return {"nees_outputs": n, "nees_mean": mean, "nees_p50": float(np.median(v)),
+    return {"nees_outputs": n, "nees_effective_outputs": k, "nees_mean": mean, "nees_p50": float(np.median(v)),
             "nees_above_p95": float((v > CHI2_2_P95).mean()), "nees_band": band,
             "nees_consistent": bool(band[0] <= mean <= band[1])}
 

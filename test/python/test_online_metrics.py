@@ -167,9 +167,36 @@ def test_nees_against_the_published_covariance():
     assert n["nees_p50"] == pytest.approx(1.0) and n["nees_above_p95"] == pytest.approx(0.2)
     assert n["nees_band"] == pytest.approx([3.247 / 5, 20.483 / 5], rel=1e-2)
     assert n["nees_consistent"] is True
+    assert n["nees_effective_outputs"] == 5  # the lag-1 autocorrelation is negative: independent
     far = online_metrics.nees(online_metrics.columns([dict(rows[0], error_m=10.0)] * 50))
     assert far["nees_mean"] == pytest.approx(100.0) and far["nees_consistent"] is False
     assert online_metrics.nees(online_metrics.columns(rows[-1:]))["nees_mean"] is None
+
+
+def test_effective_samples_count_what_consecutive_outputs_share():
+    """Independent values count once each; each value repeated ten times still counts once
+    (the same band for the same evidence); an AR(1) series with coefficient a is worth
+    n (1 - a) / (1 + a) values."""
+    rng = np.random.default_rng(3)
+    v = rng.chisquare(2, 4000)
+    assert online_metrics.effective_samples(v) == pytest.approx(4000, rel=0.1)
+    assert online_metrics.effective_samples(np.repeat(v, 10)) == pytest.approx(4000, rel=0.1)
+    x, e = np.zeros(20000), rng.normal(size=20000)
+    for i in range(1, len(x)):
+        x[i] = 0.9 * x[i - 1] + e[i]
+    assert online_metrics.effective_samples(x) == pytest.approx(20000 * 0.1 / 1.9, rel=0.15)
+    assert online_metrics.effective_samples(np.ones(7)) == 7 and online_metrics.effective_samples([2.0]) == 1
+    # A drive whose errors persist (a new error every 25 outputs, 400 of them): the band of
+    # the mean is about that of the 400 errors, not of the 10000 outputs.
+    blocks = np.random.default_rng(0).chisquare(2, 400)
+    rows = [{"stamp": i, "status": "tracking", "error_m": float(np.sqrt(blocks[i // 25])), "stddev_m": 1.0,
+             "confidence": 0.9} for i in range(10000)]
+    n = online_metrics.nees(online_metrics.columns(rows))
+    assert 400 * 0.6 < n["nees_effective_outputs"] < 400 * 1.4, n["nees_effective_outputs"]
+    k = n["nees_effective_outputs"]
+    assert n["nees_band"] == pytest.approx([online_metrics.chi2_quantile(2 * k, -1.96) / k,
+                                           online_metrics.chi2_quantile(2 * k, 1.96) / k])
+    assert n["nees_band"][1] - n["nees_band"][0] > 0.4  # 10000 outputs taken as independent: 0.11
 
 
 def test_a_replay_without_the_confidence_model_columns_reads_with_them_empty(tmp_path):

@@ -95,6 +95,16 @@ def summary(conf, hit, err):
     return ece, false
 
 
+def pooled(parts):
+    """scored() results of several replays as one (gaps None when the parts have none)."""
+    return tuple(None if c[0] is None else np.concatenate(c) for c in zip(*parts))
+
+
+def fit_weighted(base, match, held, gaps, hit, err, false_weight):
+    """The model fitted on pooled outputs, those more than 5 m off counted false_weight times."""
+    return fit(features(base, match, held, gaps), hit, np.where(err > online_metrics.FALSE_FIX_M, false_weight, 1.0))
+
+
 def world_and_condition(path):
     """"301_rainy.csv" -> ("301", "rainy"): the names scripts/validation_worlds.sh gives replays."""
     world, sep, condition = os.path.splitext(os.path.basename(path))[0].partition("_")
@@ -113,9 +123,7 @@ def cross_validate(paths, parts, radius, false_weight):
         raise SystemExit(f"fit_confidence_model: --cross-validate needs replays of two worlds or more, got {worlds}")
     held_out = collections.defaultdict(lambda: ([], [], []))
     for world in worlds:
-        train = [part for (w, _), part in zip(names, parts) if w != world]
-        base, match, held, gaps, hit, err = (None if c[0] is None else np.concatenate(c) for c in zip(*train))
-        model = fit(features(base, match, held, gaps), hit, np.where(err > online_metrics.FALSE_FIX_M, false_weight, 1.0))
+        model = fit_weighted(*pooled([part for (w, _), part in zip(names, parts) if w != world]), false_weight)
         for (w, condition), (b, m, h, g, hit, err) in zip(names, parts):
             if w == world:
                 conf, hits, errs = held_out[condition]
@@ -142,12 +150,12 @@ def main(argv=None):
         p.error(f"--false-weight {a.false_weight}: must be > 0")
     gap = not a.without_gap
     parts = [scored(path, a.radius, gap) for path in a.csv]
-    base, match, held, gaps, hit, err = (None if c[0] is None else np.concatenate(c) for c in zip(*parts))
+    outputs = pooled(parts)
+    base, hit = outputs[0], outputs[4]
     if len(base) < 100 or hit.all() or not hit.any():
         sys.exit("fit_confidence_model: %d scored outputs, %d within %g m: need at least 100 with both "
                  "answers" % (len(base), int(hit.sum()), a.radius))
-    weight = np.where(err > online_metrics.FALSE_FIX_M, a.false_weight, 1.0)
-    model = fit(features(base, match, held, gaps), hit, weight)
+    model = fit_weighted(*outputs, a.false_weight)
     print("# %d outputs, %.1f %% within %g m" % (len(base), 100.0 * hit.mean(), a.radius))
     print('filter_confidence_model: "%s"' % " ".join("%.4f" % v for v in model))
     model = [round(v, 4) for v in model]  # as printed, as the yaml gets them

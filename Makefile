@@ -65,6 +65,8 @@ clean:
 # and the v2 recipe's runs so far, from training/);
 # its online run is the default weights'. The default weights' rows search the localizer's
 # depth shifts (search_depth_shifts_ns), the edenet_one_window rows the same weights without.
+# The edenet_one_window*dec0.4 rows fuse that descriptor with DEC's (evaluation only; the weight
+# chosen on validation worlds 301-316 and cmu 2005-2006: docs/evaluation.md, "EDENet and DEC fused").
 # cmu_v1 (one channel) runs the cmu weights (v2, v1
 # beside them) with their overlay (config/localizer_cmu.yaml: that model's scales and calibration).
 .PHONY: eval
@@ -72,7 +74,7 @@ eval: build
 	$(ENV) $(PY) scripts/generate_suite.py config/suites/grounded_v1.yaml --cache ~/.cache/edenet/suites --sets test
 	$(ENV) $(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/grounded_v1 --out docs/results/grounded_v1 \
 	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --utm-zone 19N \
-	  --methods ncc,dec,edenet,edenet_one_window,edenet_v1,edenet_conv,edenet_nodaa,edenet_conv_v2,edenet_nodaa_v2 \
+	  --methods 'ncc,dec,edenet,edenet_one_window,edenet_one_window*dec0.4,edenet_v1,edenet_conv,edenet_nodaa,edenet_conv_v2,edenet_nodaa_v2' \
 	  --weights edenet_one_window=config/weights/edenet_grounded_v2.edenet \
 	  --weights edenet_v1=config/weights/edenet_grounded_v1.edenet \
 	  --weights edenet_conv=config/weights/edenet_grounded_conv_v1.edenet \
@@ -82,7 +84,7 @@ eval: build
 	$(ENV) $(PY) scripts/generate_suite.py config/suites/cmu_v1.yaml --cache ~/.cache/edenet/suites --sets test
 	$(ENV) $(PY) scripts/evaluate.py --suite ~/.cache/edenet/suites/cmu_v1 --out docs/results/cmu_v1 \
 	  --cache ~/.cache/edenet/eval_windows --reuse --query-stride 2 --utm-zone 19N \
-	  --methods ncc,dec,edenet,edenet_one_window,edenet_v1 --weights edenet=config/weights/edenet_cmu_v2.edenet \
+	  --methods 'ncc,dec,edenet,edenet_one_window,edenet_one_window*dec0.4,edenet_v1' --weights edenet=config/weights/edenet_cmu_v2.edenet \
 	  --weights edenet_one_window=config/weights/edenet_cmu_v2.edenet \
 	  --weights edenet_v1=config/weights/edenet_cmu_v1.edenet --overlay config/localizer_cmu.yaml
 	@echo "== README results table (paste into README.md, Evaluation; test_readme_results.py checks it)"

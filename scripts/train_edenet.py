@@ -83,12 +83,17 @@ def parse(argv=None):
     p.add_argument("--flip-polarity", type=float, default=0.0, metavar="P",
                    help="negate each training window with probability P (real data: days recorded "
                         "with opposite polarity) [0]")
+    p.add_argument("--augment-strength", type=float, default=1.0, metavar="S",
+                   help="scale of the depth stretch and shift, depth gain and noise of the "
+                        "augmentation (edenet/augment.py; 0: only channel shifts and flips) [1]")
     p.add_argument("--filter", default="gabor", choices=["gabor", "conv"], help="ablation: conv")
     p.add_argument("--no-daa", action="store_true", help="ablation: no direction-aware attention")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--curve", default=None, help="training curve PNG (default: OUT.png)")
     a = p.parse_args(argv)
+    if not 0.0 <= a.augment_strength <= 4.0:
+        p.error(f"--augment-strength {a.augment_strength:g}: must be in [0, 4]")
     a.select = a.select or f"r@1_{a.val_radii[0]:g}m"
     if a.select not in {f"r@{k}_{r:g}m" for r in a.val_radii for k in KS}:
         p.error(f"--select {a.select}: one of r@1|5|10_<R>m with R in --val-radii")
@@ -225,7 +230,7 @@ def main(argv=None):
                 far_idx, far_f = pool[far], table[far]
                 hard = far_idx[np.argpartition(((far_f - fa) ** 2).sum(1), a.negatives)[:a.negatives]]
                 batch += [i, p] + list(hard) + [rng.choice(far_idx)]
-            x = torch.from_numpy(np.stack([augment(train.window(j), rng, flip_polarity=a.flip_polarity) for j in batch]))
+            x = torch.from_numpy(np.stack([augment(train.window(j), rng, strength=a.augment_strength, flip_polarity=a.flip_polarity) for j in batch]))
             loss = triplet_loss(model(x).view(a.batch, 2 + n_neg, -1), a.margin)
             opt.zero_grad()
             loss.backward()

@@ -199,3 +199,25 @@ def test_a_resume_takes_the_new_learning_rate(tmp_path):
     saved = torch.load(weights + ".ckpt")
     assert saved["state"]["step"] == 4 and saved["state"]["epoch"] == 2
     assert [g["lr"] for g in saved["opt"]["param_groups"]] == [1e-4]
+
+
+def test_augment_strength_scales_the_changes_and_zero_leaves_a_single_channel_window():
+    from edenet_localization.edenet.augment import augment
+    from edenet_localization.edenet.windows import normalize
+    w = normalize(np.random.default_rng(2).normal(size=(1, 32, 40)).astype(np.float32))
+    # One channel: no channel shift to draw; strength 0 stretches by 1, shifts by 0, adds no
+    # gain, noise or interference, so the window comes back as it went in.
+    np.testing.assert_allclose(augment(w, np.random.default_rng(5), strength=0.0), w, atol=1e-5)
+
+    def change(strength):
+        return np.mean([np.mean(np.abs(augment(w, np.random.default_rng(s), strength=strength) - w))
+                        for s in range(60)])
+    weak, default, strong = change(0.5), change(1.0), change(2.0)
+    assert weak < default < strong, (weak, default, strong)
+
+
+def test_augment_strength_out_of_range_is_refused_by_name():
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "train_edenet.py"), "--train", "a.h5",
+                        "--val-map", "a.h5", "--val-query", "a.h5", "--out", "w.edenet", "--augment-strength", "5"],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "--augment-strength 5: must be in [0, 4]" in r.stderr, r.stderr

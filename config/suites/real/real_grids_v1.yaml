@@ -130,3 +130,21 @@ methods:
                flagogna: training/edenet_real_loso/edenet_real_without_flagogna.edenet},
      sets: [window_spacing_m=0.05, window_length=100],
      site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+  # The real-ground weights' descriptor and DEC's fused into one (evaluation.methods.fused:
+  # similarity 0.2 EDENet + 0.8 DEC, one search). The weight was chosen on the train lines with
+  # weights that never saw them (the leave-one-site-out ones, and weights trained without
+  # flagogna's second day on that day's lines 40-59): R@1 at 0.5 m, DEC weight 0 / 0.5 / 0.7 /
+  # 0.8 / 0.9, GPR-O 0.81 / 0.91 / 0.92 / 0.92 / 0.91, GPR_SEAL 0.50 / 0.69 / 0.74 / 0.77 /
+  # 0.77, flagogna 0.53 / 0.78 / 0.84 / 0.87 / 0.89, flagogna 40-59 0.72 / 0.85 / 0.88 / 0.89 /
+  # 0.91 (docs/evaluation.md, "EDENet and DEC fused"). Evaluation only: the localizer does not
+  # fuse yet.
+  - {label: edenet_real_v2_fused, method: "edenet_real_v2_fused*dec0.8",
+     weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real,
+     sets: [window_spacing_m=0.05, window_length=100],
+     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+  - {label: edenet_loso_fused, method: "edenet_loso_fused*dec0.8", config: real,
+     weights: {gpr-o: training/edenet_real_loso/edenet_real_without_gpr-o.edenet,
+               gpr-seal: training/edenet_real_loso/edenet_real_without_gpr-seal.edenet,
+               flagogna: training/edenet_real_loso/edenet_real_without_flagogna.edenet},
+     sets: [window_spacing_m=0.05, window_length=100],
+     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}

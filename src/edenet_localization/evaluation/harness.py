@@ -18,6 +18,7 @@ query's (R = 3 m, the paper's radius, and 1 m). Decisions: docs/evaluation.md.
 import argparse
 import hashlib
 import os
+import re
 import sys
 import time
 
@@ -29,6 +30,7 @@ from edenet_localization.edenet.training_data import WindowSet, run_name
 
 from . import data, metrics, online, plots, report
 from .methods import make, reranking, retrieve
+from .methods.fused import fusion
 from .report import key as key_of
 from ..atomic import atomic_path
 
@@ -137,12 +139,15 @@ def method_specs(a):
     specs = []
     for name in [m for m in a.methods.split(",") if m]:
         first, second = reranking(name) or (None, None)
+        fused = fusion(name)
         if name in ("ncc", "ncc_abs", "dec"):
             specs.append((name, name, None))
         elif name in weights:
             specs.append((name, "edenet", weights[name]))
         elif first in weights:  # an EDENet label's shortlist re-ranked by `second`
             specs.append((name, "edenet+" + second, weights[first]))
+        elif fused and fused[0] in weights:  # an EDENet label's descriptor fused with DEC's
+            specs.append((name, f"edenet*dec{fused[1]:g}", weights[fused[0]]))
         else:
             raise SystemExit(f"method {name!r}: not ncc/dec and no --weights {name}=FILE")
     return specs
@@ -153,7 +158,7 @@ def depth_shift_labels(a, specs):
     when LABEL does)."""
     chosen = {m for m in (a.online_method if a.depth_shift_methods is None else a.depth_shift_methods).split(",") if m}
     return {label for label, kind, _ in specs
-            if kind.startswith("edenet") and (label in chosen or (reranking(label) or ("",))[0] in chosen)}
+            if kind.startswith("edenet") and (label in chosen or (reranking(label) or fusion(label) or ("",))[0] in chosen)}
 
 
 def searched_shifts(rows, label):
@@ -419,7 +424,9 @@ def make_plots(a, keep, online_series, pool_all=False):
     for label, per in keep.items():
         panels = {c: (k["xy"][0], k["err"][0]) for c, k in per.items()}  # first world's runs
         map_xy = next(iter(per.values()))["map_xy"]
-        plots.trajectory(os.path.join(a.out, f"trajectory_{label}.png"), map_xy, panels,
+        # A label may hold '+' or '*' (re-ranked, fused): file names keep to [A-Za-z0-9._-].
+        safe = re.sub(r"[^A-Za-z0-9._-]", "_", label)
+        plots.trajectory(os.path.join(a.out, f"trajectory_{safe}.png"), map_xy, panels,
                          f"{report.LABELS.get(label, label)}: queries over the map (first world)")
     series = {f"{label} {c}": (cat(k["score"]), cat(k["err"])) for label, per in keep.items()
               for c, k in per.items() if label == a.online_method or len(keep) == 1}

@@ -18,7 +18,12 @@ def reranking(name):
 def make(name, weights=None, threads=2, shortlist=10):
     """A method by name: ncc | ncc_abs | dec | edenet (with a weights file) | FIRST+dec,
     FIRST+ncc, FIRST+ncc_shift (FIRST's `shortlist` best re-ranked by DEC, NCC, or NCC
-    searched over small depth and channel shifts)."""
+    searched over small depth and channel shifts) | FIRST*dec[W] (FIRST's descriptor and
+    DEC's fused with DEC weight W, default 0.5)."""
+    from .fused import Fused, fusion
+    fused = fusion(name)
+    if fused:
+        return Fused(make(fused[0], weights, threads), fused[1], name)
     pair = reranking(name)
     if pair:
         from .rerank import Reranked

@@ -1,0 +1,48 @@
+"""EDENet's descriptor and DEC's energy curves as one descriptor: each unit vector scaled by
+the square root of its weight and the two concatenated, so the dot product of two fused
+rows is (1 - w) times the EDENet similarity plus w times DEC's, and the result is again a
+unit vector (one nearest-neighbour search, as the localizer's map would need). DEC averages
+the channels' energy over coarse depth bands: it ignores the polarity, a depth shift within
+a band, and which side of the array saw an echo, where the learned descriptor, trained on
+few real lines, does not (measured on the real grids' train lines with weights that never
+saw them, and on the validation worlds' drive back; docs/evaluation.md, "EDENet and DEC
+fused")."""
+import re
+
+import numpy as np
+
+from .dec import DEC
+
+PATTERN = re.compile(r"^(?P<first>.+)\*dec(?P<weight>[0-9]*\.?[0-9]+)?$")
+DEFAULT_WEIGHT = 0.5
+
+
+def fusion(name):
+    """(first, DEC weight) of a fused method's name 'FIRST*dec' (weight 0.5) or
+    'FIRST*decW' (0 < W < 1), else None."""
+    m = PATTERN.match(name)
+    if not m:
+        return None
+    weight = float(m.group("weight")) if m.group("weight") else DEFAULT_WEIGHT
+    if not 0.0 < weight < 1.0:
+        raise ValueError(f"method {name!r}: the DEC weight {weight:g} must be in (0, 1)")
+    return m.group("first"), weight
+
+
+class Fused:
+    def __init__(self, first, weight, name=None):
+        if not 0.0 < weight < 1.0:
+            raise ValueError(f"fused DEC weight {weight:g}: must be in (0, 1)")
+        self.first, self.second, self.weight = first, DEC(), weight
+        self.name = name or f"{first.name}*dec{weight:g}"
+
+    def check_input(self, ws):
+        if hasattr(self.first, "check_input"):
+            self.first.check_input(ws)
+
+    def features(self, ws, idx):
+        a = self.first.features(ws, idx)
+        a = a / np.maximum(np.linalg.norm(a, axis=1, keepdims=True), 1e-12)
+        b = self.second.features(ws, idx)
+        return np.ascontiguousarray(np.hstack([np.sqrt(1.0 - self.weight) * a, np.sqrt(self.weight) * b]),
+                                    dtype=np.float32)

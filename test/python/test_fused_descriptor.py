@@ -74,3 +74,38 @@ def test_evaluate_resolves_a_fused_label_to_its_weights():
                                    ("mine*dec0.4", "edenet*dec0.4", "/tmp/w.edenet")]
     with pytest.raises(SystemExit, match="other\\*dec0.4"):
         method_specs(argparse.Namespace(weights=[], methods="other*dec0.4"))
+
+
+class ShiftedWindows(Windows):
+    """A WindowSet stand-in with a depth-shifted view (at_shift): shift k rolls the windows
+    k + 1 rows deeper."""
+
+    def __init__(self, windows, shift=None):
+        super().__init__(windows)
+        self.shift = shift
+
+    def at_shift(self, k):
+        return ShiftedWindows(self.windows, k)
+
+    def batch(self, idx):
+        w = self.windows[np.asarray(idx)]
+        return w if self.shift is None else np.roll(w, self.shift + 1, axis=2)
+
+
+def test_a_depth_shifted_view_shifts_the_first_descriptor_and_keeps_dec_as_recorded():
+    from edenet_localization.evaluation.methods.dec import DEC
+
+    class FirstOfWindows:
+        name = "flat"
+
+        def features(self, ws, idx):
+            return ws.batch(idx).reshape(len(idx), -1)
+
+    rng = np.random.default_rng(6)
+    ws = ShiftedWindows(rng.normal(size=(3, 1, 16, 20)))
+    w = 0.4
+    plain, shifted = (Fused(FirstOfWindows(), w).features(v, [0, 1, 2]) for v in (ws, ws.at_shift(0)))
+    n = 16 * 20
+    np.testing.assert_allclose(shifted[:, n:], plain[:, n:], atol=1e-6)  # DEC: the recorded windows
+    np.testing.assert_allclose(shifted[:, n:] / np.sqrt(w), DEC().features(ws, [0, 1, 2]), atol=1e-5)
+    assert not np.allclose(shifted[:, :n], plain[:, :n])                   # the first: the shifted ones

@@ -7,6 +7,7 @@ a band, and which side of the array saw an echo, where the learned descriptor, t
 few real lines, does not (measured on the real grids' train lines with weights that never
 saw them, and on the validation worlds' drive back; docs/evaluation.md, "EDENet and DEC
 fused")."""
+import copy
 import re
 
 import numpy as np
@@ -43,6 +44,19 @@ class Fused:
     def features(self, ws, idx):
         a = self.first.features(ws, idx)
         a = a / np.maximum(np.linalg.norm(a, axis=1, keepdims=True), 1e-12)
-        b = self.second.features(ws, idx)
+        # DEC from the windows as recorded, also in a depth-shifted view (WindowSet.at_shift):
+        # its depth bands already absorb the shift the search is for, and the best of several
+        # views would otherwise also take the best of several noisy DEC similarities.
+        b = self.second.features(as_recorded(ws), idx)
         return np.ascontiguousarray(np.hstack([np.sqrt(1.0 - self.weight) * a, np.sqrt(self.weight) * b]),
                                     dtype=np.float32)
+
+
+def as_recorded(ws):
+    """The windows of `ws` at the depth they were recorded (a WindowSet view of shifted
+    columns back to its own columns; anything else as it is)."""
+    if getattr(ws, "shift", None) is None:
+        return ws
+    view = copy.copy(ws)
+    view.shift = None
+    return view

@@ -25,16 +25,19 @@ def fusion(name):
     if not m:
         return None
     weight = float(m.group("weight")) if m.group("weight") else DEFAULT_WEIGHT
+    return m.group("first"), checked_weight(weight, f"method {name!r}")
+
+
+def checked_weight(weight, what):
+    """`weight` if it is a DEC weight in (0, 1), else a ValueError naming `what`."""
     if not 0.0 < weight < 1.0:
-        raise ValueError(f"method {name!r}: the DEC weight {weight:g} must be in (0, 1)")
-    return m.group("first"), weight
+        raise ValueError(f"{what}: the DEC weight {weight:g} must be in (0, 1)")
+    return weight
 
 
 class Fused:
     def __init__(self, first, weight, name=None):
-        if not 0.0 < weight < 1.0:
-            raise ValueError(f"fused DEC weight {weight:g}: must be in (0, 1)")
-        self.first, self.second, self.weight = first, DEC(), weight
+        self.first, self.second, self.weight = first, DEC(), checked_weight(weight, "fused method")
         self.name = name or f"{first.name}*dec{weight:g}"
 
     def check_input(self, ws):

@@ -7,6 +7,8 @@ add_library(edenet_model
   src/model/gabor.cpp
   src/model/edenet.cpp
   src/model/edenet_layers.cpp
+  src/model/dec_curves.cpp
+  src/model/place_describer.cpp
   src/model/file_forward.cpp)
 target_link_libraries(edenet_model PUBLIC edenet_core PRIVATE nlohmann_json::nlohmann_json)
 
@@ -27,7 +29,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_edenet_model
     test/model/test_gabor.cpp
     test/model/test_weights_file.cpp
-    test/model/test_edenet_engine.cpp)
+    test/model/test_edenet_engine.cpp
+    test/model/test_dec_curves.cpp)
   target_link_libraries(test_edenet_model edenet_model ${GTEST_MAIN_LIBRARIES})
   # The Python parity tests (test/python/test_edenet_*.py) run this tool.
   add_dependencies(tests edenet_forward)

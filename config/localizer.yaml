@@ -33,6 +33,9 @@ window_max_distance_jump_m: 2.0  # larger travelled-distance step empties the wi
 weights: "package://edenet_localization/config/weights/edenet_grounded_v2.edenet"  # EDENet weights:
                              #   package://<pkg>/<path> (resolved by ROS) or a file path
 map: ""                      # map file from build_map (launch arg `map`, required)
+descriptor_dec_weight: 0.0   # 0: the EDENet descriptor alone; w in (0, 1): fused with DEC's
+                             #   energy curves (8 depth bands x 25 segments), similarity =
+                             #   (1 - w) EDENet's + w DEC's; the map must be built with the same
 
 # --- Map search (src/localize/localizer.cpp) -------------------------------------------
 search_k: 10                 # neighbours per window: the top-k output and the filter's seeds

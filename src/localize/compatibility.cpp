@@ -22,6 +22,7 @@ MapMetadata mapSettings(const LocalizerConfig& config, const WeightsFile& weight
   MapMetadata m;
   m.weights_fingerprint = toHex(weights.fingerprint);
   m.preprocessing = config.preprocess.canonical();
+  m.descriptor = config.descriptor.canonical(config.preprocess.depth_bins, config.window.length);
   m.window_length = config.window.length;
   m.window_spacing_m = config.window.spacing_m;
   m.utm_zone = 0;
@@ -37,6 +38,9 @@ std::string mapMismatch(const MapMetadata& map, int map_dim, const MapMetadata& 
       << expected.weights_fingerprint << " (rebuild the map with these weights)";
   } else if (map.preprocessing != expected.preprocessing) {
     s << "preprocessing: the map has '" << map.preprocessing << "', " << user << " '" << expected.preprocessing << "'";
+  } else if (map.descriptor != expected.descriptor) {
+    s << "descriptor: the map has '" << map.descriptor << "', " << user << " '" << expected.descriptor
+      << "' (descriptor_dec_weight)";
   } else if (map.window_length != expected.window_length) {
     s << "window_length: the map has " << map.window_length << ", " << user << " " << expected.window_length;
   } else if (map.window_spacing_m != expected.window_spacing_m) {

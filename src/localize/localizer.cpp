@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "edenet_localization/core/depth_shift.hpp"
 #include "edenet_localization/localize/compatibility.hpp"
 #include "edenet_localization/map/map_file.hpp"
 
@@ -41,7 +40,8 @@ LocalizerModel loadLocalizerModel(const LocalizerConfig& config) {
   const MapMetadata settings = mapSettings(config, m.weights);
   MapExpectations expect;
   expect.settings_check = [&](const MapMetadata& meta, int dim) {
-    return mapMismatch(meta, dim, settings, m.weights.arch.descriptor_dim, "the localizer");
+    return mapMismatch(meta, dim, settings, PlaceDescriber::dimFor(m.weights, engineRequest(config, m.weights), config.descriptor),
+                       "the localizer");
   };
   expect.load_index = true;
   m.map = readMapFile(config.map, expect);
@@ -49,31 +49,32 @@ LocalizerModel loadLocalizerModel(const LocalizerConfig& config) {
   return m;
 }
 
+namespace {
+std::vector<double> shiftBins(const LocalizerConfig& config) {
+  std::vector<double> bins;
+  for (const double shift_ns : config.search.depth_shifts_ns) bins.push_back(shift_ns / config.preprocess.binNs());
+  if (bins.empty()) throw std::invalid_argument("search_depth_shifts_ns lists no shift");
+  return bins;
+}
+}  // namespace
+
 Localizer::Localizer(const LocalizerConfig& config, const WeightsFile& weights, DescriptorMap map)
     : config_(config),
       map_(std::move(map)),
       index_(makeIndex(map_, config.search)),
       track_(map_),
       filter_(track_, config.filter),
+      describer_(weights, engineRequest(config, weights), config.descriptor, shiftBins(config)),
       pipeline_(config.preprocess, config.window) {
-  const double bin_ns = config.preprocess.binNs();
-  for (const double shift_ns : config.search.depth_shifts_ns) {
-    engines_.emplace_back(weights, engineRequest(config, weights));
-    shift_bins_.push_back(shift_ns / bin_ns);
-  }
-  if (engines_.empty()) throw std::invalid_argument("search_depth_shifts_ns lists no shift");
-  if (map_.dim != engines_[0].descriptorDim()) {
+  if (map_.dim != describer_.dim()) {
     throw std::invalid_argument("map descriptors have dimension " + std::to_string(map_.dim) + ", the engine produces " +
-                                std::to_string(engines_[0].descriptorDim()));
+                                std::to_string(describer_.dim()));
   }
-  descriptors_.resize(engines_.size() * static_cast<size_t>(map_.dim));
+  descriptors_.resize(describer_.views() * static_cast<size_t>(map_.dim));
   forgetWinner();
-  shifted_column_.resize(static_cast<size_t>(config.preprocess.depth_bins) * engines_[0].arch().channels);
 }
 
-void Localizer::resetEngines() {
-  for (EdenetEngine& e : engines_) e.reset();
-}
+void Localizer::resetEngines() { describer_.reset(); }
 
 void Localizer::reset() {
   pipeline_.reset();
@@ -120,7 +121,7 @@ std::string Localizer::setInitialPose(double easting, double northing, double ya
 
 PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutput* out, bool* produced) {
   *produced = false;
-  const int channels = engines_[0].arch().channels;
+  const int channels = describer_.channels();
   if (sweep.channels != channels && validateSweep(sweep).ok()) {
     // A valid sweep of another array: the model cannot describe it; the window keeps
     // the good sweeps and resumes when the array's own shape returns.
@@ -152,16 +153,7 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   const RollingWindow& w = pipeline_.window();
   have_descriptor_ = false;
   for (int k = result.columns_added; k > 0; --k) {
-    const float* column = w.column(w.size() - k);
-    for (size_t s = 0; s < engines_.size(); ++s) {
-      const float* in = column;
-      if (shift_bins_[s] != 0.0) {
-        shiftDepth(column, w.channels(), w.depthBins(), shift_bins_[s], shifted_column_.data());
-        in = shifted_column_.data();
-      }
-      // Every engine sees the same columns, so they produce their descriptors together.
-      if (engines_[s].pushColumn(in, &descriptors_[s * static_cast<size_t>(map_.dim)])) have_descriptor_ = true;
-    }
+    if (describer_.pushColumn(w.column(w.size() - k), descriptors_.data())) have_descriptor_ = true;
   }
   if (!have_descriptor_ || !pipeline_.ready()) return result;
 
@@ -188,13 +180,13 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   if (config_.gps_prior.enabled && have_fix_ && std::fabs(now - fix_stamp_) <= config_.gps_prior.max_age_s) {
     filter_.applyPrior(fix_easting_, fix_northing_, std::max(fix_sigma_, config_.gps_prior.sigma_m), evidence);
   }
-  filter_.update(descriptors_.data(), static_cast<int>(engines_.size()), neighbors_, evidence);
+  filter_.update(descriptors_.data(), describer_.views(), neighbors_, evidence);
 
 
   out->stamp = w.stamp(w.size() - 1);
   out->estimate = filter_.estimate();
   const float* matched = map_.descriptor(out->estimate.entry);
-  const double matched_sq = closestSquaredDistance(descriptors_.data(), static_cast<int>(engines_.size()), matched, map_.dim);
+  const double matched_sq = closestSquaredDistance(descriptors_.data(), describer_.views(), matched, map_.dim);
   out->descriptor_distance = static_cast<float>(std::sqrt(matched_sq));
   judge(travel, out);
   last_status_ = out->estimate.status;
@@ -283,7 +275,7 @@ void Localizer::search(LocalizerOutput* out) {
     filter_.entriesNear(config_.search.prior_radius_m, &near_);
   }
   neighbors_.clear();
-  for (size_t s = 0; s < engines_.size(); ++s) {
+  for (size_t s = 0; s < static_cast<size_t>(describer_.views()); ++s) {
     std::vector<Neighbor>* found = s == 0 ? &neighbors_ : &shift_neighbors_;
     if (global) {
       index_->knn(descriptor(s), config_.search.k, found);
@@ -301,7 +293,7 @@ void Localizer::search(LocalizerOutput* out) {
       }
     }
   }
-  if (engines_.size() > 1) {
+  if (describer_.views() > 1) {
     std::sort(neighbors_.begin(), neighbors_.end(), [](const Neighbor& a, const Neighbor& b) {
       return a.distance < b.distance || (a.distance == b.distance && a.index < b.index);
     });

@@ -97,6 +97,9 @@ LocalizerConfig readLocalizerConfig(ParamReader& p) {
   LocalizerConfig c;
   c.preprocess = readPreprocessConfig(p);
   c.window = readWindowConfig(p);
+  c.descriptor.dec_weight = p.get("descriptor_dec_weight", c.descriptor.dec_weight);
+  const std::string descriptor_error = c.descriptor.validate();
+  if (!descriptor_error.empty()) throw ConfigError("parameter " + p.name(descriptor_error));
   c.search = readSearchConfig(p, c.preprocess.crop_end_ns - c.preprocess.crop_start_ns);
   c.filter = readFilterConfig(p);
   c.gps_prior = readGpsPriorConfig(p);

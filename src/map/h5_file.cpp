@@ -176,6 +176,8 @@ double H5Reader::number(const char* name) const {
 
 bool H5Reader::hasDataset(const char* name) const { return H5Lexists(file_, name, H5P_DEFAULT) > 0; }
 
+bool H5Reader::hasAttr(const char* name) const { return H5Aexists(file_, name) > 0; }
+
 std::vector<hsize_t> H5Reader::dims(const char* name) const {
   if (!hasDataset(name)) fail(std::string("dataset '") + name + "' is missing");
   H5Handle set(H5Dopen2(file_, name, H5P_DEFAULT), H5Dclose);

@@ -38,6 +38,7 @@ std::string metadataText(const DescriptorMap& m) {
   s << "format=" << kFormat << "\nversion=" << kMapFormatVersion << "\ndim=" << m.dim
     << "\nentries=" << m.size() << "\nutm_zone=" << m.meta.utm_zone << "\nnorthern=" << m.meta.northern
     << "\nweights_fingerprint=" << m.meta.weights_fingerprint << "\npreprocessing=" << m.meta.preprocessing
+    << "\ndescriptor=" << m.meta.descriptor
     << "\nwindow_length=" << m.meta.window_length << "\nwindow_spacing_m=" << m.meta.window_spacing_m
     << "\nruns=" << joinLines(m.meta.runs) << "\nsources=" << joinLines(m.meta.sources)
     << "\nbuild_time=" << m.meta.build_time << "\nbuilder=" << m.meta.builder
@@ -98,6 +99,7 @@ void writeMapFile(const std::string& path, const DescriptorMap& m) {
     w.attr("northern", meta.northern ? 1.0 : 0.0);
     w.attr("weights_fingerprint", meta.weights_fingerprint);
     w.attr("preprocessing", meta.preprocessing);
+    w.attr("descriptor", meta.descriptor);
     w.attr("window_length", meta.window_length);
     w.attr("window_spacing_m", meta.window_spacing_m);
     w.attr("runs", joinLines(meta.runs));
@@ -167,6 +169,7 @@ DescriptorMap readAndVerify(const std::string& path, const MapExpectations& expe
   meta.northern = r.number("northern") != 0.0;
   meta.weights_fingerprint = r.text("weights_fingerprint");
   meta.preprocessing = r.text("preprocessing");
+  if (r.hasAttr("descriptor")) meta.descriptor = r.text("descriptor");
   meta.window_length = static_cast<int>(r.number("window_length"));
   meta.window_spacing_m = r.number("window_spacing_m");
   meta.runs = splitLines(r.text("runs"));

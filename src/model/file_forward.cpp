@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "edenet_localization/model/edenet.hpp"
+#include "edenet_localization/model/place_describer.hpp"
 
 namespace edenet {
 
@@ -28,7 +29,14 @@ void append(std::ofstream& out, const std::vector<float>& v) {
 }  // namespace
 
 void forwardFile(const std::string& weights_path, const std::string& input_path, const std::string& output_path,
-                 bool stream, const std::string& dump) {
+                 bool stream, const std::string& dump, double dec_weight) {
+  DescriptorConfig fusion;
+  fusion.dec_weight = dec_weight;
+  const std::string bad = fusion.validate();
+  if (!bad.empty()) throw std::runtime_error("--dec-weight: " + bad);
+  if (fusion.fused() && (!stream || !dump.empty())) {
+    throw std::runtime_error("--dec-weight needs --stream and no --dump (DEC is computed from raw columns)");
+  }
   const edenet::WeightsFile weights = edenet::readWeightsFile(weights_path);
   const edenet::EdenetArch& a = weights.arch;
   edenet::EngineRequest request;
@@ -48,10 +56,12 @@ void forwardFile(const std::string& weights_path, const std::string& input_path,
     dumps.emplace_back(dump + ".lgf" + std::to_string(b) + ".bin", std::ios::binary);
     dumps.emplace_back(dump + ".daa" + std::to_string(b) + ".bin", std::ios::binary);
   }
-  std::vector<float> descriptor(engine.descriptorDim());
+  PlaceDescriber fused(weights, request, fusion, {0.0});  // the map builder's describer
+  std::vector<float> descriptor(fused.dim());
   for (size_t i = 0; i < input.size() / unit; ++i) {
     bool produced = true;
-    if (stream) produced = engine.pushColumn(&input[i * unit], descriptor.data());
+    if (fusion.fused()) produced = fused.pushColumn(&input[i * unit], descriptor.data());
+    else if (stream) produced = engine.pushColumn(&input[i * unit], descriptor.data());
     else engine.forward(&input[i * unit], descriptor.data());
     if (!produced) continue;
     append(out, descriptor);

@@ -9,7 +9,7 @@
 
 #include "edenet_localization/localize/compatibility.hpp"
 #include "edenet_localization/map/map_file.hpp"
-#include "edenet_localization/model/edenet.hpp"
+#include "edenet_localization/model/place_describer.hpp"
 #include "edenet_localization/offline/bag_validator.hpp"
 #include "edenet_localization/offline/map_extension.hpp"
 
@@ -69,7 +69,7 @@ struct Builder {
   const BuildMapArgs& args;
   const edenet::LocalizerConfig& config;
   const edenet::WeightsFile& weights;
-  edenet::EdenetEngine& engine;
+  edenet::PlaceDescriber& describer;
 
   void addRun(const std::string& path, const edenet::offline::UtmZone& zone, bool zone_given, bool reverse,
               edenet::DescriptorMap* map) {
@@ -99,7 +99,7 @@ struct Builder {
     }
 
     edenet::ScanPipeline pipeline(config.preprocess, config.window);
-    engine.reset();
+    describer.reset();
     std::vector<float> descriptor(map->dim);
     bool have_last = false;
     edenet::PlanarPose last;  // pose of the previous entry: entries every stride_m of travel
@@ -108,7 +108,7 @@ struct Builder {
     direction.reverse = reverse;
     const SurveyRunStats stats = pushSurvey(bag, pipeline, "build_map " + map->meta.runs.back(), args.common.quiet,
                                             [&](const edenet::Sweep& sweep, const edenet::PushResult& res) {
-      if (res.reset != edenet::ResetReason::kNone) engine.reset();  // the window emptied
+      if (res.reset != edenet::ResetReason::kNone) describer.reset();  // the window emptied
       if (sweep.channels != weights.arch.channels) {  // the validator refuses this first; kept as a guard
         throw std::runtime_error(path + ": sweeps have " + std::to_string(sweep.channels) +
                                  " channels, the weights expect " + std::to_string(weights.arch.channels));
@@ -116,7 +116,7 @@ struct Builder {
       const edenet::RollingWindow& w = pipeline.window();
       for (int k = res.columns_added; k > 0; --k) {
         const int i = w.size() - k;
-        if (!engine.pushColumn(w.column(i), descriptor.data())) continue;
+        if (!describer.pushColumn(w.column(i), descriptor.data())) continue;
         edenet::PlanarPose pose;
         if (!bag.sensorPoseAt(direction.recorded(w.stamp(i)), mount, &pose)) {
           ++unposed;
@@ -155,7 +155,8 @@ int buildMap(const BuildMapArgs& args) {
   options.expected_channels = weights.arch.channels;
   if (args.validate_only) return validateAll(args, options) ? 0 : 1;
 
-  edenet::EdenetEngine engine(weights, edenet::engineRequest(config, weights));
+  // The localizer's describer with one view: map entries are the windows as recorded.
+  edenet::PlaceDescriber describer(weights, edenet::engineRequest(config, weights), config.descriptor, {0.0});
 
   // What this build would write: compared with the map being extended, if any.
   edenet::MapMetadata build = edenet::mapSettings(config, weights);
@@ -166,10 +167,10 @@ int buildMap(const BuildMapArgs& args) {
   edenet::DescriptorMap map;
   if (!args.extend.empty()) {
     map = edenet::readMapFile(args.extend);  // verified: version, sizes, checksum
-    const std::string why = edenet::mapMismatch(map.meta, map.dim, build, engine.descriptorDim(), "this build");
+    const std::string why = edenet::mapMismatch(map.meta, map.dim, build, describer.dim(), "this build");
     if (!why.empty()) throw std::runtime_error("cannot extend map " + args.extend + ": " + why);
   } else {
-    map.dim = engine.descriptorDim();
+    map.dim = describer.dim();
     map.meta = build;
   }
   map.meta.index = indexConfig(args.extend.empty() ? edenet::IndexConfig{} : map.meta.index, args.index_flags);
@@ -193,7 +194,7 @@ int buildMap(const BuildMapArgs& args) {
 
   validateAll(args, options);  // throws on a fatal problem in any bag
 
-  Builder builder{args, config, weights, engine};
+  Builder builder{args, config, weights, describer};
   for (size_t r = 0; r < args.bags.size(); ++r) {
     map.meta.sources.push_back(checksums[r] + " " + args.bags[r]);
     map.meta.runs.push_back(baseName(args.bags[r]));

@@ -291,6 +291,58 @@ TEST_F(LocalizerTest, EveryDepthShiftSearchesAndEachEntryKeepsItsClosestDistance
   EXPECT_TRUE(differs);
 }
 
+TEST_F(LocalizerTest, AFusedMapHoldsEachEntrysEdenetPartAndNeedsTheFusedDescriptor) {
+  // build_map with descriptor_dec_weight: each entry is the plain map's descriptor scaled
+  // by sqrt(1 - w) followed by unit DEC curves scaled by sqrt(w); a localizer configured
+  // without the fusion refuses the map by name, one configured with it localizes on it.
+  const double w = 0.36;
+  ASSERT_EQ(std::system((std::string(EDENET_BUILD_MAP) + " --bag " + dir_ + "/map.bag --weights " + weights() +
+                         " --config " + EDENET_SOURCE_DIR + "/config/localizer.yaml --set descriptor_dec_weight=0.36" +
+                         " --utm-zone 19N --quiet --out " + dir_ + "/fused.h5 > /dev/null")
+                            .c_str()),
+            0);
+  edenet::LocalizerConfig fused = config();
+  fused.map = dir_ + "/fused.h5";
+  try {
+    edenet::loadLocalizerModel(fused);
+    FAIL() << "a fused map loaded without descriptor_dec_weight";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("descriptor: the map has 'edenet*dec(weight=0.36,bands=8,segments=25)', "
+                                         "the localizer 'edenet'"),
+              std::string::npos)
+        << e.what();
+  }
+  fused.descriptor.dec_weight = w;
+  const edenet::LocalizerModel model = edenet::loadLocalizerModel(fused);
+  const int d = model_.map.dim, dec = model.map.dim - d;
+  ASSERT_EQ(dec, 8 * 25);
+  ASSERT_EQ(model.map.size(), model_.map.size());
+  double worst = 0.0;
+  for (size_t i = 0; i < model.map.size(); ++i) {
+    const float* f = model.map.descriptor(i);
+    const float* e = model_.map.descriptor(i);
+    double dec_norm = 0.0;
+    for (int k = 0; k < d; ++k) worst = std::max(worst, std::fabs(f[k] - std::sqrt(1.0 - w) * e[k]));
+    for (int k = d; k < d + dec; ++k) dec_norm += f[k] * f[k];
+    ASSERT_NEAR(dec_norm, w, 1e-4) << "entry " << i;
+  }
+  EXPECT_LT(worst, 1e-6);
+  edenet::Localizer localizer(fused, model.weights, model.map);
+  const std::vector<LocalizerOutput> outputs = firstOutputs(&localizer, events_, 1000);
+  ASSERT_GT(outputs.size(), 10u);
+  for (const LocalizerOutput& o : outputs) {
+    ASSERT_FALSE(o.candidates.empty());
+    for (const edenet::LocalizerCandidate& c : o.candidates) ASSERT_TRUE(c.distance >= 0.0f && c.distance <= 2.0f);
+  }
+  // The same drive over the same ground: both descriptors end at the same place.
+  edenet::Localizer plain(config(), model_.weights, model_.map);
+  const std::vector<LocalizerOutput> reference = firstOutputs(&plain, events_, 1000);
+  ASSERT_EQ(reference.size(), outputs.size());
+  const edenet::FilterEstimate& a = outputs.back().estimate;
+  const edenet::FilterEstimate& b = reference.back().estimate;
+  EXPECT_LT(std::hypot(a.easting - b.easting, a.northing - b.northing), 3.0);
+}
+
 TEST_F(LocalizerTest, ThePublishedConfidenceIsTheModelOverTheFiltersAndTheStatusFollowsIt) {
   // Every output: the filter's calibrated confidence (its knots over the raw mass) is the
   // model's base, the published confidence is the model over the recorded features, and the

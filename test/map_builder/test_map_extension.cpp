@@ -53,6 +53,11 @@ TEST(MapExtension, EachMismatchIsNamedWithBothValues) {
   EXPECT_EQ(mapMismatch(metadata(), 256, b, 256, "this build"),
             "preprocessing: the map has 'remove_dc=1;depth_bins=64', this build 'remove_dc=0;depth_bins=64'");
   b = metadata();
+  b.descriptor = "edenet*dec(weight=0.3,bands=8,segments=25)";
+  EXPECT_EQ(mapMismatch(metadata(), 256, b, 256, "this build"),
+            "descriptor: the map has 'edenet', this build 'edenet*dec(weight=0.3,bands=8,segments=25)' "
+            "(descriptor_dec_weight)");
+  b = metadata();
   b.window_length = 50;
   EXPECT_EQ(mapMismatch(metadata(), 256, b, 256, "this build"), "window_length: the map has 100, this build 50");
   b = metadata();

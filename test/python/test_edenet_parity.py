@@ -1,6 +1,7 @@
 """The C++ engine (edenet_forward) equals the PyTorch reference to 1e-4 for every variant:
-descriptors of whole windows, each bank's LGF and DAA outputs, and the incremental
-(streaming) forward against PyTorch on the z-scored windows."""
+descriptors of whole windows, each bank's LGF and DAA outputs, the incremental
+(streaming) forward against PyTorch on the z-scored windows, and the localizer's fused
+descriptor (EDENet and DEC, --dec-weight) against the evaluation's Fused method."""
 import os
 import subprocess
 
@@ -12,7 +13,8 @@ from edenet_localization.defaults import preprocess_defaults
 from edenet_localization.edenet.config import EdenetConfig
 from edenet_localization.edenet.model import EDENet
 from edenet_localization.edenet.weights_io import write_weights
-from edenet_localization.edenet.windows import zscore_window
+from edenet_localization.edenet.windows import normalize, zscore_window
+from edenet_localization.evaluation.methods.fused import Fused
 from fixtures import randomize_weights
 
 TOL = 1e-4
@@ -99,6 +101,51 @@ def test_incremental_stream_matches_reference_on_zscored_windows(variant, tmp_pa
         ref = model(torch.from_numpy(windows)).numpy()
     got = np.fromfile(tmp_path / "out.bin", dtype="<f4").reshape(ref.shape)
     assert np.abs(got - ref).max() < TOL
+
+
+class Torch:
+    """The PyTorch model as an evaluation method on windows in memory."""
+    name = "torch"
+
+    def __init__(self, model):
+        self.model = model
+
+    def features(self, ws, idx):
+        with torch.no_grad():
+            return self.model(torch.from_numpy(ws.batch(idx))).numpy()
+
+
+class Windows:
+    def __init__(self, windows):
+        self.windows = windows
+
+    def batch(self, idx):
+        return self.windows[np.asarray(idx)]
+
+
+@pytest.mark.parametrize("normalization", ["zscore", "none"])
+def test_fused_stream_matches_the_evaluation_fusion(normalization, tmp_path):
+    model = make_model("gabor_daa", seed=13)
+    cfg = model.cfg
+    wpath = str(tmp_path / "w.edenet")
+    write_weights(wpath, model, dict(preprocess_defaults(cfg.depth_bins), normalization=normalization))
+    rng = np.random.default_rng(9)
+    steps = cfg.length + 6
+    # An offset, depth bands of different energy and echoes that move along the track:
+    # every DEC cell differs, and the z-score's offset must cancel as in the reference.
+    depth = np.linspace(0.3, 3.0, cfg.depth_bins, dtype=np.float32)[None, None, :]
+    track = np.sin(np.arange(steps) * 0.13).astype(np.float32)[:, None, None]
+    cols = (2.5 + depth * (1.0 + track) + rng.standard_normal((steps, cfg.channels, cfg.depth_bins))).astype(np.float32)
+    (tmp_path / "cols.bin").write_bytes(cols.tobytes())
+    windows = np.stack([normalize(np.ascontiguousarray(cols[t - cfg.length + 1:t + 1].transpose(1, 2, 0)), normalization)
+                        for t in range(cfg.length - 1, steps)])
+    for w in (0.3, 0.8):
+        run_tool(wpath, str(tmp_path / "cols.bin"), str(tmp_path / "out.bin"), "--stream", "--dec-weight", str(w))
+        ref = Fused(Torch(model), w).features(Windows(windows), np.arange(len(windows)))
+        got = np.fromfile(tmp_path / "out.bin", dtype="<f4").reshape(ref.shape)
+        assert ref.shape[1] == cfg.descriptor_dim + 8 * 25
+        assert np.abs(got - ref).max() < TOL, (w, np.abs(got - ref).max())
+        assert np.abs(ref[0, cfg.descriptor_dim:] - ref[-1, cfg.descriptor_dim:]).max() > 1e-3, "DEC ignores the input"
 
 
 def test_engine_refuses_corrupted_file(tmp_path):

@@ -18,7 +18,7 @@
 #include "edenet_localization/localize/place_filter.hpp"
 #include "edenet_localization/map/descriptor_index.hpp"
 #include "edenet_localization/map/descriptor_map.hpp"
-#include "edenet_localization/model/edenet.hpp"
+#include "edenet_localization/model/place_describer.hpp"
 #include "edenet_localization/model/weights_file.hpp"
 
 namespace edenet {
@@ -114,13 +114,12 @@ class Localizer {
   std::shared_ptr<const DescriptorIndex> index_;
   MapTrack track_;
   PlaceFilter filter_;
-  // One engine per depth shift (search.depth_shifts_ns), fed the same columns moved by
-  // shift_bins_ along depth; descriptors_ holds their descriptors, shifts x dim.
-  std::vector<EdenetEngine> engines_;
-  std::vector<double> shift_bins_;
+  // One view per depth shift (search.depth_shifts_ns); descriptors_ holds their
+  // descriptors, shifts x dim.
+  PlaceDescriber describer_;
   ScanPipeline pipeline_;
 
-  std::vector<float> descriptors_, shifted_column_;
+  std::vector<float> descriptors_;
   std::vector<Neighbor> neighbors_, shift_neighbors_;
   std::vector<uint32_t> near_;
   bool have_descriptor_ = false;

@@ -10,6 +10,7 @@
 #include "edenet_localization/core/depth_shift.hpp"
 #include "edenet_localization/core/params.hpp"
 #include "edenet_localization/localize/place_filter.hpp"
+#include "edenet_localization/model/dec_curves.hpp"
 
 namespace edenet {
 
@@ -51,6 +52,7 @@ struct OutputConfig {
 struct LocalizerConfig {
   PreprocessConfig preprocess;
   WindowConfig window;
+  DescriptorConfig descriptor;  ///< EDENet alone, or fused with DEC (the map must say the same)
   SearchConfig search;
   FilterConfig filter;
   GpsPriorConfig gps_prior;

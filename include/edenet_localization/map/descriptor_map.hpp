@@ -17,6 +17,9 @@ struct MapMetadata {
   bool northern = true;
   std::string weights_fingerprint;  ///< of the EDENet weights the descriptors came from
   std::string preprocessing;        ///< PreprocessConfig::canonical() of the scan core
+  /// DescriptorConfig::canonical(): "edenet", or EDENet fused with DEC and how (maps
+  /// written before the fusion have no such attribute: "edenet").
+  std::string descriptor = "edenet";
   int window_length = 0;            ///< L
   double window_spacing_m = 0.0;    ///< 0: one column per sweep
   std::vector<std::string> runs;    ///< run id -> run name (e.g. the bag's file name)

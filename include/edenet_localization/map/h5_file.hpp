@@ -84,6 +84,7 @@ class H5Reader {
   std::string text(const char* name) const;
   double number(const char* name) const;
   bool hasDataset(const char* name) const;
+  bool hasAttr(const char* name) const;
   /// The dataset's dimensions (fails when missing).
   std::vector<hsize_t> dims(const char* name) const;
   /// Reads a dataset whose shape must equal `expected` (rank and every extent).

@@ -33,5 +33,8 @@ def _divisor(n, at_most):
 class DEC:
     name = "dec"
 
+    def __init__(self, segments=SEGMENTS):
+        self.segments = segments
+
     def features(self, ws, idx):
-        return dec_descriptor(ws.batch(idx))
+        return dec_descriptor(ws.batch(idx), segments=self.segments)

@@ -14,6 +14,9 @@ import numpy as np
 
 from .dec import DEC
 
+# DEC's along-track segments in the fusion: the localizer's (kDecSegments of
+# model/dec_curves.hpp), as good as the baseline's 50 on the validation sets at half the size.
+SEGMENTS = 25
 PATTERN = re.compile(r"^(?P<first>.+)\*dec(?P<weight>[0-9]*\.?[0-9]+)?$")
 DEFAULT_WEIGHT = 0.5
 
@@ -37,7 +40,7 @@ def checked_weight(weight, what):
 
 class Fused:
     def __init__(self, first, weight, name=None):
-        self.first, self.second, self.weight = first, DEC(), checked_weight(weight, "fused method")
+        self.first, self.second, self.weight = first, DEC(SEGMENTS), checked_weight(weight, "fused method")
         self.name = name or f"{first.name}*dec{weight:g}"
 
     def check_input(self, ws):

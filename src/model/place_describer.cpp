@@ -1,0 +1,65 @@
+#include "edenet_localization/model/place_describer.hpp"
+
+#include <stdexcept>
+
+#include "edenet_localization/core/depth_shift.hpp"
+
+namespace edenet {
+namespace {
+
+bool zscored(const EngineRequest& request, const WeightsFile& weights) {
+  const PreprocessConfig& p = request.preprocess ? *request.preprocess : weights.preprocess;
+  return p.normalization == Normalization::kZScore;
+}
+
+}  // namespace
+
+PlaceDescriber::PlaceDescriber(const WeightsFile& weights, const EngineRequest& request,
+                               const DescriptorConfig& descriptor, const std::vector<double>& shift_bins)
+    : shift_bins_(shift_bins),
+      descriptor_(descriptor),
+      dec_(weights.arch.channels, request.depth_bins, request.length, zscored(request, weights)) {
+  if (shift_bins.empty()) throw std::invalid_argument("a place describer needs at least one view (depth shift)");
+  const std::string bad = descriptor.validate();
+  if (!bad.empty()) throw std::invalid_argument(bad);
+  for (size_t s = 0; s < shift_bins.size(); ++s) engines_.emplace_back(weights, request);
+  edenet_dim_ = engines_.front().descriptorDim();
+  dim_ = edenet_dim_ + (descriptor.fused() ? dec_.dim() : 0);
+  shifted_.resize(static_cast<size_t>(channels()) * request.depth_bins);
+  curves_.resize(static_cast<size_t>(dec_.dim()));
+}
+
+int PlaceDescriber::dimFor(const WeightsFile& weights, const EngineRequest& request,
+                           const DescriptorConfig& descriptor) {
+  return weights.arch.descriptor_dim + (descriptor.fused() ? decBands(request.depth_bins) * decSegments(request.length) : 0);
+}
+
+void PlaceDescriber::reset() {
+  for (EdenetEngine& e : engines_) e.reset();
+  dec_.reset();
+}
+
+bool PlaceDescriber::pushColumn(const float* column, float* out) {
+  bool produced = false;
+  const int depth_bins = static_cast<int>(shifted_.size()) / channels();
+  for (size_t s = 0; s < engines_.size(); ++s) {
+    const float* in = column;
+    if (shift_bins_[s] != 0.0) {
+      shiftDepth(column, channels(), depth_bins, shift_bins_[s], shifted_.data());
+      in = shifted_.data();
+    }
+    // Every engine sees the same columns, so they produce their descriptors together.
+    if (engines_[s].pushColumn(in, out + s * static_cast<size_t>(dim_))) produced = true;
+  }
+  if (!descriptor_.fused()) return produced;
+  dec_.pushColumn(column);
+  if (!produced) return false;
+  dec_.describe(curves_.data());
+  for (size_t s = 0; s < engines_.size(); ++s) {
+    float* view = out + s * static_cast<size_t>(dim_);
+    fuseDescriptor(view, edenet_dim_, curves_.data(), dec_.dim(), descriptor_.dec_weight, view);
+  }
+  return true;
+}
+
+}  // namespace edenet

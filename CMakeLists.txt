@@ -238,13 +238,14 @@ if(CATKIN_ENABLE_TESTING)
   # kidnap bag (test/rostest/make_test_data.sh, built with the tests).
   set(TEST_DATA ${CMAKE_BINARY_DIR}/test_data)
   add_custom_command(
-    OUTPUT ${TEST_DATA}/map.h5 ${TEST_DATA}/query_rainy.bag ${TEST_DATA}/kidnap.bag
+    OUTPUT ${TEST_DATA}/map.h5 ${TEST_DATA}/map_fused.h5 ${TEST_DATA}/query_rainy.bag ${TEST_DATA}/kidnap.bag
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/make_test_data.sh ${CATKIN_DEVEL_PREFIX} ${TEST_DATA}
     DEPENDS gpr_simulate build_map test/rostest/make_test_data.sh scripts/splice_bags.py
             config/localizer.yaml config/weights/edenet_grounded_v2.edenet
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     COMMENT "Simulating the localizer rostests' map and query bags")
-  add_custom_target(localizer_test_data DEPENDS ${TEST_DATA}/map.h5 ${TEST_DATA}/query_rainy.bag ${TEST_DATA}/kidnap.bag)
+  add_custom_target(localizer_test_data DEPENDS ${TEST_DATA}/map.h5 ${TEST_DATA}/map_fused.h5 ${TEST_DATA}/query_rainy.bag
+                                                ${TEST_DATA}/kidnap.bag)
   add_dependencies(tests localizer_test_data edenet_localization_nodelet localizer_node trace_adapter_node)
   set(TEST_MAP map:=${TEST_DATA}/map.h5)
 

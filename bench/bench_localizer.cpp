@@ -6,8 +6,14 @@
 // searches run over 1M entries while the filter still has the true road to track.
 // Prints per-sweep p50 / p90 / p99 / max, the share of sweeps with a whole-map search,
 // and the localization quality in both cases (distractors must not steal the fix).
+// Then the fused descriptor (descriptor_dec_weight: EDENet and DEC, 456 floats per entry
+// instead of 256) against its own map of the same run, padded alike, beside the same
+// run's EDENet-alone replay (a cost comparison: the fused replay keeps EDENet's filter
+// scales, so its localization figures say nothing about the fusion).
 // Usage: bench_localizer [--map MAP.h5] [--bag QUERY.bag] [--entries N]
-//   (defaults: the rostest data in <build>/test_data, made by the tests target)
+//                        [--fused-map MAP.h5 --dec-weight W]
+//   (defaults: the rostest data in <build>/test_data, made by the tests target; its fused
+//   map has weight 0.8)
 #include <algorithm>
 #include <time.h>
 
@@ -89,13 +95,16 @@ void print(const char* label, size_t entries, const Result& r) {
 
 int main(int argc, char** argv) {
   std::string data = EDENET_TEST_DATA;
-  std::string map_path = data + "/map.h5", bag_path = data + "/query_rainy.bag";
+  std::string map_path = data + "/map.h5", bag_path = data + "/query_rainy.bag", fused_path = data + "/map_fused.h5";
   size_t entries = 1000000;
+  double dec_weight = 0.8;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--map") map_path = argv[i + 1];
     else if (a == "--bag") bag_path = argv[i + 1];
     else if (a == "--entries") entries = std::stoul(argv[i + 1]);
+    else if (a == "--fused-map") fused_path = argv[i + 1];
+    else if (a == "--dec-weight") dec_weight = std::stod(argv[i + 1]);
   }
   try {
     const edenet::FlatYaml yaml = edenet::FlatYaml::load(std::string(EDENET_SOURCE_DIR) + "/config/localizer.yaml");
@@ -131,6 +140,22 @@ int main(int argc, char** argv) {
                 " (load average now: wall time includes preemption by other processes)\n",
                 pct(large.ms, 99) / pct(small.ms, 99), pct(large.cpu_ms, 99) / pct(small.cpu_ms, 99),
                 pct(large.ms, 99) <= 2.0 ? "met" : "MISSED", pct(large.cpu_ms, 99) <= 2.0 ? "met" : "MISSED");
+    if (!fused_path.empty()) {
+      edenet::LocalizerConfig fused = config;
+      fused.descriptor.dec_weight = dec_weight;
+      fused.map = fused_path;
+      const edenet::LocalizerModel fused_model = edenet::loadLocalizerModel(fused);
+      edenet::DescriptorMap fused_big = fused_model.map;
+      edenet::bench::padMap(&fused_big, entries, 7);
+      const size_t fused_size = fused_big.size();
+      const Result f = replay(fused, fused_model.weights, std::move(fused_big), bag);
+      print("1M, fused with DEC", fused_size, f);
+      std::printf("fused (w %g, %d floats) vs EDENet alone (%d), 1M map: p50 %.2fx, p99 wall %.2fx, CPU %.2fx; "
+                  "target p99 <= 2 ms: wall %s, CPU %s\n",
+                  dec_weight, fused_model.map.dim, model.map.dim, pct(f.ms, 50) / pct(large.ms, 50),
+                  pct(f.ms, 99) / pct(large.ms, 99), pct(f.cpu_ms, 99) / pct(large.cpu_ms, 99),
+                  pct(f.ms, 99) <= 2.0 ? "met" : "MISSED", pct(f.cpu_ms, 99) <= 2.0 ? "met" : "MISSED");
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_localizer: %s\n", e.what());
     return 1;

@@ -2,7 +2,7 @@
      nodelets in one manager (the sweeps pass between them without a copy).
      roslaunch edenet_localization gpr_driver_bridge.launch map:=MAP.h5 sample_interval_ns:=NS
                [traces_topic:=gpr/traces] [channels:=C channel_spacing_m:=M] [samples:=D]
-               [scale:=S] [frame_id:=gpr_array] [weights:=W.edenet] [overlay:=...]
+               [scale:=S] [frame_id:=gpr_array] [weights:=W.edenet] [overlay:=... [overlay2:=...]]
                [base_frame:=base_link mount_x:=X mount_y:=Y mount_yaw:=YAW]
                [manager:=name start_manager:=false] [odom_topic:=...]
      (docs/trace_adapter.md: the input types and what each parameter means.)
@@ -16,6 +16,7 @@
   <arg name="weights" default=""/>  <!-- empty: the config's weights key (the shipped weights) -->
   <arg name="config" default="$(find edenet_localization)/config/localizer.yaml"/>
   <arg name="overlay" default=""/>  <!-- a partial yaml whose keys override config -->
+  <arg name="overlay2" default=""/>  <!-- a second one over overlay -->
   <arg name="traces_topic" default="gpr/traces"/>  <!-- the driver's topic (the Noggin driver's default) -->
   <arg name="scan_topic" default="gpr/scan"/>  <!-- adapter out, localizer in -->
   <arg name="odom_topic" default="odom"/>
@@ -63,6 +64,7 @@
     <arg name="weights" value="$(arg weights)"/>
     <arg name="config" value="$(arg config)"/>
     <arg name="overlay" value="$(arg overlay)"/>
+    <arg name="overlay2" value="$(arg overlay2)"/>
     <arg name="scan_topic" value="$(arg scan_topic)"/>
     <arg name="odom_topic" value="$(arg odom_topic)"/>
     <arg name="fix_topic" value="$(arg fix_topic)"/>

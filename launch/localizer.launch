@@ -1,6 +1,6 @@
 <!-- GPR localizer: as a nodelet (default, in its own or an existing manager) or standalone.
      roslaunch edenet_localization localizer.launch map:=MAP.h5 [weights:=W.edenet]
-               [overlay:=config/localizer_cmu.yaml] [standalone:=true] [manager:=name start_manager:=false] [scan_topic:=...] [odom_topic:=...]
+               [overlay:=config/localizer_cmu.yaml [overlay2:=...]] [standalone:=true] [manager:=name start_manager:=false] [scan_topic:=...] [odom_topic:=...]
                [rviz:=true]
 -->
 <launch>
@@ -14,6 +14,9 @@
   <!-- a partial yaml whose keys override config: the cmu weights need
        overlay:=$(find edenet_localization)/config/localizer_cmu.yaml -->
   <arg name="overlay" default=""/>
+  <!-- a second partial yaml over overlay: the fused descriptor on real ground is
+       overlay:=.../localizer_real.yaml overlay2:=.../localizer_real_fused.yaml -->
+  <arg name="overlay2" default=""/>
   <arg name="scan_topic" default="gpr/scan"/>
   <arg name="odom_topic" default="odom"/>  <!-- distance resampling, motion, map -> odom tf -->
   <arg name="fix_topic" default="gps/fix"/>  <!-- used with gps_prior: true -->
@@ -28,6 +31,7 @@
       <arg name="weights" value="$(arg weights)"/>
       <arg name="config" value="$(arg config)"/>
       <arg name="overlay" value="$(arg overlay)"/>
+      <arg name="overlay2" value="$(arg overlay2)"/>
       <arg name="scan_topic" value="$(arg scan_topic)"/>
       <arg name="odom_topic" value="$(arg odom_topic)"/>
       <arg name="fix_topic" value="$(arg fix_topic)"/>
@@ -44,6 +48,7 @@
       <arg name="weights" value="$(arg weights)"/>
       <arg name="config" value="$(arg config)"/>
       <arg name="overlay" value="$(arg overlay)"/>
+      <arg name="overlay2" value="$(arg overlay2)"/>
       <arg name="scan_topic" value="$(arg scan_topic)"/>
       <arg name="odom_topic" value="$(arg odom_topic)"/>
       <arg name="fix_topic" value="$(arg fix_topic)"/>

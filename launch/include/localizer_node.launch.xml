@@ -5,12 +5,14 @@
   <arg name="weights"/>
   <arg name="config"/>
   <arg name="overlay"/>
+  <arg name="overlay2"/>
   <arg name="scan_topic"/>
   <arg name="odom_topic"/>
   <arg name="fix_topic"/>
   <node pkg="edenet_localization" type="localizer_node" name="$(arg name)" output="screen" required="true" clear_params="true">
     <rosparam command="load" file="$(arg config)"/>
     <rosparam if="$(eval overlay != '')" command="load" file="$(arg overlay)"/>
+    <rosparam if="$(eval overlay2 != '')" command="load" file="$(arg overlay2)"/>
     <param name="map" value="$(arg map)"/>
     <param if="$(eval weights != '')" name="weights" value="$(arg weights)"/>
     <remap from="gpr/scan" to="$(arg scan_topic)"/>

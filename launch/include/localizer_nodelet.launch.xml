@@ -7,6 +7,7 @@
   <arg name="weights"/>
   <arg name="config"/>
   <arg name="overlay"/>
+  <arg name="overlay2"/>
   <arg name="scan_topic"/>
   <arg name="odom_topic"/>
   <arg name="fix_topic"/>
@@ -17,6 +18,7 @@
         args="load edenet_localization/LocalizerNodelet $(arg manager) $(arg bond_flag)">
     <rosparam command="load" file="$(arg config)"/>
     <rosparam if="$(eval overlay != '')" command="load" file="$(arg overlay)"/>
+    <rosparam if="$(eval overlay2 != '')" command="load" file="$(arg overlay2)"/>
     <param name="map" value="$(arg map)"/>
     <param if="$(eval weights != '')" name="weights" value="$(arg weights)"/>
     <remap from="gpr/scan" to="$(arg scan_topic)"/>

@@ -80,6 +80,26 @@ def test_overlay_replaces_only_its_keys():
     assert untouched and all(cmu[k] == base[k] for k in untouched)
 
 
+def test_second_overlay_goes_over_the_first():
+    import yaml
+    launch = os.path.join(ROOT, "launch", "localizer.launch")
+    real, fused = (os.path.join(ROOT, "config", f) for f in ("localizer_real.yaml", "localizer_real_fused.yaml"))
+    r = subprocess.run(["roslaunch", "--dump-params", launch, *REQUIRED_ARGS["localizer.launch"],
+                        f"overlay:={real}", f"overlay2:={fused}"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    got = yaml.safe_load(r.stdout)
+    with open(real) as f:
+        first = yaml.safe_load(f)
+    with open(fused) as f:
+        second = yaml.safe_load(f)
+    assert second["descriptor_dec_weight"] == 0.8
+    for key, value in second.items():  # the second wins where both set a key
+        assert got[f"/localizer/{key}"] == value, key
+    kept = [k for k in first if k not in second]
+    assert kept and all(got[f"/localizer/{k}"] == first[k] for k in kept)
+    assert set(first) & set(second), "the fused overlay replaces none of the real one's keys: the test shows nothing"
+
+
 def test_bridge_feeds_the_adapter_into_the_localizer_in_one_manager():
     import roslaunch.config
     launch = os.path.join(ROOT, "launch", "gpr_driver_bridge.launch")

@@ -64,11 +64,13 @@ def test_an_impulseradar_line_counts_its_traces_from_the_header():
     assert len(positions) == 834 and positions[1] == (site["step_m"], 0.2)  # line 2 at y = 0.2 (k - 1)
 
 
-def test_the_real_weights_localize_a_gpr_o_line_between_its_neighbours(tmp_path):
-    """The shipped real-ground weights with their overlay, end to end on real data: GPR-O
-    validation line 13 (never trained on) localized by localize_bag on a map of lines 12 and
-    14 (0.2 m either side). Measured: 105 outputs, TRACKING 50 %, every TRACKING output within
-    0.5 m of the truth (the overlay's confidence radius), none more than 2 m off."""
+@pytest.mark.parametrize("overlays", [["localizer_real.yaml"], ["localizer_real.yaml", "localizer_real_fused.yaml"]])
+def test_the_real_weights_localize_a_gpr_o_line_between_its_neighbours(overlays, tmp_path):
+    """The shipped real-ground weights with their overlay (and with the fused descriptor's
+    over it), end to end on real data: GPR-O validation line 13 (never trained on) localized
+    by localize_bag on a map of lines 12 and 14 (0.2 m either side). Measured: 105 outputs,
+    TRACKING 50 %, every TRACKING output within 0.5 m of the truth (the overlay's confidence
+    radius), none more than 2 m off; fused, within the same bounds."""
     import csv
     import subprocess
     from tools import devel_tool
@@ -79,7 +81,9 @@ def test_the_real_weights_localize_a_gpr_o_line_between_its_neighbours(tmp_path)
     build = devel[:-len("-devel")] if devel.endswith("-devel") else os.path.join(ROOT, "build")
     bags = real_grids.import_lines("gpr-o", site, [12, 13, 14], REAL, str(tmp_path), build)
     weights = os.path.join(ROOT, "config", "weights", "edenet_real_v1.edenet")
-    common = ["--weights", weights, "--overlay", os.path.join(ROOT, "config", "localizer_real.yaml"), "--quiet"]
+    common = ["--weights", weights, "--quiet"]
+    for o in overlays:
+        common += ["--overlay", os.path.join(ROOT, "config", o)]
     r = subprocess.run([devel_tool("build_map"), "--bag", bags[12], "--bag", bags[14], "--utm-zone", "33N",
                         "--out", str(tmp_path / "map.h5")] + common, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr

@@ -5,13 +5,14 @@
 # then scripts/calibrate_confidence.py over every replay (RADIUS, default 0.5 m: the
 # overlay's filter_confidence_radius_m).
 #   training/edenet_real_v2/calibrate.sh WEIGHTS OUT_DIR
+# OVERLAY=FILE adds an overlay after config/localizer_real.yaml (config/localizer_real_fused.yaml).
 # Bags: the imports of `make eval-real` (~/.cache/edenet/real_grids/train/bags).
 set -euo pipefail
 W=$(realpath "$1"); OUT=$2
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 E=$ROOT/build/devel/env.sh; B=$ROOT/build/devel/lib/edenet_localization
 BAGS=${BAGS:-$HOME/.cache/edenet/real_grids/train/bags}
-S="--overlay $ROOT/config/localizer_real.yaml --set window_spacing_m=0.05 --set window_length=100 --set filter_confidence_calibration= --set filter_confidence_radius_m=${RADIUS:-0.5}"
+S="--overlay $ROOT/config/localizer_real.yaml ${OVERLAY:+--overlay $(realpath "$OVERLAY")} --set window_spacing_m=0.05 --set window_length=100 --set filter_confidence_calibration= --set filter_confidence_radius_m=${RADIUS:-0.5}"
 mkdir -p "$OUT"
 declare -A VAL=([gpr-o]="12 13 14" [flagogna]="52 53 54 55 56 57 58 59" [gpr-seal]="21 22 23 24")
 for site in gpr-o flagogna gpr-seal; do

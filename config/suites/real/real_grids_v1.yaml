@@ -136,10 +136,11 @@ methods:
   # flagogna's second day on that day's lines 40-59): R@1 at 0.5 m, DEC weight 0 / 0.5 / 0.7 /
   # 0.8 / 0.9, GPR-O 0.81 / 0.91 / 0.92 / 0.92 / 0.91, GPR_SEAL 0.50 / 0.69 / 0.74 / 0.77 /
   # 0.77, flagogna 0.53 / 0.78 / 0.84 / 0.87 / 0.89, flagogna 40-59 0.72 / 0.85 / 0.88 / 0.89 /
-  # 0.91 (docs/evaluation.md, "EDENet and DEC fused"). Evaluation only: the localizer does not
-  # fuse yet.
+  # 0.91 (docs/evaluation.md, "EDENet and DEC fused"). Online: the localizer with
+  # config/localizer_real_fused.yaml (descriptor_dec_weight 0.8, its own filter scales).
   - {label: edenet_real_v2_fused, method: "edenet_real_v2_fused*dec0.8",
      weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real,
+     online: true, overlays: [config/localizer_real_fused.yaml],
      sets: [window_spacing_m=0.05, window_length=100],
      site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
   - {label: edenet_loso_fused, method: "edenet_loso_fused*dec0.8", config: real,

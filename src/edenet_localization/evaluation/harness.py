@@ -30,7 +30,7 @@ from edenet_localization.edenet.training_data import WindowSet, run_name
 
 from . import data, metrics, online, plots, report
 from .methods import make, reranking, retrieve
-from .methods.fused import fusion
+from .methods.fused import SEGMENTS as FUSED_SEGMENTS, fusion
 from .report import key as key_of
 from ..atomic import atomic_path
 
@@ -202,6 +202,7 @@ def cache_key(a, label, weights, digests, shifts=()):
     the depth shifts searched."""
     rerank = f" shortlist {a.rerank_shortlist}" if reranking(label) else ""
     rerank += f" depth shifts {' '.join(f'{x:g}' for x in shifts)}" if shifts else ""
+    rerank += f" dec segments {FUSED_SEGMENTS}" if fusion(label) else ""  # retrievals of 50 segments are stale
     h = hashlib.sha256(f"{label} {a.stride} {a.query_stride} {a.top}{rerank} v2;{';'.join(digests)}".encode())
     if weights:
         h.update(open(weights, "rb").read())

@@ -249,7 +249,9 @@ def main(argv=None):
             if row["config"] == "real":
                 sets = (list(site.get("sets", [])) + list(row.get("sets", [])) +
                         list(row.get("site_sets", {}).get(name, [])) + a.sets)
-                overlays = [os.path.join(ROOT, suite["real_overlay"])] + a.overlay
+                # A row's own overlays (e.g. the fused descriptor's) go over the suite's.
+                overlays = ([os.path.join(ROOT, suite["real_overlay"])] +
+                            [os.path.join(ROOT, o) for o in row.get("overlays", [])] + a.overlay)
                 stride = site["map_stride_m"]
             else:  # the weights' own preprocessing (shipped config) and column spacing
                 sets, overlays = [], []

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -56,11 +57,12 @@ void forwardFile(const std::string& weights_path, const std::string& input_path,
     dumps.emplace_back(dump + ".lgf" + std::to_string(b) + ".bin", std::ios::binary);
     dumps.emplace_back(dump + ".daa" + std::to_string(b) + ".bin", std::ios::binary);
   }
-  PlaceDescriber fused(weights, request, fusion, {0.0});  // the map builder's describer
-  std::vector<float> descriptor(fused.dim());
+  std::optional<PlaceDescriber> fused;  // the map builder's describer, when fusing
+  if (fusion.fused()) fused.emplace(weights, request, fusion, std::vector<double>{0.0});
+  std::vector<float> descriptor(fused ? fused->dim() : engine.descriptorDim());
   for (size_t i = 0; i < input.size() / unit; ++i) {
     bool produced = true;
-    if (fusion.fused()) produced = fused.pushColumn(&input[i * unit], descriptor.data());
+    if (fused) produced = fused->pushColumn(&input[i * unit], descriptor.data());
     else if (stream) produced = engine.pushColumn(&input[i * unit], descriptor.data());
     else engine.forward(&input[i * unit], descriptor.data());
     if (!produced) continue;

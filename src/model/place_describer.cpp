@@ -5,27 +5,23 @@
 #include "edenet_localization/core/depth_shift.hpp"
 
 namespace edenet {
-namespace {
-
-bool zscored(const EngineRequest& request, const WeightsFile& weights) {
-  const PreprocessConfig& p = request.preprocess ? *request.preprocess : weights.preprocess;
-  return p.normalization == Normalization::kZScore;
-}
-
-}  // namespace
 
 PlaceDescriber::PlaceDescriber(const WeightsFile& weights, const EngineRequest& request,
                                const DescriptorConfig& descriptor, const std::vector<double>& shift_bins)
     : shift_bins_(shift_bins),
       descriptor_(descriptor),
-      dec_(weights.arch.channels, request.depth_bins, request.length, zscored(request, weights)) {
+      // The engine refuses a request whose preprocessing differs from the weights': the
+      // weights' normalisation is the window's.
+      dec_(weights.arch.channels, request.depth_bins, request.length,
+           weights.preprocess.normalization == Normalization::kZScore),
+      depth_bins_(request.depth_bins) {
   if (shift_bins.empty()) throw std::invalid_argument("a place describer needs at least one view (depth shift)");
   const std::string bad = descriptor.validate();
   if (!bad.empty()) throw std::invalid_argument(bad);
   for (size_t s = 0; s < shift_bins.size(); ++s) engines_.emplace_back(weights, request);
   edenet_dim_ = engines_.front().descriptorDim();
-  dim_ = edenet_dim_ + (descriptor.fused() ? dec_.dim() : 0);
-  shifted_.resize(static_cast<size_t>(channels()) * request.depth_bins);
+  dim_ = dimFor(weights, request, descriptor);
+  shifted_.resize(static_cast<size_t>(channels()) * depth_bins_);
   curves_.resize(static_cast<size_t>(dec_.dim()));
 }
 
@@ -41,11 +37,10 @@ void PlaceDescriber::reset() {
 
 bool PlaceDescriber::pushColumn(const float* column, float* out) {
   bool produced = false;
-  const int depth_bins = static_cast<int>(shifted_.size()) / channels();
   for (size_t s = 0; s < engines_.size(); ++s) {
     const float* in = column;
     if (shift_bins_[s] != 0.0) {
-      shiftDepth(column, channels(), depth_bins, shift_bins_[s], shifted_.data());
+      shiftDepth(column, channels(), depth_bins_, shift_bins_[s], shifted_.data());
       in = shifted_.data();
     }
     // Every engine sees the same columns, so they produce their descriptors together.

@@ -28,3 +28,11 @@ def randomize_weights(model: EDENet, seed: int) -> EDENet:
     return model
 
 
+class Windows:
+    """[N, C, D', L] windows in memory as an evaluation method's window set (batch(idx))."""
+
+    def __init__(self, windows):
+        self.windows = np.asarray(windows, np.float32)
+
+    def batch(self, idx):
+        return self.windows[np.asarray(idx)]

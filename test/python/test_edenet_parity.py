@@ -15,7 +15,7 @@ from edenet_localization.edenet.model import EDENet
 from edenet_localization.edenet.weights_io import write_weights
 from edenet_localization.edenet.windows import normalize, zscore_window
 from edenet_localization.evaluation.methods.fused import Fused
-from fixtures import randomize_weights
+from fixtures import Windows, randomize_weights
 
 TOL = 1e-4
 VARIANTS = {
@@ -113,14 +113,6 @@ class Torch:
     def features(self, ws, idx):
         with torch.no_grad():
             return self.model(torch.from_numpy(ws.batch(idx))).numpy()
-
-
-class Windows:
-    def __init__(self, windows):
-        self.windows = windows
-
-    def batch(self, idx):
-        return self.windows[np.asarray(idx)]
 
 
 @pytest.mark.parametrize("normalization", ["zscore", "none"])

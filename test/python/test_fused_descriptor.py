@@ -8,14 +8,7 @@ import pytest
 from edenet_localization.evaluation.methods import make, retrieve
 from edenet_localization.evaluation.methods.dec import dec_descriptor
 from edenet_localization.evaluation.methods.fused import Fused, fusion
-
-
-class Windows:
-    def __init__(self, windows):
-        self.windows = np.asarray(windows, np.float32)
-
-    def batch(self, idx):
-        return self.windows[np.asarray(idx)]
+from fixtures import Windows
 
 
 class Table:

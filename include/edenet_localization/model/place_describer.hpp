@@ -40,7 +40,7 @@ class PlaceDescriber {
   std::vector<double> shift_bins_;
   DescriptorConfig descriptor_;
   DecCurves dec_;
-  int edenet_dim_, dim_;
+  int depth_bins_, edenet_dim_ = 0, dim_ = 0;
   std::vector<float> shifted_, curves_;
 };
 

@@ -36,12 +36,12 @@ LocalizerModel loadLocalizerModel(const LocalizerConfig& config) {
   if (config.map.empty()) throw std::runtime_error("parameter map is empty: name a map file built by build_map");
   LocalizerModel m;
   m.weights = readWeightsFile(config.weights);
-  engineRequest(config, m.weights);  // the weights fit the configuration (window spacing)
+  // Throws unless the weights fit the configuration (window spacing).
+  const int dim = PlaceDescriber::dimFor(m.weights, engineRequest(config, m.weights), config.descriptor);
   const MapMetadata settings = mapSettings(config, m.weights);
   MapExpectations expect;
-  expect.settings_check = [&](const MapMetadata& meta, int dim) {
-    return mapMismatch(meta, dim, settings, PlaceDescriber::dimFor(m.weights, engineRequest(config, m.weights), config.descriptor),
-                       "the localizer");
+  expect.settings_check = [&](const MapMetadata& meta, int map_dim) {
+    return mapMismatch(meta, map_dim, settings, dim, "the localizer");
   };
   expect.load_index = true;
   m.map = readMapFile(config.map, expect);

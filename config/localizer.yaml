@@ -73,6 +73,13 @@ filter_injection_fraction: 0.05    # particles re-seeded at the retrievals per u
 filter_injection_weight: 0.1       # their weight, relative to the mean weight
 filter_cluster_radius_m: 3.0       # particles this close form one place
 filter_confidence_radius_m: 2.0    # raw confidence = posterior mass this close to the estimate
+# true: the raw confidence is that mass as a share of the particles' (the off-map hypothesis's
+# share left out): the confidence given that the vehicle is on mapped ground; the filter is
+# the same (localize_bag logs the off-map weight: its off_map column). Measured on the real
+# grids, where that weight holds most of the posterior on mapped lines, and not adopted: the
+# status follows the confidence, and outputs the off-map weight kept LOST then track wrong
+# places (docs/localizer.md, "The confidence given the map").
+filter_confidence_given_on_map: false
 # Raw -> calibrated confidence (the probability of being within 2 m), "raw:calibrated"
 # knots fitted by scripts/calibrate_confidence.py on the default weights' replays of
 # validation worlds 301-302 (sunny, rainy, snowy, unmapped-lane queries against a sunny map;

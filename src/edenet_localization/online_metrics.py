@@ -34,14 +34,15 @@ from .atomic import atomic_open
 # equal); the printf formats are localize_bag's, so both writers produce the same text.
 COLUMNS = ("stamp", "status", "easting", "northing", "confidence", "stddev_m", "map_entry",
            "descriptor_distance", "truth_easting", "truth_northing", "error_m", "latency_ms",
-           "raw_confidence", "base_confidence", "match_distance_mean", "held_m", "match_gap_mean")
+           "raw_confidence", "base_confidence", "match_distance_mean", "held_m", "match_gap_mean",
+           "off_map")
 # Replays written before the confidence model's features were: read with those columns empty.
-OPTIONAL = ("base_confidence", "match_distance_mean", "held_m", "match_gap_mean")
+OPTIONAL = ("base_confidence", "match_distance_mean", "held_m", "match_gap_mean", "off_map")
 FORMATS = {"stamp": "%.6f", "status": "%s", "easting": "%.3f", "northing": "%.3f", "confidence": "%.4f",
            "stddev_m": "%.3f", "map_entry": "%d", "descriptor_distance": "%.4f", "truth_easting": "%.3f",
            "truth_northing": "%.3f", "error_m": "%.3f", "latency_ms": "%.4f", "raw_confidence": "%.4f",
            "base_confidence": "%.4f", "match_distance_mean": "%.4f", "held_m": "%.2f",
-           "match_gap_mean": "%.4f"}
+           "match_gap_mean": "%.4f", "off_map": "%.4f"}
 TRACKING = "TRACKING"  # statuses are compared upper-case (localize_bag writes them lower-case)
 CONFIDENT = 0.5
 FALSE_FIX_M = 5.0

@@ -41,6 +41,7 @@ FilterConfig readFilterConfig(ParamReader& p) {
   c.injection_weight = p.get("filter_injection_weight", c.injection_weight);
   c.cluster_radius_m = p.get("filter_cluster_radius_m", c.cluster_radius_m);
   c.confidence_radius_m = p.get("filter_confidence_radius_m", c.confidence_radius_m);
+  c.confidence_given_on_map = p.get("filter_confidence_given_on_map", c.confidence_given_on_map);
   const std::string knots = p.get("filter_confidence_calibration", std::string(kDefaultConfidenceCalibration));
   try {
     c.calibration = parseCalibration(knots);

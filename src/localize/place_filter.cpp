@@ -341,7 +341,10 @@ FilterEstimate PlaceFilter::estimate() const {
     if (d2 <= c2) near += particles_[j].weight;
   }
   e.stddev_m = std::sqrt(var / mw);
-  e.raw_confidence = std::min(1.0, near);
+  // near is a share of the whole posterior (the particles' and the off-map hypothesis's);
+  // given the map, a share of the particles' alone.
+  const double given = config_.confidence_given_on_map ? near / std::max(1e-12, 1.0 - null_weight_) : near;
+  e.raw_confidence = std::min(1.0, given);
   e.confidence = calibrate(config_.calibration, e.raw_confidence);
   e.off_map = null_weight_;
   const Particle& p = particles_[best];

@@ -51,10 +51,10 @@ ReplayStats replayBag(const edenet::LocalizerConfig& config, const std::string& 
     char line[512];
     const edenet::ConfidenceFeatures& f = out.confidence_features;
     std::snprintf(line, sizeof line,
-                  "%.6f,%s,%.3f,%.3f,%.4f,%.3f,%u,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.2f,%.4f\n", out.stamp,
+                  "%.6f,%s,%.3f,%.3f,%.4f,%.3f,%u,%.4f,%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.2f,%.4f,%.4f\n", out.stamp,
                   edenet::filterStatusName(e.status), e.easting, e.northing, e.confidence, e.stddev_m, e.entry,
                   out.descriptor_distance, have_truth ? truth.x : NAN, have_truth ? truth.y : NAN, error, p.push_ms,
-                  e.raw_confidence, f.base_confidence, f.match_mean, f.held_m, f.match_gap);
+                  e.raw_confidence, f.base_confidence, f.match_mean, f.held_m, f.match_gap, e.off_map);
     csv.stream() << line;
   };
   edenet::offline::SurveyVisitor visit;

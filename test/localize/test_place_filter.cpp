@@ -240,6 +240,38 @@ TEST(PlaceFilter, OffTheMapIsSeenAgainstTheGroundElsewhereWithoutAHandSetDistanc
   EXPECT_GT(noisy.off_map, 0.5);
 }
 
+TEST(PlaceFilter, TheConfidenceGivenTheMapLeavesTheOffMapShareOut) {
+  // A sensor noisier than the off-map distance was set for (the real grids' situation): on
+  // the mapped road the off-map hypothesis takes most of the posterior although the
+  // particles sit on the right place. Given the map, the raw confidence is their mass near
+  // the estimate as a share of the particles' mass; the filter itself is the same.
+  Scene scene;
+  FilterConfig plain;
+  plain.likelihood_sigma = 0.25;
+  plain.outlier_distance = 0.75;
+  plain.null_distance = 0.32;
+  plain.null_alternative_weight = 0.0;
+  plain.calibration.clear();  // the raw confidence published as it is
+  FilterConfig given = plain;
+  given.confidence_given_on_map = true;
+  const auto drive = [&](const FilterConfig& c) {
+    PlaceFilter f(*scene.track, c);
+    std::mt19937 rng(5);
+    FilterEstimate e;
+    for (int i = 0; i < 40; ++i) e = step(scene, f, 1.0, 300.0 + i, rng, 0.5);
+    return e;
+  };
+  const FilterEstimate a = drive(plain), b = drive(given);
+  EXPECT_LT(errorTo(scene, a, 339.0), 1.5);
+  EXPECT_EQ(a.easting, b.easting);  // the same particles, the same estimate
+  EXPECT_EQ(a.off_map, b.off_map);
+  ASSERT_GT(a.off_map, 0.5);
+  EXPECT_EQ(a.status, FilterStatus::kLost) << "confidence " << a.confidence;
+  EXPECT_NEAR(b.raw_confidence, std::min(1.0, a.raw_confidence / (1.0 - a.off_map)), 1e-9);
+  EXPECT_GT(b.raw_confidence, 0.6);
+  EXPECT_EQ(b.status, FilterStatus::kTracking) << "confidence " << b.confidence;
+}
+
 TEST(PlaceFilter, EvidenceTemperingSlowsConvergence) {
   // The same single window weighed as a full observation and as 1/20 of one: tempered,
   // the posterior stays broader (lower confidence) after one update.

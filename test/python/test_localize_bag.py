@@ -61,7 +61,8 @@ def test_a_sunny_revisit_localizes_within_a_metre(survey):
     rows = list(csv.DictReader(open(out)))
     assert list(rows[0]) == ["stamp", "status", "easting", "northing", "confidence", "stddev_m", "map_entry",
                              "descriptor_distance", "truth_easting", "truth_northing", "error_m", "latency_ms",
-                             "raw_confidence", "base_confidence", "match_distance_mean", "held_m", "match_gap_mean"]
+                             "raw_confidence", "base_confidence", "match_distance_mean", "held_m", "match_gap_mean",
+                             "off_map"]
     # 100 m driven, the first window full after 5 m: ~95 m of estimates at ~8 m/s, 126 Hz.
     assert 1000 < len(rows) < 1700
     tracking = [r for r in rows if r["status"] == "tracking"]
@@ -70,7 +71,7 @@ def test_a_sunny_revisit_localizes_within_a_metre(survey):
     assert len(tracking) >= 0.9 * len(rows)
     assert statistics.median(float(r["error_m"]) for r in tracking) < 1.0
     assert max(float(r["error_m"]) for r in rows[len(rows) // 2:]) < 3.0  # converged, stays
-    assert all(0.0 <= float(r["confidence"]) <= 1.0 for r in rows)
+    assert all(0.0 <= float(r["confidence"]) <= 1.0 and 0.0 <= float(r["off_map"]) <= 1.0 for r in rows)
     assert "tracking" in r.stdout  # the summary line
 
 

@@ -65,7 +65,7 @@ def test_csv_round_trip_keeps_the_columns_and_blanks(tmp_path):
     with open(path) as f:
         header, first = f.readline().strip(), f.readline().strip()
     assert header == ",".join(online_metrics.COLUMNS)
-    assert first == "1.250000,tracking,3.000,0.000,0.7500,0.500,7,0.2000,2.500,0.000,0.500,1.0000,,,,,"
+    assert first == "1.250000,tracking,3.000,0.000,0.7500,0.500,7,0.2000,2.500,0.000,0.500,1.0000,,,,,,"
     cols = online_metrics.read_csv(path)
     assert list(cols["status"]) == ["TRACKING", "LOST"]
     assert cols["error_m"][0] == 0.5 and math.isnan(cols["error_m"][1]) and math.isnan(cols["raw_confidence"][0])

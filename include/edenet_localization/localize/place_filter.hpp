@@ -63,6 +63,10 @@ struct FilterConfig {
   double injection_weight = 0.1;      ///< their weight, relative to the mean weight
   double cluster_radius_m = 3.0;      ///< particles this close form one place
   double confidence_radius_m = 2.0;   ///< confidence = posterior mass this close to the estimate
+  /// The raw confidence as a share of the particles' mass (the off-map hypothesis's share
+  /// left out): the confidence given that the vehicle is on the map. For a sensor whose
+  /// off-map weight absorbs much of the posterior on mapped ground (real grids).
+  bool confidence_given_on_map = false;
   /// Raw confidence -> calibrated (piecewise linear through (0, 0) and these knots,
   /// flat after the last; scripts/calibrate_confidence.py fits them). Empty: raw.
   std::vector<std::pair<double, double>> calibration = parseCalibration(kDefaultConfidenceCalibration);

@@ -20,7 +20,7 @@ namespace edenet::offline {
 constexpr char kReplayColumns[] =
     "stamp,status,easting,northing,confidence,stddev_m,map_entry,descriptor_distance,"
     "truth_easting,truth_northing,error_m,latency_ms,raw_confidence,"
-    "base_confidence,match_distance_mean,held_m,match_gap_mean";
+    "base_confidence,match_distance_mean,held_m,match_gap_mean,off_map";
 
 struct ReplayStats {
   SurveyRunStats input;  ///< sweeps, rejections and resets by reason

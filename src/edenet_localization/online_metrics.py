@@ -48,7 +48,7 @@ CONFIDENT = 0.5
 FALSE_FIX_M = 5.0
 CORRECT_M = 2.0
 JUMP_M = 20.0
-POSITION_VARIANCE_FLOOR_M2 = 0.01  # the published x/y variance: max(stddev_m^2, this)
+POSITION_VARIANCE_FLOOR_M2 = 0.01  # the published x/y variance: max(stddev_m^2, this) (localization_outputs.cpp)
 CHI2_2_P95 = -2.0 * math.log(0.05)  # 5.99: the 95 % quantile of chi^2(2)
 
 

@@ -15,6 +15,14 @@ namespace {
 
 constexpr double kUnobserved = 1e6;     // variance of what the GPR cannot see
 constexpr double kHeadingSigma = 0.1;   // rad: the map trajectory's heading at the entry
+// m^2: the published x/y variance is at least this, so that a cluster of particles on one map
+// entry does not claim centimetres (the evaluation's NEES uses the same floor:
+// online_metrics.POSITION_VARIANCE_FLOOR_M2).
+constexpr double kPositionVarianceFloor = 0.01;
+
+double positionVariance(const edenet::LocalizerOutput& out) {
+  return std::max(out.estimate.stddev_m * out.estimate.stddev_m, kPositionVarianceFloor);
+}
 
 double yawOf(const edenet::LocalizerOutput& out) { return out.estimate.heading_valid ? out.estimate.heading : 0.0; }
 
@@ -73,7 +81,7 @@ geometry_msgs::PoseWithCovarianceStampedPtr toPoseMsg(const edenet::LocalizerOut
   m->header.stamp.fromSec(out.stamp);
   m->header.frame_id = frame;
   tf2::toMsg(planar(out.estimate.easting, out.estimate.northing, yawOf(out)), m->pose.pose);
-  const double var = std::max(out.estimate.stddev_m * out.estimate.stddev_m, 0.01);
+  const double var = positionVariance(out);
   m->pose.covariance[0] = m->pose.covariance[7] = var;               // x, y
   m->pose.covariance[14] = m->pose.covariance[21] = m->pose.covariance[28] = kUnobserved;  // z, roll, pitch
   m->pose.covariance[35] = out.estimate.heading_valid ? kHeadingSigma * kHeadingSigma : kUnobserved;
@@ -97,7 +105,7 @@ sensor_msgs::NavSatFixPtr toNavSatFix(const edenet::LocalizerOutput& out, int ut
   m->status.service = sensor_msgs::NavSatStatus::SERVICE_GPS;  // closest category: a global fix
   m->status.status = out.estimate.status == edenet::FilterStatus::kTracking ? sensor_msgs::NavSatStatus::STATUS_FIX
                                                                              : sensor_msgs::NavSatStatus::STATUS_NO_FIX;
-  const double var = std::max(out.estimate.stddev_m * out.estimate.stddev_m, 0.01);
+  const double var = positionVariance(out);
   m->position_covariance[0] = m->position_covariance[4] = var;
   m->position_covariance[8] = kUnobserved;
   m->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_DIAGONAL_KNOWN;

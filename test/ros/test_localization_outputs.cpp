@@ -50,6 +50,19 @@ TEST(LocalizationOutputs, PoseCarriesTheSpreadAsXYVarianceAndLeavesWhatIsUnseenO
   EXPECT_NEAR(tf2::getYaw(unknown->pose.pose.orientation), 0.0, 1e-12);
 }
 
+TEST(LocalizationOutputs, ATightClusterStillPublishesATenthOfAMetre) {
+  // Particles gathered on one map entry spread over centimetres; the published x/y variance
+  // is at least 0.01 m^2 on both messages (the evaluation's NEES uses the same floor).
+  LocalizerOutput tight = estimate(FilterStatus::kTracking, true);
+  tight.estimate.stddev_m = 0.03;
+  const auto pose = edenet::node::toPoseMsg(tight, "utm");
+  EXPECT_NEAR(pose->pose.covariance[0], 0.01, 1e-12);
+  EXPECT_NEAR(pose->pose.covariance[7], 0.01, 1e-12);
+  const auto fix = edenet::node::toNavSatFix(tight, 19, true, "gps");
+  EXPECT_NEAR(fix->position_covariance[0], 0.01, 1e-12);
+  EXPECT_NEAR(fix->position_covariance[4], 0.01, 1e-12);
+}
+
 TEST(LocalizationOutputs, NavSatFixIsTheSamePlaceWithItsStatusAndCovariance) {
   for (const FilterStatus s : {FilterStatus::kTracking, FilterStatus::kRelocalizing}) {
     const auto fix = edenet::node::toNavSatFix(estimate(s, true), 19, true, "base_link");

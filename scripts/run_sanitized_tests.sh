@@ -18,4 +18,8 @@ export EDENET_LAUNCH_PREFIX="env LD_PRELOAD=$ASAN_LIB:$UBSAN_LIB ASAN_OPTIONS=de
 # sanitized: 67 Hz): the replay rostests play their bags at 0.4x so it keeps up and every
 # bound holds as set (the rate bounds scale with the speed).
 export EDENET_REPLAY_RATE=0.4
+# The rates replay measures that throughput: at 0.4x (50 Hz expected, 42.8 at least) the
+# instrumented node kept 40.9 Hz on 24 Dec 2026; at 0.3x (38 Hz, 32.1 at least) it has a
+# quarter in hand.
+export EDENET_RATES_REPLAY_RATE=0.3
 exec "$ROOT/scripts/run_tests.sh" "$@"

@@ -16,6 +16,9 @@ depth_bins: 64               # D': bins the crop is averaged into (model input h
 gain_linear_per_ns: 0.1      # g(t) = (1 + a t) * 10^(b t / 20): spreading ...
 gain_exp_db_per_ns: 0.3      # ... and attenuation compensation
 gain_max: 100.0              # cap on g(t), >= 1
+agc_window_ns: 0.0           # automatic gain control: each bin scaled by its trace's RMS over the RMS
+                             #   within this window around it (ns); 0 = off
+agc_max_gain: 10.0           # cap on that scale: a noise floor stays below the echoes, >= 1
 background_window: 0         # causal mean-trace removal: each column minus the mean of the
                              #   last N columns (N x window_spacing_m metres in distance mode); 0 = off
 normalization: zscore        # per-window: none | zscore

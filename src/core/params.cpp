@@ -110,6 +110,8 @@ PreprocessConfig readPreprocessConfig(ParamReader& p) {
   c.gain_linear_per_ns = p.get("gain_linear_per_ns", c.gain_linear_per_ns);
   c.gain_exp_db_per_ns = p.get("gain_exp_db_per_ns", c.gain_exp_db_per_ns);
   c.gain_max = p.get("gain_max", c.gain_max);
+  c.agc_window_ns = p.get("agc_window_ns", c.agc_window_ns);
+  c.agc_max_gain = p.get("agc_max_gain", c.agc_max_gain);
   c.background_window = p.get("background_window", c.background_window);
   const std::string norm = p.get("normalization", normalizationName(c.normalization));
   if (!parseNormalization(norm, &c.normalization)) {

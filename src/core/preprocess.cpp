@@ -76,6 +76,10 @@ std::string PreprocessConfig::validate() const {
     return bad("gain_exp_db_per_ns", gain_exp_db_per_ns, "must be in [0, 10]");
   if (!finite(gain_max) || gain_max < 1 || gain_max > 1e6)
     return bad("gain_max", gain_max, "must be in [1, 1e6]");
+  if (!finite(agc_window_ns) || agc_window_ns < 0 || agc_window_ns > 1e4)
+    return bad("agc_window_ns", agc_window_ns, "must be in [0, 1e4] (0 disables the AGC)");
+  if (!finite(agc_max_gain) || agc_max_gain < 1 || agc_max_gain > 1e6)
+    return bad("agc_max_gain", agc_max_gain, "must be in [1, 1e6]");
   if (background_window < 0 || background_window > 100000)
     return bad("background_window", background_window, "must be in [0, 100000] columns (0 disables it)");
   return "";
@@ -89,8 +93,10 @@ std::string PreprocessConfig::canonical() const {
     << ";first_break_offset_ns=" << first_break_offset_ns << ";crop_start_ns=" << crop_start_ns
     << ";crop_end_ns=" << crop_end_ns << ";depth_bins=" << depth_bins
     << ";gain_linear_per_ns=" << gain_linear_per_ns << ";gain_exp_db_per_ns=" << gain_exp_db_per_ns
-    << ";gain_max=" << gain_max << ";background_window=" << background_window
-    << ";normalization=" << normalizationName(normalization);
+    << ";gain_max=" << gain_max;
+  // Only when on: maps and weights made before the AGC existed keep their fingerprints.
+  if (agc_window_ns > 0) s << ";agc_window_ns=" << agc_window_ns << ";agc_max_gain=" << agc_max_gain;
+  s << ";background_window=" << background_window << ";normalization=" << normalizationName(normalization);
   return s.str();
 }
 
@@ -103,6 +109,25 @@ Preprocessor::Preprocessor(const PreprocessConfig& config) : config_(config) {
   gain_table_.resize(config_.depth_bins);
   for (int j = 0; j < config_.depth_bins; ++j) {
     gain_table_[j] = static_cast<float>(gainAt(config_.crop_start_ns + (j + 0.5) * width));
+  }
+  if (config_.agc_window_ns > 0) {
+    agc_half_bins_ = static_cast<int>(std::lround(config_.agc_window_ns / width / 2.0));
+    agc_prefix_.resize(config_.depth_bins + 1);
+  }
+}
+
+void Preprocessor::applyAgc(float* bins) {
+  const int n = config_.depth_bins;
+  agc_prefix_[0] = 0.0;
+  for (int j = 0; j < n; ++j) agc_prefix_[j + 1] = agc_prefix_[j] + static_cast<double>(bins[j]) * bins[j];
+  const double rms = std::sqrt(agc_prefix_[n] / n);
+  if (rms == 0.0) return;
+  const double floor = rms / config_.agc_max_gain;
+  for (int j = 0; j < n; ++j) {
+    const int lo = std::max(0, j - agc_half_bins_);
+    const int hi = std::min(n, j + agc_half_bins_ + 1);
+    const double envelope = std::sqrt(std::max(0.0, agc_prefix_[hi] - agc_prefix_[lo]) / (hi - lo));
+    bins[j] = static_cast<float>(bins[j] * rms / std::max(envelope, floor));
   }
 }
 
@@ -188,8 +213,9 @@ void Preprocessor::apply(const Sweep& sweep, float* out, std::vector<double>* ti
   }
 
   for (int c = 0; c < C; ++c) {
-    resampleTrace(traces_.data() + static_cast<size_t>(c) * D, D, dt, picks_[c],
-                  out + static_cast<size_t>(c) * config_.depth_bins);
+    float* bins = out + static_cast<size_t>(c) * config_.depth_bins;
+    resampleTrace(traces_.data() + static_cast<size_t>(c) * D, D, dt, picks_[c], bins);
+    if (agc_half_bins_ >= 0) applyAgc(bins);
   }
   if (time_zero_ns) *time_zero_ns = picks_;
 }

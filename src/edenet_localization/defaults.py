@@ -16,7 +16,8 @@ except ImportError:  # no ROS: only a source checkout can be found
 PREPROCESS_KEYS = ("remove_dc", "dewow_window_ns", "time_zero_mode", "time_zero_ns",
                    "first_break_threshold", "first_break_offset_ns", "crop_start_ns",
                    "crop_end_ns", "depth_bins", "gain_linear_per_ns", "gain_exp_db_per_ns",
-                   "gain_max", "background_window", "normalization")
+                   "gain_max", "agc_window_ns", "agc_max_gain", "background_window",
+                   "normalization")
 # The rolling window's keys (ScanPipelineConfig).
 WINDOW_KEYS = ("window_length", "window_spacing_m", "window_sweep_stride", "window_max_gap_s",
                "window_max_distance_jump_m")

@@ -110,7 +110,7 @@ PreprocessConfig parsePreprocess(const std::string& path, const Json& p) {
   static const std::set<std::string> kKeys = {
       "remove_dc", "dewow_window_ns", "time_zero_mode", "time_zero_ns", "first_break_threshold",
       "first_break_offset_ns", "crop_start_ns", "crop_end_ns", "depth_bins",
-      "gain_linear_per_ns", "gain_exp_db_per_ns", "gain_max", "background_window",
+      "gain_linear_per_ns", "gain_exp_db_per_ns", "gain_max", "agc_window_ns", "agc_max_gain", "background_window",
       "normalization"};
   rejectUnknown(path, p, "preprocess", kKeys);
   auto num = [&](const char* k) { return numOf(path, member(path, p, "preprocess", k), k); };
@@ -126,8 +126,12 @@ PreprocessConfig parsePreprocess(const std::string& path, const Json& p) {
   c.gain_linear_per_ns = num("gain_linear_per_ns");
   c.gain_exp_db_per_ns = num("gain_exp_db_per_ns");
   c.gain_max = num("gain_max");
-  // Files written before background removal existed lack the key: they were trained
+  // Files written before background removal (the AGC) existed lack the key: they were trained
   // without it, which is what PreprocessConfig's default (off) says.
+  const auto agc = p.find("agc_window_ns");
+  if (agc != p.end()) c.agc_window_ns = numOf(path, *agc, "agc_window_ns");
+  const auto agc_cap = p.find("agc_max_gain");
+  if (agc_cap != p.end()) c.agc_max_gain = numOf(path, *agc_cap, "agc_max_gain");
   const auto bg = p.find("background_window");
   if (bg != p.end()) c.background_window = intOf(path, *bg, "background_window");
   const std::string tz = strOf(path, member(path, p, "preprocess", "time_zero_mode"), "time_zero_mode");

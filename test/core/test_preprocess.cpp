@@ -1,6 +1,7 @@
 // Each preprocessing step on hand-made sweeps whose answers are known.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -325,4 +326,63 @@ TEST(PreprocessConfig, BackgroundWindowIsValidatedAndInTheCanonicalText) {
   EXPECT_NE(b.canonical().find(";background_window=20;"), std::string::npos);
   b.background_window = -1;
   EXPECT_NE(b.validate().find("background_window = -1"), std::string::npos);
+}
+
+// --- Automatic gain control ------------------------------------------------------------
+
+// A trace whose amplitude falls by 10x halfway down comes out level: each bin over the RMS
+// of its own window, times the trace's RMS; the cap holds a quiet part below the loud one.
+TEST(Preprocess, AgcLevelsAStepInAmplitudeUpToItsCap) {
+  // One bin per ns, time zero at dt / 2: bin j is exactly samples 10 j + 1 .. 10 j + 10.
+  PreprocessConfig c = plain(8, 8.0, 0.05);
+  c.agc_window_ns = 0.8;  // half window 0.4 bins -> 0: the bin itself
+  c.agc_max_gain = 1e6;
+  // Alternating +-A per bin: A = 10 in bins 0-3, 1 in bins 4-7.
+  const edenet::Sweep s = makeSweep(1, 81, 0.1, 0.0, [](int, int d) {
+    const int bin = std::max(d - 1, 0) / 10;
+    return (bin % 2 ? -1.0f : 1.0f) * (bin < 4 ? 10.0f : 1.0f);
+  });
+  const double rms = std::sqrt((4 * 100.0 + 4 * 1.0) / 8.0);
+  std::vector<float> out = run(c, s);
+  for (int j = 0; j < 8; ++j) EXPECT_NEAR(out[j], (j % 2 ? -1.0 : 1.0) * rms, 1e-3 * rms) << j;
+
+  c.agc_max_gain = 2.0;  // the quiet half's envelope (1) is below rms / 2: floored there
+  out = run(c, s);
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(std::fabs(out[j]), rms, 1e-3 * rms) << j;
+  for (int j = 4; j < 8; ++j) EXPECT_NEAR(std::fabs(out[j]), 2.0, 1e-3) << j;
+}
+
+// Off by default, zeros stay zeros (a silent trace, the time past the record's end), and the
+// window averages the envelope: a 3-bin window over 10 / 1 / 10 gives the middle bin its
+// window's RMS, sqrt(67).
+TEST(Preprocess, AgcIsOffByDefaultKeepsZerosAndAveragesOverItsWindow) {
+  EXPECT_EQ(PreprocessConfig().agc_window_ns, 0.0);
+  PreprocessConfig c = plain(3, 3.0, 0.05);
+  c.agc_window_ns = 3.0;  // half window 1.5 bins -> 2 (round half away): every bin sees all 3
+  c.agc_max_gain = 1e6;
+  const edenet::Sweep silent = makeSweep(2, 30, 0.1, 0.0, [](int, int) { return 0.0f; });
+  for (float v : run(c, silent)) EXPECT_EQ(v, 0.0f);
+  c.agc_window_ns = 2.0;  // half window 1 bin
+  const edenet::Sweep s =
+      makeSweep(1, 31, 0.1, 0.0, [](int, int d) { return std::max(d - 1, 0) / 10 == 1 ? 1.0f : 10.0f; });
+  const std::vector<float> out = run(c, s);
+  const double rms = std::sqrt(201.0 / 3.0);
+  EXPECT_NEAR(out[1], 1.0 * rms / std::sqrt(201.0 / 3.0), 1e-4);
+  EXPECT_NEAR(out[0], 10.0 * rms / std::sqrt(101.0 / 2.0), 1e-3);
+  EXPECT_NEAR(out[2], 10.0 * rms / std::sqrt(101.0 / 2.0), 1e-3);
+}
+
+TEST(PreprocessConfig, AgcIsValidatedAndNamedInTheCanonicalTextOnlyWhenOn) {
+  PreprocessConfig a, b;
+  EXPECT_EQ(a.canonical().find("agc"), std::string::npos);  // old maps' fingerprints hold
+  b.agc_max_gain = 3.0;                                      // moot while the AGC is off
+  EXPECT_EQ(a.canonical(), b.canonical());
+  b.agc_window_ns = 20.0;
+  EXPECT_NE(b.canonical().find(";agc_window_ns=20;agc_max_gain=3;"), std::string::npos);
+  b.agc_window_ns = -1.0;
+  EXPECT_NE(b.validate().find("agc_window_ns = -1"), std::string::npos);
+  b.agc_window_ns = 20.0;
+  b.agc_max_gain = 0.5;
+  EXPECT_NE(b.validate().find("agc_max_gain = 0.5"), std::string::npos);
+  EXPECT_THROW({ Preprocessor p(b); }, std::invalid_argument);
 }

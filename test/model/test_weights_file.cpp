@@ -53,6 +53,27 @@ TEST(WeightsFile, ValidFileParses) {
             edenet::toHex(edenet::sha256(bytes.data(), bytes.size() - 32)));
 }
 
+// Files from before the AGC (and background removal) lack their keys and read as trained
+// without them; a file that has them carries them into its canonical preprocessing (what the
+// engine compares a request with); a bad value is named.
+TEST(WeightsFile, LaterPreprocessingKeysReadAsOffWhenAbsentAndAsWrittenWhenPresent) {
+  const auto a = fileArch();
+  const auto tensors = edenet::random_weights::randomTensors(a, 1);
+  const edenet::WeightsFile old = edenet::parseWeightsFile(kName, edenet::random_weights::encodeWeights(a, tensors));
+  EXPECT_EQ(old.preprocess.agc_window_ns, 0.0);
+  EXPECT_EQ(old.preprocess.background_window, 0);
+  EXPECT_EQ(old.preprocess.canonical(), edenet::PreprocessConfig{}.canonical());
+  const edenet::WeightsFile agc = edenet::parseWeightsFile(
+      kName, edenet::random_weights::encodeWeights(a, tensors, 1, "zscore",
+                                                   "\"agc_window_ns\": 20.0, \"agc_max_gain\": 3.0, "));
+  EXPECT_EQ(agc.preprocess.agc_window_ns, 20.0);
+  EXPECT_EQ(agc.preprocess.agc_max_gain, 3.0);
+  EXPECT_TRUE(contains(agc.preprocess.canonical(), ";agc_window_ns=20;agc_max_gain=3;"));
+  const std::string e = errorOf(edenet::random_weights::encodeWeights(a, tensors, 1, "zscore",
+                                                                      "\"agc_window_ns\": 20.0, \"agc_max_gain\": 0.5, "));
+  EXPECT_TRUE(contains(e, kName) && contains(e, "agc_max_gain = 0.5")) << e;
+}
+
 TEST(WeightsFile, TruncatedAnywhereIsRefused) {
   const auto bytes = edenet::random_weights::randomWeightsBytes(fileArch(), 2);
   int checked = 0;

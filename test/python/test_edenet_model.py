@@ -147,6 +147,21 @@ def test_weights_file_round_trip(tmp_path):
     assert not [f for f in os.listdir(tmp_path) if ".tmp" in f]  # atomic write left nothing
 
 
+def test_weights_file_carries_the_agc_and_reads_it_as_off_where_absent(tmp_path):
+    """An export's canonical text names the AGC only when it is on: weights written from one
+    without it say it was off; weights trained with it carry window and cap."""
+    m = model_for(filter="gabor")
+    pre = preprocess_defaults()
+    without = {k: v for k, v in pre.items() if k not in ("agc_window_ns", "agc_max_gain")}
+    write_weights(str(tmp_path / "old.edenet"), m, without)
+    _, header = load_model(str(tmp_path / "old.edenet"))
+    assert header["preprocess"]["agc_window_ns"] == 0.0
+    assert header["preprocess"]["agc_max_gain"] == pre["agc_max_gain"]
+    write_weights(str(tmp_path / "agc.edenet"), m, dict(pre, agc_window_ns=20.0, agc_max_gain=3.0))
+    _, header = load_model(str(tmp_path / "agc.edenet"))
+    assert (header["preprocess"]["agc_window_ns"], header["preprocess"]["agc_max_gain"]) == (20.0, 3.0)
+
+
 def test_weights_file_rejections(tmp_path):
     m = model_for(descriptor_dim=8)
     path = str(tmp_path / "w.edenet")

@@ -55,7 +55,11 @@ sites:
     # ns of its 110 ns (0.88); dewow off 0.70, gain off 0.55, background 6 m 0.75. Longer
     # windows at 0.05 m then (background 150 columns): 4 / 5 / 6 m 0.94 / 0.97 / 0.98 (3 m
     # background: 0.92 / 0.96 / 0.96); 5 m, the engine's 100-column window.
-    sets: [window_spacing_m=0.05, window_length=100, gain_max=100, background_window=150, crop_end_ns=60]
+    sets: [window_spacing_m=0.05, window_length=100, gain_max=100, background_window=150, crop_end_ns=60,
+           agc_window_ns=50, agc_max_gain=10]
+    # The automatic gain control (chosen on the train lines, NCC / DEC R@1 at 0.5 m): these
+    # settings without it 0.97 / 0.94, with a 20 / 50 ns window (gain at most 10x) 0.99 / 0.96
+    # and 0.99 / 0.97 (docs/evaluation.md, "Automatic gain control").
   flagogna:
     title: RGPR flagogna (pulseEKKO 100 MHz, 0.25 m lines, 0.25 m step, 3 days)
     file: emanuelhuber_RGPR_develop/flagogna_raw/XLINE{line:03d}.DT1
@@ -76,14 +80,24 @@ sites:
     test: [60, 103]
     import: import_gpr --out {out} {input} --positions {positions} --odometry-from-positions --trace-rate 10
     map_stride_m: 0.5
-    # 8 m windows: NCC R@1 (0.5 m) on the train lines 0.81 / 0.84 / 0.86 with 3 / 5 / 8 m
-    sets: [window_spacing_m=0.25, window_length=32]
+    # 8 m windows: NCC R@1 (0.5 m) on the train lines 0.81 / 0.84 / 0.86 with 3 / 5 / 8 m.
+    # The automatic gain control over the overlay's capped gain (train lines, NCC / DEC R@1,
+    # DEC across days): off 0.86 / 0.88 / 0.47; 20 ns window, at most 10x 0.91 / 0.90 / 0.64;
+    # 30 ns 0.91 / 0.91 / 0.68; 50 ns 0.91 / 0.92 / 0.71 (this); 50 ns at most 30x 0.91 / 0.92 /
+    # 0.69 (docs/evaluation.md, "Automatic gain control"). GPR-O loses with it (NCC 0.98 ->
+    # 0.11-0.63 for every window and cap tried) and keeps the overlay's input.
+    sets: [window_spacing_m=0.25, window_length=32, agc_window_ns=50, agc_max_gain=10]
     # Cross-day column: each test line with a neighbour (k +- 1) recorded on another day
     # (the date is line 3 of the .HD), against a map of only the test lines of other days.
     cross_day: true
 
 # Rows. config real: config/localizer.yaml + real_overlay + the site's sets; shipped: the
 # weights' own preprocessing and window (config/localizer.yaml, their window_spacing_m).
+# Weights trained on the overlay's input get it on every site: a site's own preprocessing
+# (GPR_SEAL's gain and background, the AGC) is for the other rows.
+overlay_input: &overlay_input
+  gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0, agc_window_ns=0]
+  flagogna: [agc_window_ns=0]
 methods:
   - {label: ncc, config: real}
   # the same NCC with the reference's windows (2 m GPR-O, 5 m flagogna), to set beside it
@@ -95,16 +109,15 @@ methods:
   - {label: edenet_cmu, weights: config/weights/edenet_cmu_v1.edenet, config: shipped}
   # EDENet trained on the train lines of the sites (docs/edenet.md, "Real grids"; kept with
   # its checkpoint in training/, not shipped); skipped while absent.
-  # (its preprocessing is the overlay's: a site's own preprocessing is for the other rows)
   - {label: edenet_real, weights: training/edenet_real_v1/edenet_real_v1.edenet, config: real,
      sets: [window_spacing_m=0.05, window_length=100],
-     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+     site_sets: *overlay_input}
   # The same fine-tuned further with GPR_SEAL's train lines 1-20 added and polarity flips
   # (docs/edenet.md, "Real grids"): the shipped real-ground weights
   # (config/weights/edenet_real_v1.edenet is this file), and the localizer's row (online).
   - {label: edenet_real_v2, weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real, online: true,
      sets: [window_spacing_m=0.05, window_length=100],
-     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+     site_sets: *overlay_input}
   # Leave-one-site-out: a user with a new site has no training lines from it. Each site's
   # column comes from weights fine-tuned (from the cmu weights) on the train lines of the
   # two other sites only, validated on their validation lines (docs/edenet.md, "Real
@@ -114,7 +127,7 @@ methods:
                gpr-seal: training/edenet_real_loso/edenet_real_without_gpr-seal.edenet,
                flagogna: training/edenet_real_loso/edenet_real_without_flagogna.edenet},
      sets: [window_spacing_m=0.05, window_length=100],
-     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+     site_sets: *overlay_input}
   # The real-ground weights' shortlist (their 10 best) ordered again by DEC's similarity
   # (evaluation.methods.rerank; evaluate.py's LABEL+dec). Evaluation only: the localizer
   # does not re-rank yet. DEC rather than NCC was chosen on the train lines with the
@@ -123,13 +136,13 @@ methods:
   - {label: edenet_real_v2_dec, method: edenet_real_v2_dec+dec,
      weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real,
      sets: [window_spacing_m=0.05, window_length=100],
-     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+     site_sets: *overlay_input}
   - {label: edenet_loso_dec, method: edenet_loso_dec+dec, config: real,
      weights: {gpr-o: training/edenet_real_loso/edenet_real_without_gpr-o.edenet,
                gpr-seal: training/edenet_real_loso/edenet_real_without_gpr-seal.edenet,
                flagogna: training/edenet_real_loso/edenet_real_without_flagogna.edenet},
      sets: [window_spacing_m=0.05, window_length=100],
-     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+     site_sets: *overlay_input}
   # The real-ground weights' descriptor and DEC's fused into one (evaluation.methods.fused:
   # similarity 0.2 EDENet + 0.8 DEC, one search). The weight was chosen on the train lines with
   # weights that never saw them (the leave-one-site-out ones, and weights trained without
@@ -142,10 +155,20 @@ methods:
      weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real,
      online: true, overlays: [config/localizer_real_fused.yaml],
      sets: [window_spacing_m=0.05, window_length=100],
-     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+     site_sets: *overlay_input}
   - {label: edenet_loso_fused, method: "edenet_loso_fused*dec0.8", config: real,
      weights: {gpr-o: training/edenet_real_loso/edenet_real_without_gpr-o.edenet,
                gpr-seal: training/edenet_real_loso/edenet_real_without_gpr-seal.edenet,
                flagogna: training/edenet_real_loso/edenet_real_without_flagogna.edenet},
      sets: [window_spacing_m=0.05, window_length=100],
+     site_sets: *overlay_input}
+  # The real-ground weights fine-tuned on the overlay's input with the automatic gain control
+  # (20 ns, at most 10x) on every site (docs/edenet.md, "Real grids with the automatic gain
+  # control"; training/edenet_real_agc/, not shipped): alone and fused with DEC as above.
+  - {label: edenet_real_agc, weights: training/edenet_real_agc/edenet_real_agc.edenet, config: real,
+     sets: [window_spacing_m=0.05, window_length=100, agc_window_ns=20, agc_max_gain=10],
+     site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+  - {label: edenet_real_agc_fused, method: "edenet_real_agc_fused*dec0.8",
+     weights: training/edenet_real_agc/edenet_real_agc.edenet, config: real,
+     sets: [window_spacing_m=0.05, window_length=100, agc_window_ns=20, agc_max_gain=10],
      site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}

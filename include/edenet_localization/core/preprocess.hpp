@@ -28,6 +28,13 @@
 //                       multiplied by g(t) = (1 + a t) * 10^(b t / 20), capped at
 //                       gain_max, with t the bin-centre time after time zero, a =
 //                       gain_linear_per_ns and b = gain_exp_db_per_ns.
+//  5b. AGC           - automatic gain control (GPRPy agcGain, RGPR gain "agc"): each bin
+//                       times the trace's RMS over the RMS of the trace in a centred
+//                       window of `agc_window_ns` around it, at most `agc_max_gain`. A
+//                       fixed depth gain suits one antenna and soil (100x lifts a 300 MHz
+//                       beach line and buries a 100 MHz one in noise); the envelope's own
+//                       level adapts to either, and the cap keeps a noise floor from being
+//                       lifted to the echoes' level. 0 = off.
 //  6. Background      - the "mean trace": what every trace of a line holds whatever the
 //     removal           ground below is (antenna ringing, the direct air/ground wave,
 //                       reflections off the vehicle, horizontal layers), usually far
@@ -49,7 +56,7 @@
 //                       whole C x D' x L window removes the overall amplitude change that
 //                       soil moisture and antenna height cause.
 //
-// Steps 1-5 are per sweep (Preprocessor); step 6 needs the columns before it
+// Steps 1-5b are per sweep (Preprocessor); step 6 needs the columns before it
 // (BackgroundRemover, run by ScanPipeline on each column it adds); step 7 is the window's.
 #pragma once
 
@@ -84,6 +91,8 @@ struct PreprocessConfig {
   double gain_linear_per_ns = 0.1;      ///< a >= 0
   double gain_exp_db_per_ns = 0.3;      ///< b >= 0
   double gain_max = 100.0;              ///< >= 1
+  double agc_window_ns = 0.0;           ///< AGC envelope window; 0 = off
+  double agc_max_gain = 10.0;           ///< AGC: cap on the gain over the trace's level, >= 1
   int background_window = 0;            ///< columns in the causal mean trace; 0 = off
   Normalization normalization = Normalization::kZScore;
 
@@ -117,6 +126,10 @@ class Preprocessor {
   double pickFirstBreak(const float* trace, int samples, double dt_ns) const;
   void resampleTrace(const float* trace, int samples, double dt_ns, double t0_ns,
                      float* out) const;
+  void applyAgc(float* bins);
+
+  int agc_half_bins_ = -1;         // AGC half window in output bins; -1 = off
+  std::vector<double> agc_prefix_; // scratch: prefix sums of squares for the AGC
 
   PreprocessConfig config_;
   std::vector<float> gain_table_;  // per output bin

@@ -69,11 +69,13 @@ inline std::string archJson(const edenet::EdenetArch& a) {
   return s.str();
 }
 
-inline std::string preprocessJson(int depth_bins, const std::string& normalization = "zscore") {
+/// `extra`: more "key": value pairs, each followed by ", " (keys written after format 1 began).
+inline std::string preprocessJson(int depth_bins, const std::string& normalization = "zscore",
+                                  const std::string& extra = "") {
   return "{\"remove_dc\": true, \"dewow_window_ns\": 5.0, \"time_zero_mode\": \"first_break_common\", "
          "\"time_zero_ns\": 0.0, \"first_break_threshold\": 0.5, \"first_break_offset_ns\": 1.0, "
          "\"crop_start_ns\": 0.0, \"crop_end_ns\": 32.0, \"depth_bins\": " + std::to_string(depth_bins) +
-         ", \"gain_linear_per_ns\": 0.1, \"gain_exp_db_per_ns\": 0.3, \"gain_max\": 100.0, "
+         ", \"gain_linear_per_ns\": 0.1, \"gain_exp_db_per_ns\": 0.3, \"gain_max\": 100.0, " + extra +
          "\"normalization\": \"" + normalization + "\"}";
 }
 
@@ -84,11 +86,12 @@ inline void putU32(std::vector<std::uint8_t>& b, std::uint32_t v) {
 /// Encodes a file: magic, version, header length, JSON header, float32 LE data, SHA-256.
 inline std::vector<std::uint8_t> encodeWeights(const edenet::EdenetArch& a, const NamedTensors& tensors,
                                                std::uint32_t version = 1,
-                                               const std::string& normalization = "zscore") {
+                                               const std::string& normalization = "zscore",
+                                               const std::string& extra_preprocess = "") {
   std::ostringstream h;
   h << "{\"format\": \"edenet-weights\", \"version\": " << version << ", \"arch\": " << archJson(a)
     << ", \"input_shape\": [" << a.channels << ", " << a.depth_bins << ", " << a.length
-    << "], \"preprocess\": " << preprocessJson(a.depth_bins, normalization) << ", \"tensors\": [";
+    << "], \"preprocess\": " << preprocessJson(a.depth_bins, normalization, extra_preprocess) << ", \"tensors\": [";
   for (std::size_t i = 0; i < tensors.size(); ++i) {
     h << (i ? ", " : "") << "{\"name\": \"" << tensors[i].first << "\", \"shape\": [";
     for (std::size_t j = 0; j < tensors[i].second.shape.size(); ++j) h << (j ? ", " : "") << tensors[i].second.shape[j];

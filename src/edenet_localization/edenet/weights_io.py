@@ -4,9 +4,9 @@
   8..11        u32 LE format version (1)
   12..15       u32 LE header length H
   16..16+H     UTF-8 JSON header: arch (EdenetConfig keys), input_shape [C, D', L],
-               preprocess (config/localizer.yaml preprocessing keys; background_window may
-               be absent in files written before it existed: they were trained without
-               background removal, so it reads as 0), tensors [{name, shape}]
+               preprocess (config/localizer.yaml preprocessing keys; background_window and
+               agc_window_ns may be absent in files written before they existed: they were
+               trained without the step, so they read as 0), tensors [{name, shape}]
   ...          the tensors' float32 LE data, concatenated in header order
   last 32      SHA-256 over every byte before it (the fingerprint)
 """
@@ -19,7 +19,7 @@ from typing import Dict, Tuple
 import numpy as np
 import torch
 
-from edenet_localization.defaults import PREPROCESS_KEYS
+from edenet_localization.defaults import PREPROCESS_KEYS, preprocess_defaults
 from .config import EdenetConfig
 from .model import EDENet
 from ..atomic import atomic_open
@@ -27,10 +27,20 @@ from ..atomic import atomic_open
 MAGIC = b"EDENETWT"
 VERSION = 1
 # Added after format version 1 files were first written; absent = the step did not exist.
-LATER_KEYS = {"background_window": 0}
+LATER_KEYS = {"background_window": 0, "agc_window_ns": 0.0}
+
+
+def _with_later_keys(pre: dict) -> dict:
+    """`pre` with the steps it predates switched off (the AGC's cap, moot then, as shipped)."""
+    out = {**LATER_KEYS, **pre}
+    if "agc_max_gain" not in out:
+        out["agc_max_gain"] = preprocess_defaults()["agc_max_gain"]
+    return out
 
 
 def _check_preprocess(pre: dict, cfg: EdenetConfig) -> dict:
+    # An export's canonical text names the AGC only when it is on (old fingerprints hold).
+    pre = _with_later_keys(pre)
     missing = [k for k in PREPROCESS_KEYS if k not in pre]
     extra = [k for k in pre if k not in PREPROCESS_KEYS]
     if missing or extra:
@@ -81,8 +91,8 @@ def read_weights(path: str) -> Tuple[dict, Dict[str, torch.Tensor]]:
     if 16 + hlen + 32 > len(data):
         fail(f"truncated: header length {hlen} runs past the end of the file")
     header = json.loads(data[16:16 + hlen].decode("utf-8"))
-    for k, v in LATER_KEYS.items():
-        header.get("preprocess", {}).setdefault(k, v)
+    if isinstance(header.get("preprocess"), dict):
+        header["preprocess"] = _with_later_keys(header["preprocess"])
     counts = [int(np.prod(t["shape"])) for t in header["tensors"]]
     expected = 16 + hlen + 4 * sum(counts) + 32
     if len(data) != expected:

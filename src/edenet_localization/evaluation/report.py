@@ -27,6 +27,8 @@ LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)",
           "edenet_loso_dec": "leave-one-site-out EDENet's 10 best re-ranked by DEC (evaluation only)",
           "edenet_real_v2_fused": "the real-lines EDENet fused with DEC, DEC weight 0.8 (config/localizer_real_fused.yaml)",
           "edenet_loso_fused": "leave-one-site-out EDENet fused with DEC, DEC weight 0.8",
+          "edenet_real_agc": "the real-lines EDENet fine-tuned with the AGC on every site (20 ns, at most 10x)",
+          "edenet_real_agc_fused": "the same fused with DEC, DEC weight 0.8 (evaluation only)",
           "edenet_one_window*dec0.4": "the default weights' descriptor (no depth shift search) fused with DEC, "
                                       "DEC weight 0.4 (evaluation only: the shipped config does not fuse)"}
 

@@ -14,12 +14,11 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$ROOT/test/sanitizer/lsan.supp:print_suppressions=0"
 # Debian's nodelet manager: its own (uninstrumented) allocations at exit are not ours.
 export EDENET_LAUNCH_PREFIX="env LD_PRELOAD=$ASAN_LIB:$UBSAN_LIB ASAN_OPTIONS=detect_leaks=0:halt_on_error=1"
-# The instrumented node handles ~65 sweeps/s where a bag plays 126 (CI's rates replay,
-# sanitized: 67 Hz): the replay rostests play their bags at 0.4x so it keeps up and every
-# bound holds as set (the rate bounds scale with the speed).
-export EDENET_REPLAY_RATE=0.4
-# The rates replay measures that throughput: at 0.4x (50 Hz expected, 42.8 at least) the
-# instrumented node kept 40.9 Hz on 24 Dec 2026; at 0.3x (38 Hz, 32.1 at least) it has a
-# quarter in hand.
+# The instrumented node handles ~40-65 sweeps/s where a bag plays 126 (CI's rates replay,
+# sanitized: 67 Hz; this VM on 24 Dec 2026: 40.9 Hz): the replay rostests play their bags at
+# 0.3x (38 Hz) so it keeps up and every bound holds as set (the rate bounds scale with the
+# speed). At 0.4x (50 Hz) the kidnap replay once lost two 1.7 s stretches of sweeps and its
+# window with them (re-localized never, TRACKING 78 % against 80 %).
+export EDENET_REPLAY_RATE=0.3
 export EDENET_RATES_REPLAY_RATE=0.3
 exec "$ROOT/scripts/run_tests.sh" "$@"

@@ -20,5 +20,4 @@ export EDENET_LAUNCH_PREFIX="env LD_PRELOAD=$ASAN_LIB:$UBSAN_LIB ASAN_OPTIONS=de
 # speed). At 0.4x (50 Hz) the kidnap replay once lost two 1.7 s stretches of sweeps and its
 # window with them (re-localized never, TRACKING 78 % against 80 %).
 export EDENET_REPLAY_RATE=0.3
-export EDENET_RATES_REPLAY_RATE=0.3
 exec "$ROOT/scripts/run_tests.sh" "$@"

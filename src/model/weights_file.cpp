@@ -126,8 +126,8 @@ PreprocessConfig parsePreprocess(const std::string& path, const Json& p) {
   c.gain_linear_per_ns = num("gain_linear_per_ns");
   c.gain_exp_db_per_ns = num("gain_exp_db_per_ns");
   c.gain_max = num("gain_max");
-  // Files written before background removal (the AGC) existed lack the key: they were trained
-  // without it, which is what PreprocessConfig's default (off) says.
+  // Files written before background removal and the AGC existed lack their keys: they were
+  // trained without the steps, which is what PreprocessConfig's defaults (off) say.
   const auto agc = p.find("agc_window_ns");
   if (agc != p.end()) c.agc_window_ns = numOf(path, *agc, "agc_window_ns");
   const auto agc_cap = p.find("agc_max_gain");

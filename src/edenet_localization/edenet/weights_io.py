@@ -4,9 +4,10 @@
   8..11        u32 LE format version (1)
   12..15       u32 LE header length H
   16..16+H     UTF-8 JSON header: arch (EdenetConfig keys), input_shape [C, D', L],
-               preprocess (config/localizer.yaml preprocessing keys; background_window and
-               agc_window_ns may be absent in files written before they existed: they were
-               trained without the step, so they read as 0), tensors [{name, shape}]
+               preprocess (config/localizer.yaml preprocessing keys; background_window,
+               agc_window_ns and agc_max_gain may be absent in files written before they
+               existed: they were trained without the step, which reads as off), tensors
+               [{name, shape}]
   ...          the tensors' float32 LE data, concatenated in header order
   last 32      SHA-256 over every byte before it (the fingerprint)
 """

@@ -178,6 +178,7 @@ catkin_install_python(PROGRAMS
   scripts/evaluate.py scripts/export_suite_windows.py scripts/generate_suite.py
   scripts/localization_monitor.py scripts/perturb_bag.py scripts/plot_bscan.py scripts/readme_table.py
   scripts/real_grids.py scripts/score_replay.py scripts/splice_bags.py scripts/train_edenet.py
+  scripts/weights_for_input.py
   DESTINATION ${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- Modules, one cmake file each (libraries, tools, their tests and benchmarks) ------

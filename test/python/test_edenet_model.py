@@ -175,10 +175,13 @@ def test_weights_file_rejections(tmp_path):
             read_weights(str(p))
 
     for cut in (0, 20, len(good) // 3, len(good) - 1):
-        fails(good[:cut], "truncated|size")
+        fails(good[:cut], "truncated")
     flipped = bytearray(good)
     flipped[len(good) - 100] ^= 1
     fails(bytes(flipped), "fingerprint mismatch")
+    header_byte = bytearray(good)  # a header that is not even text is named, not parsed
+    header_byte[20] = 0xFF
+    fails(bytes(header_byte), "fingerprint mismatch")
     fails(good[:8] + struct.pack("<I", 2) + good[12:], "format version 2")
     fails(b"NOTEDENE" + good[8:], "bad magic")
     pre = preprocess_defaults()

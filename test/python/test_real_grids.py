@@ -140,3 +140,24 @@ def test_a_leave_one_site_out_row_takes_each_sites_own_weights():
     assert real_grids.runs_on(rows["edenet_cmu"], "another-site")
     assert real_grids.row_weights(rows["edenet_cmu"], "gpr-o") == "config/weights/edenet_cmu_v1.edenet"
     assert real_grids.row_weights(rows["ncc"], "gpr-o") is None
+
+
+def test_a_row_declares_its_weights_for_a_sites_own_input(tmp_path):
+    """`weights_input`: a copy of the snapshot with the site's preprocessing, named by the
+    change (a cached export or map of the source never stands for it), reused when present."""
+    from edenet_localization.edenet.weights_io import read_weights
+    rows = {r["label"]: r for r in yaml.safe_load(open(SUITE))["methods"]}
+    declared = rows["edenet_loso"]["weights_input"]["gpr-seal"]
+    snap = tmp_path / "edenet_loso_0123456789abcdef.edenet"
+    snap.write_bytes(open(os.path.join(ROOT, "config", "weights", "edenet_real_v1.edenet"), "rb").read())
+    out = real_grids.declared_copy(str(snap), declared)
+    assert out != str(snap) and os.path.dirname(out) == str(tmp_path)
+    header, _ = read_weights(out)
+    for kv in declared:
+        key, value = kv.split("=")
+        assert float(header["preprocess"][key]) == float(value)
+    assert header["meta"]["input_redeclared"]["from"] == snap.read_bytes()[-32:].hex()
+    stamp = os.stat(out).st_mtime_ns
+    assert real_grids.declared_copy(str(snap), declared) == out and os.stat(out).st_mtime_ns == stamp
+    assert real_grids.declared_copy(str(snap), ["crop_end_ns=50"]) != out
+    assert "weights_input" not in rows["edenet_real"] and "weights_input" not in rows["edenet_real_agc"]

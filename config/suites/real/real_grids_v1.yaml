@@ -98,6 +98,20 @@ sites:
 overlay_input: &overlay_input
   gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0, agc_window_ns=0]
   flagogna: [agc_window_ns=0]
+# The same weights on GPR_SEAL's own input: the overlay's crop (100 ns, a 100 MHz unit's
+# depth) scaled toward this 300 MHz antenna's and a 300-column (15 m) mean-trace removal,
+# declared in a copy of the weights (`weights_input`; scripts/weights_for_input.py: the
+# tensors unchanged). Chosen on GPR_SEAL's train lines 1-20 with the leave-one-site-out
+# weights, which never saw the site (EDENet alone / fused with DEC at 0.8, R@1 at 0.5 m):
+# the overlay's input 0.56 / 0.83; crop 25 / 33 / 40 / 50 / 60 ns 0.53 / 0.62 / 0.65 / 0.60 /
+# 0.60; crop 33 with background 150 0.68; crop 40 with background 75 / 150 / 300 0.67 / 0.70
+# / 0.71 (fused 0.96); crop 50, background 150 0.56; 0.02 m or 0.03 m columns (2-3 m
+# windows) 0.43-0.50; the depth gain scaled 3x 0.61, dewow 1.7 ns 0.65, an AGC of 15 ns 0.46
+# (docs/evaluation.md, "GPR_SEAL's own input for the weights"). GPR-O (background 300: 0.84 ->
+# 0.85, fused 0.93 -> 0.95) and flagogna (background 150: 0.53 -> 0.53, fused 0.87 -> 0.85)
+# keep the overlay's input.
+seal_input: &seal_input
+  gpr-seal: [crop_end_ns=40.0, background_window=300]
 methods:
   - {label: ncc, config: real}
   # the same NCC with the reference's windows (2 m GPR-O, 5 m flagogna), to set beside it
@@ -117,7 +131,7 @@ methods:
   # (config/weights/edenet_real_v1.edenet is this file), and the localizer's row (online).
   - {label: edenet_real_v2, weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real, online: true,
      sets: [window_spacing_m=0.05, window_length=100],
-     site_sets: *overlay_input}
+     site_sets: *overlay_input, weights_input: *seal_input}
   # Leave-one-site-out: a user with a new site has no training lines from it. Each site's
   # column comes from weights fine-tuned (from the cmu weights) on the train lines of the
   # two other sites only, validated on their validation lines (docs/edenet.md, "Real
@@ -127,7 +141,7 @@ methods:
                gpr-seal: training/edenet_real_loso/edenet_real_without_gpr-seal.edenet,
                flagogna: training/edenet_real_loso/edenet_real_without_flagogna.edenet},
      sets: [window_spacing_m=0.05, window_length=100],
-     site_sets: *overlay_input}
+     site_sets: *overlay_input, weights_input: *seal_input}
   # The real-ground weights' shortlist (their 10 best) ordered again by DEC's similarity
   # (evaluation.methods.rerank; evaluate.py's LABEL+dec). Evaluation only: the localizer
   # does not re-rank yet. DEC rather than NCC was chosen on the train lines with the
@@ -136,13 +150,13 @@ methods:
   - {label: edenet_real_v2_dec, method: edenet_real_v2_dec+dec,
      weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real,
      sets: [window_spacing_m=0.05, window_length=100],
-     site_sets: *overlay_input}
+     site_sets: *overlay_input, weights_input: *seal_input}
   - {label: edenet_loso_dec, method: edenet_loso_dec+dec, config: real,
      weights: {gpr-o: training/edenet_real_loso/edenet_real_without_gpr-o.edenet,
                gpr-seal: training/edenet_real_loso/edenet_real_without_gpr-seal.edenet,
                flagogna: training/edenet_real_loso/edenet_real_without_flagogna.edenet},
      sets: [window_spacing_m=0.05, window_length=100],
-     site_sets: *overlay_input}
+     site_sets: *overlay_input, weights_input: *seal_input}
   # The real-ground weights' descriptor and DEC's fused into one (evaluation.methods.fused:
   # similarity 0.2 EDENet + 0.8 DEC, one search). The weight was chosen on the train lines with
   # weights that never saw them (the leave-one-site-out ones, and weights trained without
@@ -155,13 +169,13 @@ methods:
      weights: training/edenet_real_v2/edenet_real_v2.edenet, config: real,
      online: true, overlays: [config/localizer_real_fused.yaml],
      sets: [window_spacing_m=0.05, window_length=100],
-     site_sets: *overlay_input}
+     site_sets: *overlay_input, weights_input: *seal_input}
   - {label: edenet_loso_fused, method: "edenet_loso_fused*dec0.8", config: real,
      weights: {gpr-o: training/edenet_real_loso/edenet_real_without_gpr-o.edenet,
                gpr-seal: training/edenet_real_loso/edenet_real_without_gpr-seal.edenet,
                flagogna: training/edenet_real_loso/edenet_real_without_flagogna.edenet},
      sets: [window_spacing_m=0.05, window_length=100],
-     site_sets: *overlay_input}
+     site_sets: *overlay_input, weights_input: *seal_input}
   # The real-ground weights fine-tuned on the overlay's input with the automatic gain control
   # (20 ns, at most 10x) on every site (docs/edenet.md, "Real grids with the automatic gain
   # control"; training/edenet_real_agc/, not shipped): alone and fused with DEC as above.

@@ -11,6 +11,7 @@ import os
 
 import numpy as np
 
+from .weights_io import typed_preprocess_value
 from .windows import WindowFile
 
 
@@ -108,14 +109,4 @@ def cross_run_neighbours(ws, radius_m):
 
 def preprocess_for_weights(ws):
     """The export's preprocessing (PreprocessConfig::canonical) typed for the weights file."""
-    typed = {}
-    for k, v in ws.preprocessing().items():
-        if k == "remove_dc":
-            typed[k] = v == "1"
-        elif k in ("depth_bins", "background_window"):
-            typed[k] = int(v)
-        elif k in ("time_zero_mode", "normalization"):
-            typed[k] = v
-        else:
-            typed[k] = float(v)
-    return typed
+    return {k: typed_preprocess_value(k, v) for k, v in ws.preprocessing().items()}

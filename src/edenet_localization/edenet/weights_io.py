@@ -52,6 +52,23 @@ def _check_preprocess(pre: dict, cfg: EdenetConfig) -> dict:
     return {k: pre[k] for k in PREPROCESS_KEYS}
 
 
+def typed_preprocess_value(key: str, text: str):
+    """A preprocessing value as written in an export's canonical text or on a command line,
+    typed as the weights file stores it."""
+    if key not in PREPROCESS_KEYS:
+        raise ValueError(f"{key}: not a preprocessing key (one of {', '.join(PREPROCESS_KEYS)})")
+    if key == "remove_dc":
+        if text not in ("0", "1", "true", "false"):
+            raise ValueError(f"remove_dc={text}: expected 0, 1, true or false")
+        return text in ("1", "true")
+    if key in ("time_zero_mode", "normalization"):
+        return text
+    try:
+        return int(text) if key in ("depth_bins", "background_window") else float(text)
+    except ValueError:
+        raise ValueError(f"{key}={text}: not a number") from None
+
+
 def encode(model: EDENet, preprocess: dict, meta: dict = None) -> bytes:
     cfg = model.cfg
     tensors = model.export_tensors()
@@ -91,21 +108,51 @@ def read_weights(path: str) -> Tuple[dict, Dict[str, torch.Tensor]]:
         fail(f"format version {version}, this reader supports {VERSION}")
     if 16 + hlen + 32 > len(data):
         fail(f"truncated: header length {hlen} runs past the end of the file")
-    header = json.loads(data[16:16 + hlen].decode("utf-8"))
+    # The fingerprint covers every byte before it: checked before the header is parsed, so
+    # nothing of a corrupted file is read as if it were true.
+    if hashlib.sha256(data[:-32]).digest() != data[-32:]:
+        fail("fingerprint mismatch (corrupted or truncated)")
+    try:
+        header = json.loads(data[16:16 + hlen].decode("utf-8"))
+    except ValueError as e:
+        fail(f"header is not UTF-8 JSON ({e})")
     if isinstance(header.get("preprocess"), dict):
         header["preprocess"] = _with_later_keys(header["preprocess"])
     counts = [int(np.prod(t["shape"])) for t in header["tensors"]]
     expected = 16 + hlen + 4 * sum(counts) + 32
     if len(data) != expected:
         fail(f"size {len(data)} bytes, header implies {expected}")
-    if hashlib.sha256(data[:-32]).digest() != data[-32:]:
-        fail("fingerprint mismatch (corrupted)")
     tensors, off = {}, 16 + hlen
     for t, n in zip(header["tensors"], counts):
         arr = np.frombuffer(data, dtype="<f4", count=n, offset=off).reshape(t["shape"])
         tensors[t["name"]] = torch.from_numpy(arr.astype(np.float32))
         off += 4 * n
     return header, tensors
+
+
+def redeclare_input(src: str, dst: str, changes: Dict[str, str]) -> str:
+    """Writes `src`'s tensors to `dst` declared for another input: its preprocessing with
+    `changes` (key -> text; window_spacing_m is the meta's column spacing). The engine and the
+    evaluation refuse windows whose preprocessing differs from the weights', so weights meant
+    for another antenna's input (its depth crop, its background removal, chosen on that
+    site's lines) must say so. depth_bins is the model's input height and cannot change. The
+    meta records the source's fingerprint and the changes. Returns the new fingerprint."""
+    model, header = load_model(src)
+    pre, meta = dict(header["preprocess"]), dict(header.get("meta", {}))
+    for key, text in changes.items():
+        if key == "window_spacing_m":
+            spacing = float(text)
+            if not spacing > 0:
+                raise ValueError(f"window_spacing_m={text}: must be > 0")
+            meta["window_spacing_m"] = spacing
+        elif key == "depth_bins":
+            raise ValueError("depth_bins: the model's input height; a new input height needs new weights")
+        else:
+            pre[key] = typed_preprocess_value(key, text)
+    with open(src, "rb") as f:
+        source_fp = f.read()[-32:].hex()
+    meta["input_redeclared"] = {"from": source_fp, "changes": dict(changes)}
+    return write_weights(dst, model, pre, meta)
 
 
 def load_model(path: str) -> Tuple[EDENet, dict]:

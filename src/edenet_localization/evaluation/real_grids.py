@@ -11,6 +11,7 @@ adjacent-line revisit protocol for every method row, the plain reference NCC
 chosen on); --set/--overlay add to every non-shipped row's export settings.
 """
 import argparse
+import hashlib
 import json
 import os
 import re
@@ -23,6 +24,7 @@ import yaml
 from edenet_localization.defaults import localizer_config, package_root
 
 from . import data, harness, real_online, report
+from ..edenet.weights_io import redeclare_input
 from ..atomic import atomic_open
 
 ROOT = package_root()
@@ -195,6 +197,19 @@ def row_weights(row, site):
     return weights.get(site) if isinstance(weights, dict) else weights
 
 
+def declared_copy(snap, declared):
+    """`snap` declared for another input (`declared`: key=value texts; the row's
+    `weights_input` for this site, scripts/weights_for_input.py's change): a copy beside it,
+    named by the source and the change, so a cached export or map of the source is never
+    taken for it."""
+    changes = dict(kv.split("=", 1) for kv in declared)
+    tag = hashlib.sha256(json.dumps(changes, sort_keys=True).encode()).hexdigest()[:12]
+    out = f"{snap[:-len('.edenet')]}_input_{tag}.edenet"
+    if not os.path.exists(out):
+        redeclare_input(snap, out, changes)
+    return out
+
+
 def main(argv=None):
     a = parse(argv)
     with open(a.suite) as f:
@@ -245,10 +260,14 @@ def main(argv=None):
                 os.makedirs(os.path.dirname(snap), exist_ok=True)
                 with open(snap, "wb") as f:
                     f.write(blob)
+                declared = row.get("weights_input", {}).get(name, [])
+                if declared:  # the same tensors on the site's own input, declared in a copy
+                    snap = declared_copy(snap, declared)
                 argv_e += ["--weights", f"{label}={snap}"]
             if row["config"] == "real":
                 sets = (list(site.get("sets", [])) + list(row.get("sets", [])) +
-                        list(row.get("site_sets", {}).get(name, [])) + a.sets)
+                        list(row.get("site_sets", {}).get(name, [])) +
+                        list(row.get("weights_input", {}).get(name, [])) + a.sets)
                 # A row's own overlays (e.g. the fused descriptor's) go over the suite's.
                 overlays = ([os.path.join(ROOT, suite["real_overlay"])] +
                             [os.path.join(ROOT, o) for o in row.get("overlays", [])] + a.overlay)
@@ -276,6 +295,7 @@ def main(argv=None):
                 "sets": sets, "overlays": [os.path.relpath(o, ROOT) for o in overlays], "map_stride_m": stride,
                 "window": window_of(out),
                 "weights": weights, "weights_fingerprint": fingerprint,
+                "weights_input": list(row.get("weights_input", {}).get(name, [])),
                 "columns": {c: {k: v for k, v in cell.items()} for c, cell in pooled.items()}}
             if row.get("online") and not a.no_online:
                 print(f"[{time.time() - t0:5.0f} s] {variant}: localize_bag on every line", file=sys.stderr, flush=True)

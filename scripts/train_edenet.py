@@ -27,6 +27,10 @@ query, averaged: what recall@1 of a random retrieval is), a checkpoint (atomic),
 best weights so far (by --select). A collapse warning is printed when the epoch's loss
 sits at the margin (every descriptor alike) and recall@1 is at chance.
 --init starts from existing weights (fine-tuning: their architecture, their tensors).
+--world-set WORLD:KEY=VALUE exports one world's bags with their own input (a site of another
+antenna: its depth crop, its background removal) beside the others'; the weights declare the
+others' input, list each world's own under meta.world_inputs, and scripts/weights_for_input.py
+writes the copy that declares a world's input for its maps and its localizer.
 """
 import argparse
 import json
@@ -42,7 +46,7 @@ from edenet_localization.edenet.augment import augment
 from edenet_localization.edenet.config import EdenetConfig
 from edenet_localization.edenet.model import EDENet
 from edenet_localization.edenet.training import KS, collapse_warning, embed, recall, triplet_loss, with_chance
-from edenet_localization.edenet.training_data import WindowSet, cross_run_neighbours, preprocess_for_weights
+from edenet_localization.edenet.training_data import WindowSet, cross_run_neighbours, preprocess_for_weights, world_of
 from edenet_localization.edenet.weights_io import load_model, write_weights
 from edenet_localization.evaluation import data as eval_data
 from edenet_localization.atomic import atomic_path
@@ -66,6 +70,11 @@ def parse(argv=None):
     p.add_argument("--overlay", action="append", default=[], metavar="YAML", help="partial config over --config")
     p.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE",
                    help="export_windows override for bags")
+    p.add_argument("--world-set", action="append", default=[], dest="world_sets", metavar="WORLD:KEY=VALUE",
+                   help="an override for the bags of one world only (the folder of the bag: a site "
+                        "with its own antenna's input); the weights declare the other worlds' input "
+                        "and list each world's own in their meta (scripts/weights_for_input.py "
+                        "then writes the copy for that world's input)")
     p.add_argument("--checkpoint", default=None, help="checkpoint path (default: OUT.ckpt)")
     p.add_argument("--resume", action="store_true", help="continue from the checkpoint")
     p.add_argument("--minutes", type=float, default=35.0, help="wall-clock budget")
@@ -94,6 +103,13 @@ def parse(argv=None):
     a = p.parse_args(argv)
     if not 0.0 <= a.augment_strength <= 4.0:
         p.error(f"--augment-strength {a.augment_strength:g}: must be in [0, 4]")
+    per_world = {}
+    for ws in a.world_sets:
+        world, sep, kv = ws.partition(":")
+        if not sep or not world or "=" not in kv:
+            p.error(f"--world-set {ws}: expected WORLD:KEY=VALUE")
+        per_world.setdefault(world, []).append(kv)
+    a.world_sets = per_world
     a.select = a.select or f"r@1_{a.val_radii[0]:g}m"
     if a.select not in {f"r@{k}_{r:g}m" for r in a.val_radii for k in KS}:
         p.error(f"--select {a.select}: one of r@1|5|10_<R>m with R in --val-radii")
@@ -101,8 +117,21 @@ def parse(argv=None):
 
 
 def windows_files(a, paths):
-    """export_windows files for the given inputs (bags are exported into --cache)."""
-    return [eval_data.windows_of(p, a.cache, a.build, a.config, a.sets, a.overlay) for p in paths]
+    """export_windows files for the given inputs (bags are exported into --cache, a world's
+    --world-set values after the --set ones)."""
+    return [eval_data.windows_of(p, a.cache, a.build, a.config,
+                                 a.sets + a.world_sets.get(os.path.basename(os.path.dirname(os.path.abspath(p))), []),
+                                 a.overlay) for p in paths]
+
+
+def declared_input(a, train):
+    """The window file whose preprocessing the weights declare: one of a world without its
+    own input."""
+    common = [wf for wf in train.files if world_of(wf) not in a.world_sets]
+    if not common:
+        raise SystemExit("train_edenet: every training world has its own input (--world-set): the weights "
+                         "declare the common one, so at least one world must be exported without")
+    return common[0]
 
 
 def make_model(a, cfg_data):
@@ -171,10 +200,10 @@ def main(argv=None):
     budget_s = 60 * a.minutes
     t0 = time.time()
 
-    train = WindowSet(windows_files(a, a.train), a.stride)
+    train = WindowSet(windows_files(a, a.train), a.stride, inputs_per_world=bool(a.world_sets))
     vmap, vquery = windows_files(a, a.val_map), windows_files(a, a.val_query)
     vfiles = list(dict.fromkeys(vmap + vquery))  # a run in both is loaded once
-    val = WindowSet(vfiles, a.stride)
+    val = WindowSet(vfiles, a.stride, inputs_per_world=bool(a.world_sets))
     map_idx = np.flatnonzero(np.isin(val.run, [vfiles.index(p) for p in vmap]))
     query_idx = np.flatnonzero(np.isin(val.run, [vfiles.index(p) for p in vquery]))
     query_idx = query_idx[:: max(1, len(query_idx) // 2000)]  # a fixed, bounded query set
@@ -256,7 +285,9 @@ def main(argv=None):
                     "window_spacing_m": train.spacing_m(), "train_files": [os.path.basename(p) for p in a.train],
                     "command": " ".join(sys.argv), "seed": a.seed, "selected_by": a.select,
                     "init": a.init and os.path.basename(a.init)}
-            fp = write_weights(a.out, model, preprocess_for_weights(train), meta)
+            if a.world_sets:
+                meta["world_inputs"] = a.world_sets
+            fp = write_weights(a.out, model, preprocess_for_weights(declared_input(a, train)), meta)
             state["best_fingerprint"] = fp
         save_checkpoint(ckpt, model, opt, state)
         plot_curve(a.curve or os.path.splitext(a.out)[0] + ".png", state["history"])

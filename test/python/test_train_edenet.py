@@ -88,6 +88,7 @@ class _Layout:
         x = np.tile(np.arange(30) * 0.5, 2)
         self.xy = np.stack([x, np.repeat([0.0, 0.2], 30)], axis=1)
         self.run = np.repeat([0, 1], 30)
+        self.world = np.zeros(60, int)
 
     def batch(self, idx):
         # "windows" that encode their along-line position: a working descriptor
@@ -126,6 +127,21 @@ def test_collapse_warning_fires_on_a_constant_descriptor_model():
     assert good["r@1_0.5m"] == 1.0  # the other line's window at the same x
     assert training.collapse_warning(0.05, margin, good, (0.5,)) is None
     assert training.collapse_warning(loss, margin, good, (0.5,)) is None  # recall far above chance
+
+
+def test_a_retrieval_in_another_world_is_wrong_wherever_its_coordinates_lie():
+    # Two sites whose survey grids both start at 0, 0 (world 0: runs 0, 1; world 1: runs 2,
+    # 3, the same positions). The position model ties every window at the same x; the stable
+    # order retrieves the lowest-numbered other run: world 1's queries get world 0's run 0,
+    # at the right local x, in the wrong place.
+    layout = _Layout()
+    layout.xy, layout.run = np.concatenate([layout.xy, layout.xy]), np.concatenate([layout.run, layout.run + 2])
+    layout.world = np.repeat([0, 1], 60)
+    layout.batch = lambda idx: np.stack([np.full((1, 4, 4), layout.xy[i, 0], np.float32) for i in idx])
+    idx = np.arange(120)
+    scores = training.recall(_Position(), layout, idx, idx, radii=(0.5,), ks=(1, 5))
+    assert scores["r@1_0.5m"] == 0.5 and scores["r@5_0.5m"] == 1.0
+    assert scores["chance_r@1_0.5m"] == pytest.approx(1 / 90)  # 1 of 90 windows of other runs
 
 
 def test_init_reproduces_the_loaded_weights_descriptors_at_step_0(tmp_path):
@@ -221,3 +237,45 @@ def test_augment_strength_out_of_range_is_refused_by_name():
                         "--val-map", "a.h5", "--val-query", "a.h5", "--out", "w.edenet", "--augment-strength", "5"],
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "--augment-strength 5: must be in [0, 4]" in r.stderr, r.stderr
+
+
+def test_a_world_on_its_own_input_trains_beside_the_others_and_is_listed(tmp_path):
+    """--world-set: one world's bags exported with their own crop, trained with the others';
+    the weights declare the common input and list the world's own in their meta. Runs of one
+    world on two inputs are still refused."""
+    from edenet_localization.edenet.training_data import WindowSet
+    from edenet_localization.edenet.windows import WindowFile
+    bags = []
+    for world in ("site_a", "site_b"):
+        (tmp_path / world).mkdir()
+        for name, speed in (("l1", 2.0), ("l2", 2.5)):
+            bags.append(str(tmp_path / world / f"{name}.bag"))
+            write_survey(bags[-1], speed=speed, seconds=8.0)
+    devel = os.path.dirname(os.path.dirname(os.path.dirname(devel_tool("export_windows"))))
+    build = devel[:-len("-devel")] if devel.endswith("-devel") else os.path.join(ROOT, "build")
+    weights, cache = str(tmp_path / "w.edenet"), tmp_path / "cache"
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "train_edenet.py"),
+                        "--train", *bags, "--val-map", *bags, "--val-query", *bags, "--out", weights,
+                        "--cache", str(cache), "--build", build, "--set", "window_spacing_m=0.05",
+                        "--world-set", "site_b:crop_end_ns=20", "--epochs", "1", "--steps-per-epoch", "0",
+                        "--batch", "2", "--stride", "0.25", "--threads", "1"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-2000:]
+    _, header = load_model(weights)
+    assert header["preprocess"]["crop_end_ns"] == 32.0  # site_a's: config/localizer.yaml's
+    assert header["meta"]["world_inputs"] == {"site_b": ["crop_end_ns=20"]}
+    crops = {w: WindowFile(str(cache / w / "l1.h5")).preprocessing()["crop_end_ns"] for w in ("site_a", "site_b")}
+    assert float(crops["site_a"]) == 32.0 and float(crops["site_b"]) == 20.0
+    mixed = [str(cache / "site_a" / "l1.h5"), str(cache / "site_b" / "l1.h5")]
+    with pytest.raises(ValueError, match="disagree in window length or preprocessing: "):
+        WindowSet(mixed)
+    assert len(WindowSet(mixed, inputs_per_world=True)) > 0
+    (tmp_path / "one").mkdir()
+    for name, crop in (("x", 32), ("y", 20)):
+        out = tmp_path / f"exp_{name}"
+        out.mkdir()
+        wf, _ = export(out, bags[0], "window_spacing_m=0.05", f"crop_end_ns={crop}")
+        os.replace(wf.path, str(tmp_path / "one" / f"{name}.h5"))
+    same_world = [str(tmp_path / "one" / "x.h5"), str(tmp_path / "one" / "y.h5")]
+    with pytest.raises(ValueError, match="preprocessing within a world"):
+        WindowSet(same_world, inputs_per_world=True)

@@ -24,18 +24,23 @@ def embed(model, ws, indices, batch=64):
 
 def recall(model, val, map_idx, query_idx, radii=(3.0, 1.0), ks=KS):
     """recall@k of each query against the map (the retrieved entry within R of the truth;
-    a query's own run excluded from its map) and chance_r@<k>_<R>m beside each."""
+    a query's own run excluded from its map; an entry of another world is wrong wherever
+    its local coordinates lie: survey grids of several sites each start at 0, 0) and
+    chance_r@<k>_<R>m beside each."""
     m = embed(model, val, map_idx)
     q = embed(model, val, query_idx)
     d = ((q[:, None, :] - m[None, :, :]) ** 2).sum(-1)
     allowed = val.run[map_idx][None, :] != val.run[query_idx][:, None]
+    same_frame = val.world[map_idx][None, :] == val.world[query_idx][:, None]
     d[~allowed] = np.inf
     order = np.argsort(d, axis=1, kind="stable")[:, :max(ks)]
     err = np.hypot(*(val.xy[map_idx][order] - val.xy[query_idx][:, None, :]).transpose(2, 0, 1))
+    err[~np.take_along_axis(same_frame, order, axis=1)] = np.inf
     out = {f"r@{k}_{r:g}m": float((err[:, :k] <= r).any(axis=1).mean()) for r in radii for k in ks}
     for r in radii:
         for k in ks:
-            out[f"chance_r@{k}_{r:g}m"] = chance_recall(val.xy[query_idx], val.xy[map_idx], r, k, allowed)
+            out[f"chance_r@{k}_{r:g}m"] = chance_recall(val.xy[query_idx], val.xy[map_idx], r, k, allowed,
+                                                        same_frame)
     return out
 
 

@@ -28,15 +28,20 @@ def run_name(wf):
 class WindowSet:
     """All usable windows of a group of runs: (run, end column) with their positions."""
 
-    def __init__(self, paths, stride_m=0.5):
+    def __init__(self, paths, stride_m=0.5, inputs_per_world=False):
+        """`inputs_per_world`: runs of different worlds may differ in preprocessing (sites of
+        different antennas, each on its own input); runs of one world never do."""
         self.files = [WindowFile(p) for p in paths]
         if not self.files:
             raise ValueError("no window files given")
         lengths = {wf.length for wf in self.files}
-        pre = {wf.attrs["preprocessing"] for wf in self.files}
-        if len(lengths) != 1 or len(pre) != 1:
-            raise ValueError("window files disagree in window length or preprocessing: "
-                             "export them all with the same config")
+        pre = {}
+        for wf in self.files:
+            pre.setdefault(world_of(wf) if inputs_per_world else None, set()).add(wf.attrs["preprocessing"])
+        if len(lengths) != 1 or any(len(p) != 1 for p in pre.values()):
+            raise ValueError("window files disagree in window length or preprocessing"
+                             + (" within a world" if inputs_per_world else "") +
+                             ": export them all with the same config")
         worlds = sorted({world_of(wf) for wf in self.files})
         runs, ends, xy = [], [], []
         self.world_ids = []

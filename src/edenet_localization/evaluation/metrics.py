@@ -40,12 +40,15 @@ def recall_at(errors, radii, ks=(1, 5, 10)):
     return out
 
 
-def chance_recall(query_xy, map_xy, radius_m, k, allowed=None):
+def chance_recall(query_xy, map_xy, radius_m, k, allowed=None, same_frame=None):
     """Expected recall@k of a retrieval that draws k distinct map windows at random (of
-    those `allowed` [queries x map] for each query, e.g. all but its own run's)."""
+    those `allowed` [queries x map] for each query, e.g. all but its own run's). A map
+    window outside the query's frame (`same_frame` False: another world, whose local
+    coordinates may overlap the query's) is drawn but never within R."""
     d = np.hypot(*(map_xy[None, :, :] - query_xy[:, None, :]).transpose(2, 0, 1))
     allowed = np.ones_like(d, bool) if allowed is None else allowed
-    good = ((d <= radius_m) & allowed).sum(axis=1)
+    near = d <= radius_m if same_frame is None else (d <= radius_m) & same_frame
+    good = (near & allowed).sum(axis=1)
     m = allowed.sum(axis=1)
     # P(no good one among k draws without replacement) = prod_i (m - g - i) / (m - i)
     miss = np.ones(len(good))

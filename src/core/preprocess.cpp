@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
@@ -98,6 +99,35 @@ std::string PreprocessConfig::canonical() const {
   if (agc_window_ns > 0) s << ";agc_window_ns=" << agc_window_ns << ";agc_max_gain=" << agc_max_gain;
   s << ";background_window=" << background_window << ";normalization=" << normalizationName(normalization);
   return s.str();
+}
+
+std::string canonicalDifferences(const std::string& a, const std::string& b, const std::string& a_name,
+                                 const std::string& b_name) {
+  auto pairs = [](const std::string& text) {
+    std::vector<std::pair<std::string, std::string>> out;
+    std::istringstream in(text);
+    for (std::string item; std::getline(in, item, ';');) {
+      const size_t eq = item.find('=');
+      out.emplace_back(item.substr(0, eq), eq == std::string::npos ? "" : item.substr(eq + 1));
+    }
+    return out;
+  };
+  const auto pa = pairs(a), pb = pairs(b);
+  auto value = [](const std::vector<std::pair<std::string, std::string>>& p, const std::string& key) {
+    for (const auto& kv : p)
+      if (kv.first == key) return kv.second;
+    return std::string("off");
+  };
+  std::vector<std::string> keys;  // a's order, then b's keys a lacks
+  for (const auto* p : {&pa, &pb})
+    for (const auto& kv : *p)
+      if (std::find(keys.begin(), keys.end(), kv.first) == keys.end()) keys.push_back(kv.first);
+  std::string out;
+  for (const std::string& k : keys) {
+    const std::string va = value(pa, k), vb = value(pb, k);
+    if (va != vb) out += (out.empty() ? "" : "; ") + k + ": " + va + " in " + a_name + ", " + vb + " " + b_name;
+  }
+  return out;
 }
 
 Preprocessor::Preprocessor(const PreprocessConfig& config) : config_(config) {

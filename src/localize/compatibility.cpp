@@ -37,7 +37,7 @@ std::string mapMismatch(const MapMetadata& map, int map_dim, const MapMetadata& 
     s << "weights fingerprint: the map was built with " << map.weights_fingerprint << ", these weights are "
       << expected.weights_fingerprint << " (rebuild the map with these weights)";
   } else if (map.preprocessing != expected.preprocessing) {
-    s << "preprocessing: the map has '" << map.preprocessing << "', " << user << " '" << expected.preprocessing << "'";
+    s << "preprocessing: " << canonicalDifferences(map.preprocessing, expected.preprocessing, "the map", user);
   } else if (map.descriptor != expected.descriptor) {
     s << "descriptor: the map has '" << map.descriptor << "', " << user << " '" << expected.descriptor
       << "' (descriptor_dec_weight)";

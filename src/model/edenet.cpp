@@ -29,8 +29,10 @@ void checkRequest(const WeightsFile& w, const EngineRequest& r) {
     refuse(w, "filter is '" + a.filter + "' in the file, '" + r.filter + "' requested");
   if (r.descriptor_dim != 0) same("descriptor_dim", a.descriptor_dim, r.descriptor_dim);
   if (r.preprocess && r.preprocess->canonical() != w.preprocess.canonical())
-    refuse(w, "preprocessing differs: file {" + w.preprocess.canonical() + "}, requested {" +
-                  r.preprocess->canonical() + "}");
+    refuse(w, "preprocessing differs (" +
+                  canonicalDifferences(w.preprocess.canonical(), r.preprocess->canonical(), "the file", "requested") +
+                  "): run the weights on the input they were trained with, or declare them for this one with "
+                  "scripts/weights_for_input.py");
 }
 
 Eigen::MatrixXf matrixOf(const Tensor& t) {  // PyTorch row-major [r][c] -> Eigen

@@ -226,6 +226,19 @@ TEST(PreprocessConfig, CanonicalTextTellsConfigsApart) {
   EXPECT_FALSE(edenet::parseTimeZeroMode("sometimes", &mode));
 }
 
+TEST(PreprocessConfig, CanonicalDifferencesNameEachKeyWithBothValues) {
+  PreprocessConfig a, b;
+  EXPECT_EQ(edenet::canonicalDifferences(a.canonical(), b.canonical(), "the file", "requested"), "");
+  b.crop_end_ns = 40.0;
+  b.background_window = 300;
+  EXPECT_EQ(edenet::canonicalDifferences(a.canonical(), b.canonical(), "the file", "requested"),
+            "crop_end_ns: 32 in the file, 40 requested; background_window: 0 in the file, 300 requested");
+  b = a;
+  b.agc_window_ns = 20.0;  // named only when on: the other text lacks the AGC's keys
+  EXPECT_EQ(edenet::canonicalDifferences(a.canonical(), b.canonical(), "the map", "this build"),
+            "agc_window_ns: off in the map, 20 this build; agc_max_gain: off in the map, 10 this build");
+}
+
 // --- Background (mean-trace) removal -------------------------------------------------
 
 TEST(BackgroundRemover, ConstantColumnsAreRemovedToZero) {

@@ -51,7 +51,7 @@ TEST(MapExtension, EachMismatchIsNamedWithBothValues) {
   b = metadata();
   b.preprocessing = "remove_dc=0;depth_bins=64";
   EXPECT_EQ(mapMismatch(metadata(), 256, b, 256, "this build"),
-            "preprocessing: the map has 'remove_dc=1;depth_bins=64', this build 'remove_dc=0;depth_bins=64'");
+            "preprocessing: remove_dc: 1 in the map, 0 this build");
   b = metadata();
   b.descriptor = "edenet*dec(weight=0.3,bands=8,segments=25)";
   EXPECT_EQ(mapMismatch(metadata(), 256, b, 256, "this build"),

@@ -243,5 +243,6 @@ TEST(EngineRequest, MismatchesAreRefusedByName) {
   r = ok; r.preprocess = &pre;
   EXPECT_EQ(refusal(r), "");
   pre.gain_max = 50.0;
-  EXPECT_TRUE(contains(refusal(r), "preprocessing differs")) << refusal(r);
+  EXPECT_TRUE(contains(refusal(r), "preprocessing differs (gain_max: 100 in the file, 50 requested)")) << refusal(r);
+  EXPECT_TRUE(contains(refusal(r), "scripts/weights_for_input.py")) << refusal(r);
 }

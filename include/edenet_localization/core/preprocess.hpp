@@ -105,6 +105,12 @@ struct PreprocessConfig {
   std::string canonical() const;
 };
 
+/// The keys two canonical texts disagree on, "key: A in <a_name>, B <b_name>; ..." (a key
+/// one text lacks, such as the AGC's when off, reads "off"); empty when they agree. For
+/// refusals a user can act on without comparing two long strings by eye.
+std::string canonicalDifferences(const std::string& a, const std::string& b, const std::string& a_name,
+                                 const std::string& b_name);
+
 /// Applies PreprocessConfig to sweeps. Holds scratch buffers: one instance per thread.
 class Preprocessor {
  public:

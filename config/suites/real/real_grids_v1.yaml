@@ -186,3 +186,13 @@ methods:
      weights: training/edenet_real_agc/edenet_real_agc.edenet, config: real,
      sets: [window_spacing_m=0.05, window_length=100, agc_window_ns=20, agc_max_gain=10],
      site_sets: {gpr-seal: [gain_max=3.0, background_window=0, crop_end_ns=100.0]}}
+  # The real-ground weights fine-tuned with their recipe, GPR_SEAL's train lines on GPR_SEAL's
+  # own input (train_edenet.py --world-set; training/edenet_real_site_inputs/, not shipped):
+  # alone and fused with DEC as above.
+  - {label: edenet_real_site_inputs, weights: training/edenet_real_site_inputs/edenet_real_site_inputs.edenet,
+     config: real, sets: [window_spacing_m=0.05, window_length=100],
+     site_sets: *overlay_input, weights_input: *seal_input}
+  - {label: edenet_real_site_inputs_fused, method: "edenet_real_site_inputs_fused*dec0.8",
+     weights: training/edenet_real_site_inputs/edenet_real_site_inputs.edenet,
+     config: real, sets: [window_spacing_m=0.05, window_length=100],
+     site_sets: *overlay_input, weights_input: *seal_input}

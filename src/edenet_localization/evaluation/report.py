@@ -29,6 +29,9 @@ LABELS = {"ncc": "NCC (raw, exhaustive)", "dec": "DEC (hand-crafted)",
           "edenet_loso_fused": "leave-one-site-out EDENet fused with DEC, DEC weight 0.8",
           "edenet_real_agc": "the real-lines EDENet fine-tuned with the AGC on every site (20 ns, at most 10x)",
           "edenet_real_agc_fused": "the same fused with DEC, DEC weight 0.8 (evaluation only)",
+          "edenet_real_site_inputs": "the real-lines EDENet fine-tuned with GPR_SEAL on its own input (crop 40 ns, "
+                                     "background removal)",
+          "edenet_real_site_inputs_fused": "the same fused with DEC, DEC weight 0.8 (evaluation only)",
           "edenet_one_window*dec0.4": "the default weights' descriptor (no depth shift search) fused with DEC, "
                                       "DEC weight 0.4 (evaluation only: the shipped config does not fuse)"}
 

@@ -46,7 +46,8 @@ from edenet_localization.edenet.augment import augment
 from edenet_localization.edenet.config import EdenetConfig
 from edenet_localization.edenet.model import EDENet
 from edenet_localization.edenet.training import KS, collapse_warning, embed, recall, triplet_loss, with_chance
-from edenet_localization.edenet.training_data import WindowSet, cross_run_neighbours, preprocess_for_weights, world_of
+from edenet_localization.edenet.training_data import (WindowSet, cross_run_neighbours, preprocess_for_weights,
+                                                     world_of, world_of_bag)
 from edenet_localization.edenet.weights_io import load_model, write_weights
 from edenet_localization.evaluation import data as eval_data
 from edenet_localization.atomic import atomic_path
@@ -120,7 +121,7 @@ def windows_files(a, paths):
     """export_windows files for the given inputs (bags are exported into --cache, a world's
     --world-set values after the --set ones)."""
     return [eval_data.windows_of(p, a.cache, a.build, a.config,
-                                 a.sets + a.world_sets.get(os.path.basename(os.path.dirname(os.path.abspath(p))), []),
+                                 a.sets + a.world_sets.get(world_of_bag(os.path.abspath(p)), []),
                                  a.overlay) for p in paths]
 
 
@@ -201,6 +202,7 @@ def main(argv=None):
     t0 = time.time()
 
     train = WindowSet(windows_files(a, a.train), a.stride, inputs_per_world=bool(a.world_sets))
+    declared = preprocess_for_weights(declared_input(a, train))  # refused before any training
     vmap, vquery = windows_files(a, a.val_map), windows_files(a, a.val_query)
     vfiles = list(dict.fromkeys(vmap + vquery))  # a run in both is loaded once
     val = WindowSet(vfiles, a.stride, inputs_per_world=bool(a.world_sets))
@@ -287,7 +289,7 @@ def main(argv=None):
                     "init": a.init and os.path.basename(a.init)}
             if a.world_sets:
                 meta["world_inputs"] = a.world_sets
-            fp = write_weights(a.out, model, preprocess_for_weights(declared_input(a, train)), meta)
+            fp = write_weights(a.out, model, declared, meta)
             state["best_fingerprint"] = fp
         save_checkpoint(ckpt, model, opt, state)
         plot_curve(a.curve or os.path.splitext(a.out)[0] + ".png", state["history"])

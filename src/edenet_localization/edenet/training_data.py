@@ -15,10 +15,15 @@ from .weights_io import typed_preprocess_value
 from .windows import WindowFile
 
 
+def world_of_bag(bag):
+    """The world of a bag: its folder (world_<seed> for the simulator suites; one folder per
+    surveyed area for a user's bags)."""
+    return os.path.basename(os.path.dirname(bag)) or "default"
+
+
 def world_of(wf):
-    """The world a run belongs to: the folder of its source bag (world_<seed> for the
-    simulator suites; one folder per surveyed area for a user's bags)."""
-    return os.path.basename(os.path.dirname(wf.attrs["source_bag"])) or "default"
+    """The world a run belongs to: that of its source bag."""
+    return world_of_bag(wf.attrs["source_bag"])
 
 
 def run_name(wf):

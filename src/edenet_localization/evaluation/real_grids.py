@@ -253,6 +253,7 @@ def main(argv=None):
                       "--threads", str(a.threads), "--top", "10", "--reuse",
                       "--depth-shift-methods", kind if a.depth_shifts else ""]
             fingerprint = None
+            declared = row.get("weights_input", {}).get(name, [])  # the site's own input, if any
             if weights:  # a snapshot: a training still running may replace the file meanwhile
                 blob = open(os.path.join(ROOT, weights), "rb").read()
                 fingerprint = blob[-32:].hex()
@@ -260,14 +261,13 @@ def main(argv=None):
                 os.makedirs(os.path.dirname(snap), exist_ok=True)
                 with open(snap, "wb") as f:
                     f.write(blob)
-                declared = row.get("weights_input", {}).get(name, [])
                 if declared:  # the same tensors on the site's own input, declared in a copy
                     snap = declared_copy(snap, declared)
                 argv_e += ["--weights", f"{label}={snap}"]
             if row["config"] == "real":
                 sets = (list(site.get("sets", [])) + list(row.get("sets", [])) +
                         list(row.get("site_sets", {}).get(name, [])) +
-                        list(row.get("weights_input", {}).get(name, [])) + a.sets)
+                        list(declared) + a.sets)
                 # A row's own overlays (e.g. the fused descriptor's) go over the suite's.
                 overlays = ([os.path.join(ROOT, suite["real_overlay"])] +
                             [os.path.join(ROOT, o) for o in row.get("overlays", [])] + a.overlay)
@@ -295,7 +295,7 @@ def main(argv=None):
                 "sets": sets, "overlays": [os.path.relpath(o, ROOT) for o in overlays], "map_stride_m": stride,
                 "window": window_of(out),
                 "weights": weights, "weights_fingerprint": fingerprint,
-                "weights_input": list(row.get("weights_input", {}).get(name, [])),
+                "weights_input": list(declared),
                 "columns": {c: {k: v for k, v in cell.items()} for c, cell in pooled.items()}}
             if row.get("online") and not a.no_online:
                 print(f"[{time.time() - t0:5.0f} s] {variant}: localize_bag on every line", file=sys.stderr, flush=True)

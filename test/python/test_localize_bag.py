@@ -18,7 +18,7 @@ import pytest
 from edenet_localization import online_metrics
 from edenet_localization.defaults import localizer_defaults
 from edenet_localization.evaluation import nodelet_replay
-from tools import devel_tool, load_script
+from tools import build_dir, devel_tool, load_script
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 WEIGHTS = os.path.join(ROOT, "config", "weights", "edenet_grounded_v2.edenet")
@@ -187,13 +187,14 @@ def test_two_builds_and_two_replays_give_identical_outputs(survey):
 
 
 def node_and_bag_outputs(survey, name, sets):
-    """The query replayed at its recorded rate into the shipped launch file (the nodelet in
-    its manager, on a private master) and read by localize_bag, both with `sets`: the rows
-    of each, stamp as a number, the other columns as printed."""
+    """The query replayed at its recorded rate (or EDENET_REPLAY_RATE's, as the replay
+    rostests: the sanitizer build's node is slower than a bag plays) into the shipped launch
+    file (the nodelet in its manager, on a private master) and read by localize_bag, both
+    with `sets`: the rows of each, stamp as a number, the other columns as printed."""
     config = os.path.join(ROOT, "config", "localizer.yaml")
     node_csv, bag_csv = survey / f"{name}_node.csv", survey / f"{name}_bag.csv"
-    nodelet_replay.localize(os.path.join(ROOT, "build"), str(survey / "map.h5"), WEIGHTS, str(survey / "query.bag"),
-                            str(node_csv), config, sets)
+    nodelet_replay.localize(build_dir(), str(survey / "map.h5"), WEIGHTS, str(survey / "query.bag"),
+                            str(node_csv), config, sets, rate=float(os.environ.get("EDENET_REPLAY_RATE", "1.0")))
     r = run("localize_bag", "--map", str(survey / "map.h5"), "--bag", str(survey / "query.bag"), "--out", str(bag_csv),
             "--quiet", *[a for s in sets for a in ("--set", s)])
     assert r.returncode == 0, r.stderr

@@ -73,12 +73,10 @@ def test_the_real_weights_localize_a_gpr_o_line_between_its_neighbours(overlays,
     radius), none more than 2 m off; fused, within the same bounds."""
     import csv
     import subprocess
-    from tools import devel_tool
+    from tools import build_dir, devel_tool
     need_real()
     site = yaml.safe_load(open(SUITE))["sites"]["gpr-o"]
-    # The build folder of the devel space the test runs in (<build>-devel beside <build>).
-    devel = os.path.dirname(os.path.dirname(os.path.dirname(devel_tool("import_gpr"))))
-    build = devel[:-len("-devel")] if devel.endswith("-devel") else os.path.join(ROOT, "build")
+    build = build_dir()
     bags = real_grids.import_lines("gpr-o", site, [12, 13, 14], REAL, str(tmp_path), build)
     weights = os.path.join(ROOT, "config", "weights", "edenet_real_v1.edenet")
     common = ["--weights", weights, "--quiet"]
@@ -103,13 +101,12 @@ def test_the_online_rows_localize_every_line_on_a_map_of_the_others(tmp_path):
     confident output more than 2 m off (one confident with the knots fitted before the
     off-map blend); line 13 (between its neighbours) within 0.5 m while tracking (p95 0.12
     m). The CSVs are kept, the map files not, and a second call reads the CSVs."""
-    from tools import devel_tool
+    from tools import build_dir
     from edenet_localization.defaults import localizer_config
     from edenet_localization.evaluation import real_online
     need_real()
     suite = yaml.safe_load(open(SUITE))
-    devel = os.path.dirname(os.path.dirname(os.path.dirname(devel_tool("import_gpr"))))
-    build = devel[:-len("-devel")] if devel.endswith("-devel") else os.path.join(ROOT, "build")
+    build = build_dir()
     bags = real_grids.import_lines("gpr-o", suite["sites"]["gpr-o"], [12, 13, 14], REAL, str(tmp_path), build)
     groups = tmp_path / "groups.yaml"
     groups.write_text(yaml.safe_dump([{"name": "gpr-o", "map": [bags[k] for k in (12, 13, 14)],

@@ -11,7 +11,7 @@ import pytest
 import torch
 
 from test_windows_export import ROOT, export, write_survey
-from tools import devel_tool
+from tools import build_dir, devel_tool
 
 from edenet_localization.edenet import training
 from edenet_localization.edenet.weights_io import load_model
@@ -251,8 +251,7 @@ def test_a_world_on_its_own_input_trains_beside_the_others_and_is_listed(tmp_pat
         for name, speed in (("l1", 2.0), ("l2", 2.5)):
             bags.append(str(tmp_path / world / f"{name}.bag"))
             write_survey(bags[-1], speed=speed, seconds=8.0)
-    devel = os.path.dirname(os.path.dirname(os.path.dirname(devel_tool("export_windows"))))
-    build = devel[:-len("-devel")] if devel.endswith("-devel") else os.path.join(ROOT, "build")
+    build = build_dir()
     weights, cache = str(tmp_path / "w.edenet"), tmp_path / "cache"
     r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "train_edenet.py"),
                         "--train", *bags, "--val-map", *bags, "--val-query", *bags, "--out", weights,

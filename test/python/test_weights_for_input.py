@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from edenet_localization.edenet.weights_io import read_weights
-from tools import devel_tool, load_script
+from tools import build_dir, devel_tool, load_script
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SOURCE = ROOT / "config" / "weights" / "edenet_real_v1.edenet"
@@ -19,12 +19,6 @@ SOURCE = ROOT / "config" / "weights" / "edenet_real_v1.edenet"
 @pytest.fixture(scope="module")
 def tool():
     return load_script(str(ROOT / "scripts" / "weights_for_input.py"))
-
-
-def build():
-    """The build folder of the devel space the test runs in (<build>-devel beside <build>)."""
-    devel = os.path.dirname(os.path.dirname(os.path.dirname(devel_tool("edenet_forward"))))
-    return devel[:-len("-devel")] if devel.endswith("-devel") else str(ROOT / "build")
 
 
 def forward(weights, windows, tmp_path):
@@ -38,7 +32,7 @@ def forward(weights, windows, tmp_path):
 def test_the_copy_declares_the_new_input_and_describes_alike(tool, tmp_path, capsys):
     out = tmp_path / "seal.edenet"
     assert tool.main([str(SOURCE), str(out), "--set", "crop_end_ns=40", "--set", "background_window=300",
-                      "--set", "window_spacing_m=0.02", "--build", build()]) == 0
+                      "--set", "window_spacing_m=0.02", "--build", build_dir()]) == 0
     assert "fingerprint" in capsys.readouterr().out
     h0, t0 = read_weights(str(SOURCE))
     h1, t1 = read_weights(str(out))
@@ -64,7 +58,7 @@ def test_the_copy_declares_the_new_input_and_describes_alike(tool, tmp_path, cap
 ])
 def test_a_bad_change_is_named_and_leaves_no_file(tool, tmp_path, capsys, change, message):
     out = tmp_path / "bad.edenet"
-    assert tool.main([str(SOURCE), str(out), "--set", change, "--build", build()]) == 1
+    assert tool.main([str(SOURCE), str(out), "--set", change, "--build", build_dir()]) == 1
     err = capsys.readouterr().err
     assert message in err, err
     assert os.listdir(tmp_path) == []
@@ -75,6 +69,6 @@ def test_a_corrupted_source_is_refused(tool, tmp_path, capsys):
     data = bytearray(SOURCE.read_bytes())
     data[100] ^= 0xFF
     src.write_bytes(bytes(data))
-    assert tool.main([str(src), str(tmp_path / "out.edenet"), "--set", "crop_end_ns=40", "--build", build()]) == 1
+    assert tool.main([str(src), str(tmp_path / "out.edenet"), "--set", "crop_end_ns=40", "--build", build_dir()]) == 1
     assert "fingerprint mismatch" in capsys.readouterr().err
     assert os.listdir(tmp_path) == ["src.edenet"]

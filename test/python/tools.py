@@ -16,6 +16,18 @@ def devel_tool(name):
                 "run the tests through build/devel/env.sh after `make build`")
 
 
+def build_dir():
+    """The catkin build folder of the devel space the tests run in (<build>/devel, or
+    <build>-devel beside <build>), for the tools that take --build: the sanitizer build's
+    tests must run its own instrumented binaries."""
+    devel = os.path.dirname(os.path.dirname(os.path.dirname(devel_tool("edenet_forward"))))
+    if os.path.basename(devel) == "devel":
+        return os.path.dirname(devel)
+    if devel.endswith("-devel"):
+        return devel[:-len("-devel")]
+    pytest.fail(f"{devel}: not a catkin devel space (<build>/devel or <build>-devel)")
+
+
 def load_script(path):
     """A script of scripts/ imported as a module (its functions tested without a subprocess)."""
     spec = importlib.util.spec_from_file_location(os.path.splitext(os.path.basename(path))[0], path)

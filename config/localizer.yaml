@@ -116,6 +116,10 @@ filter_hold_baseline_m: 10.0       # a place holds while over this much travel t
                                    #   moved as far as the odometry (within the cluster
                                    #   radius): a slow slip to a look-alike breaks it, as a
                                    #   jump does (docs/localizer.md); 0: only jumps
+filter_gap_sample_entries: 0       # the match gap's alternative: 0 = the best retrieval away from
+                                   #   the estimate (improves as the map grows); N = the best of
+                                   #   N map entries spread over the map (the same on any map
+                                   #   size; measured, not adopted: docs/localizer.md, "Map size")
 filter_seed: 1                     # random seed: a replay gives the same answers
 
 # --- GPS as a weak prior (sensor_msgs/NavSatFix on `gps/fix`) --------------------------

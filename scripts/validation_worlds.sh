@@ -12,10 +12,14 @@
 #
 #   scripts/validation_worlds.sh DIR WEIGHTS TAG [localize_bag options, e.g. --set key=value]
 #   MAP_ARGS="--overlay FILE" scripts/validation_worlds.sh ...   # options for build_map too
+#   MAP_GROUP=4 scripts/validation_worlds.sh ...   # each world against the map runs of its
+#       group of four (WORLDS in order: 301-304, 305-308, ...): 2.4 km of map, as the test
+#       suites' 2.5 km; one world's 600 m map reads the confidence higher than the test
+#       suites' maps do (docs/localizer.md, "Map size")
 #
 # Replays land in DIR/replays/TAG/<world>_<condition>.csv, summaries in DIR/replays/TAG.json.
 set -euo pipefail
-[ $# -ge 3 ] || { sed -n 2,14p "$0"; exit 2; }
+[ $# -ge 3 ] || { sed -n 2,18p "$0"; exit 2; }
 DIR=$1; W=$(realpath "$2"); TAG=$3; shift 3
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 E=$ROOT/build/devel/env.sh; T=$ROOT/build/devel/lib/edenet_localization
@@ -24,6 +28,9 @@ E=$ROOT/build/devel/env.sh; T=$ROOT/build/devel/lib/edenet_localization
 # third of what 305-316 showed (docs/localizer.md, "Sixteen validation worlds").
 WORLDS=${WORLDS:-$(seq -s' ' 301 316)}
 CONDITIONS="sunny rainy snowy multilane kidnap_sunny kidnap_rainy"
+MAP_GROUP=${MAP_GROUP:-1}
+[[ $MAP_GROUP =~ ^[1-9][0-9]*$ ]] || { echo "validation_worlds: MAP_GROUP=$MAP_GROUP: expected a whole number >= 1" >&2; exit 1; }
+read -r -a WORLD_LIST <<< "$WORLDS"
 MAP_KEY=$(echo "$(sha256sum "$W" | cut -c1-16) ${MAP_ARGS:-}" | sha256sum | cut -c1-12)
 OUT=$DIR/replays/$TAG; mkdir -p "$OUT"
 for WORLD in $WORLDS; do
@@ -39,9 +46,18 @@ for WORLD in $WORLDS; do
   SPLICE="$E /usr/bin/python3 $ROOT/scripts/splice_bags.py"
   [ -f "$D/kidnap_sunny.bag" ] || $SPLICE "$D/sunny.bag" "$D/kidnap_sunny.bag" --first 0 15 --second 25 40
   [ -f "$D/kidnap_rainy.bag" ] || $SPLICE "$D/rainy.bag" "$D/kidnap_rainy.bag" --first 20 35 --second 5 20
-  MAP=$D/map_$MAP_KEY.h5
+done
+for I in "${!WORLD_LIST[@]}"; do
+  WORLD=${WORLD_LIST[$I]}; D=$DIR/w$WORLD
+  if [ "$MAP_GROUP" = 1 ]; then
+    MAP=$D/map_$MAP_KEY.h5; MAP_BAGS=(--bag "$D/map.bag")
+  else  # the worlds are far apart (origins up to 20 km off): the others' runs are distractors
+    GROUP=("${WORLD_LIST[@]:$(( I / MAP_GROUP * MAP_GROUP )):$MAP_GROUP}")
+    MAP=$DIR/map_${MAP_KEY}_$(IFS=-; echo "${GROUP[*]}").h5; MAP_BAGS=()
+    for G in "${GROUP[@]}"; do MAP_BAGS+=(--bag "$DIR/w$G/map.bag"); done
+  fi
   # shellcheck disable=SC2086  # MAP_ARGS is a list of options
-  [ -f "$MAP" ] || $E $T/build_map --bag "$D/map.bag" --weights "$W" ${MAP_ARGS:-} --out "$MAP" --utm-zone 19N --quiet
+  [ -f "$MAP" ] || $E $T/build_map "${MAP_BAGS[@]}" --weights "$W" ${MAP_ARGS:-} --out "$MAP" --utm-zone 19N --quiet
   PIDS=""
   for Q in $CONDITIONS; do
     $E $T/localize_bag --map "$MAP" --weights "$W" ${MAP_ARGS:-} --bag "$D/$Q.bag" --out "$OUT/${WORLD}_$Q.csv" \

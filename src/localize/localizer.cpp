@@ -71,6 +71,8 @@ Localizer::Localizer(const LocalizerConfig& config, const WeightsFile& weights, 
                                 std::to_string(describer_.dim()));
   }
   descriptors_.resize(describer_.views() * static_cast<size_t>(map_.dim));
+  const size_t sample = std::min(map_.size(), static_cast<size_t>(config_.filter.gap_sample_entries));
+  for (size_t k = 0; k < sample; ++k) gap_sample_.push_back(static_cast<uint32_t>(k * map_.size() / sample));
   forgetWinner();
 }
 
@@ -209,11 +211,8 @@ void Localizer::judge(double moved, LocalizerOutput* out) {
   const double held_m =
       held_.update(moved, e->easting, e->northing, config_.filter.cluster_radius_m, config_.filter.hold_baseline_m);
   matches_.add(moved, out->descriptor_distance);
-  if (!neighbors_.empty()) {
-    gaps_.add(moved, alternativeDistance(map_, neighbors_, e->easting, e->northing,
-                                         config_.filter.null_alternative_radius_m) -
-                         out->descriptor_distance);
-  }
+  const double alternative = gapAlternative(e->easting, e->northing);
+  if (std::isfinite(alternative)) gaps_.add(moved, alternative - out->descriptor_distance);
   ConfidenceFeatures& f = out->confidence_features;
   f.base_confidence = e->confidence;
   f.match_mean = matches_.mean();
@@ -226,6 +225,19 @@ void Localizer::judge(double moved, LocalizerOutput* out) {
   if (e->status == FilterStatus::kTracking && held_m < config_.filter.verify_length_m) {
     e->status = FilterStatus::kRelocalizing;  // confident, but not yet borne out by the drive
   }
+}
+
+double Localizer::gapAlternative(double x, double y) const {
+  const double radius = config_.filter.null_alternative_radius_m;
+  if (gap_sample_.empty()) {
+    return neighbors_.empty() ? NAN : alternativeDistance(map_, neighbors_, x, y, radius);
+  }
+  double best = INFINITY;
+  for (const uint32_t i : gap_sample_) {
+    if (std::hypot(map_.easting[i] - x, map_.northing[i] - y) <= radius) continue;
+    best = std::min(best, closestSquaredDistance(descriptors_.data(), describer_.views(), map_.descriptor(i), map_.dim));
+  }
+  return std::isfinite(best) ? std::sqrt(best) : NAN;
 }
 
 void Localizer::toBaseFrame(FilterEstimate* e) const {

@@ -59,6 +59,7 @@ FilterConfig readFilterConfig(ParamReader& p) {
   c.lost_confidence = p.get("filter_lost_confidence", c.lost_confidence);
   c.verify_length_m = p.get("filter_verify_length_m", c.verify_length_m);
   c.hold_baseline_m = p.get("filter_hold_baseline_m", c.hold_baseline_m);
+  c.gap_sample_entries = p.get("filter_gap_sample_entries", c.gap_sample_entries);
   c.seed = static_cast<unsigned>(p.get("filter_seed", static_cast<int>(c.seed)));
   const std::string error = c.validate();
   if (!error.empty()) throw ConfigError("parameter " + p.name(error));

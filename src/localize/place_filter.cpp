@@ -42,6 +42,8 @@ std::string FilterConfig::validate() const {
     return bad("filter_verify_length_m", verify_length_m, "must be in [0, 1000]");
   if (!(hold_baseline_m >= 0 && hold_baseline_m <= 1000))
     return bad("filter_hold_baseline_m", hold_baseline_m, "must be in [0, 1000]");
+  if (!(gap_sample_entries >= 0 && gap_sample_entries <= 1000000))
+    return bad("filter_gap_sample_entries", gap_sample_entries, "must be in [0, 1000000]");
   return "";
 }
 

@@ -402,6 +402,43 @@ TEST_F(LocalizerTest, ThePublishedConfidenceIsTheModelOverTheFiltersAndTheStatus
   EXPECT_DOUBLE_EQ(outs.front().confidence_features.base_confidence, outputs_.front().out.confidence_features.base_confidence);
 }
 
+TEST_F(LocalizerTest, WithAGapSampleTheGapsAlternativeIsTheBestSampledEntryAwayFromTheEstimate) {
+  // filter_gap_sample_entries N: the first output's match gap is the best of the sampled
+  // entries (every size/N-th; all of them when N >= size) more than
+  // null_alternative_radius_m from the estimate, over every depth shift, less the
+  // estimate's own distance: brute force over the map's descriptors.
+  const double radius = config().filter.null_alternative_radius_m;
+  const size_t size = model_.map.size();
+  ASSERT_GT(size, 100u);
+  for (const int sample : {1000000, 7}) {
+    edenet::LocalizerConfig c = config();
+    c.filter.gap_sample_entries = sample;
+    edenet::Localizer localizer(c, model_.weights, model_.map);
+    const std::vector<LocalizerOutput> outs = firstOutputs(&localizer, events_, 1);
+    ASSERT_EQ(outs.size(), 1u);
+    const LocalizerOutput& o = outs.front();
+    const size_t n = std::min(size, static_cast<size_t>(sample));
+    double best = INFINITY;
+    int far = 0;
+    for (size_t k = 0; k < n; ++k) {
+      const size_t i = k * size / n;
+      if (std::hypot(model_.map.easting[i] - o.estimate.easting, model_.map.northing[i] - o.estimate.northing) <= radius)
+        continue;
+      ++far;
+      for (size_t s = 0; s < c.search.depth_shifts_ns.size(); ++s) {
+        double d2 = 0.0;
+        for (int j = 0; j < model_.map.dim; ++j) {
+          const double d = localizer.descriptor(s)[j] - model_.map.descriptor(i)[j];
+          d2 += d * d;
+        }
+        best = std::min(best, d2);
+      }
+    }
+    ASSERT_GT(far, 0) << "sample " << sample;
+    EXPECT_NEAR(o.confidence_features.match_gap, std::sqrt(best) - o.descriptor_distance, 1e-5) << "sample " << sample;
+  }
+}
+
 TEST_F(LocalizerTest, ATightInitialPoseCountsAsAHeldPlaceALooseOneDoesNot) {
   // Seeded where the unseeded localizer's first estimate is: with sigma 1 m (within the
   // 3 m cluster radius) the first output's place is the seed's and has held over the cap;

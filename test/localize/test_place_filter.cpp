@@ -360,6 +360,9 @@ TEST(FilterConfig, ValidateNamesTheParameter) {
   c = FilterConfig();
   c.hold_baseline_m = NAN;
   EXPECT_NE(c.validate().find("filter_hold_baseline_m = nan"), std::string::npos) << c.validate();
+  c = FilterConfig();
+  c.gap_sample_entries = -1;
+  EXPECT_NE(c.validate().find("filter_gap_sample_entries = -1"), std::string::npos) << c.validate();
 }
 
 TEST(PlaceFilter, GpsPriorPicksTheRightOneOfTwoIdenticalRoads) {

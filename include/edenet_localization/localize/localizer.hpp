@@ -90,11 +90,12 @@ class Localizer {
   const ScanPipeline& pipeline() const { return pipeline_; }
   const LocalizerConfig& config() const { return config_; }
   uint64_t globalSearches() const { return global_searches_; }
+  /// The last update's query descriptor at depth shift `shift` (search.depth_shifts_ns order).
+  const float* descriptor(size_t shift) const { return &descriptors_[shift * static_cast<size_t>(map_.dim)]; }
 
  private:
   /// k-NN of the window's descriptors (one per depth shift): each entry at the closest.
   void search(LocalizerOutput* out);
-  const float* descriptor(size_t shift) const { return &descriptors_[shift * static_cast<size_t>(map_.dim)]; }
   void toBaseFrame(FilterEstimate* estimate) const;
   /// The published confidence (confidence model over the filter's, the match history and
   /// the held travel) and status: TRACKING only once the winner has held over
@@ -122,6 +123,7 @@ class Localizer {
   std::vector<float> descriptors_;
   std::vector<Neighbor> neighbors_, shift_neighbors_;
   std::vector<uint32_t> near_;
+  std::vector<uint32_t> gap_sample_;  // filter.gap_sample_entries entries spread over the map
   bool have_descriptor_ = false;
   double distance_at_update_ = 0.0;  // travelled distance of the last filter update
   bool have_update_distance_ = false;
@@ -132,6 +134,9 @@ class Localizer {
   HeldTravel held_;  // the travel over which the filter's winning place has held
   MatchMemory matches_;  // the estimates' match distances since the winner was last forgotten
   MatchMemory gaps_;     // the alternatives' distances less the estimates' (ConfidenceFeatures::match_gap)
+  /// The match gap's alternative for an estimate at (x, y): the best retrieval, or the best
+  /// of gap_sample_, more than null_alternative_radius_m away (NaN: none that far).
+  double gapAlternative(double x, double y) const;
   uint64_t global_searches_ = 0, since_global_ = 0;
 };
 

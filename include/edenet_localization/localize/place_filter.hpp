@@ -85,6 +85,13 @@ struct FilterConfig {
   /// (within cluster_radius_m; Localizer, HeldTravel): a slow slip to a look-alike breaks
   /// it as a jump does. 0: only jumps break it.
   double hold_baseline_m = 10.0;
+  /// The match gap's alternative (Localizer, ConfidenceFeatures::match_gap): 0 = the best
+  /// retrieval more than null_alternative_radius_m from the estimate; N > 0 = the best of a
+  /// fixed sample of N map entries spread over the map (every size/N-th, all of a smaller
+  /// map) that far from it. The retrievals' best comes from the whole map, so it improves as
+  /// the map grows and the same drive reads less confident on a bigger map; the best of N
+  /// entries does not depend on the map's size (docs/localizer.md, "Map size").
+  int gap_sample_entries = 0;
   unsigned seed = 1;
 
   /// Empty when valid, otherwise "name = value: what is allowed".

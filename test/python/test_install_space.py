@@ -17,7 +17,7 @@ import types
 
 import pytest
 
-from tools import devel_tool
+from tools import build_dir, devel_tool
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 PKG = "edenet_localization"
@@ -31,27 +31,11 @@ SOURCE_TREE_SCRIPTS = {"soak.py", "summarize_test_results.py"}
 PYTHON_TOOLS = sorted(p.name for p in (ROOT / "scripts").glob("*.py") if p.name not in SOURCE_TREE_SCRIPTS)
 
 
-def build_dir():
-    """The build folder of the devel space the tests run in: $EDENET_BUILD_DIR (run_tests.sh
-    sets it), else beside the devel space (make build's <build>-devel, or catkin_make's
-    <workspace>/devel beside <workspace>/build)."""
-    candidates = [os.environ.get("EDENET_BUILD_DIR", "")]
-    for prefix in os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep):
-        if prefix.endswith("-devel"):
-            candidates.append(prefix[:-len("-devel")])
-        candidates.append(os.path.join(os.path.dirname(prefix), "build"))
-    for c in candidates:
-        if c and os.path.isfile(os.path.join(c, "CMakeCache.txt")):
-            return pathlib.Path(c)
-    pytest.fail(f"no build folder found (looked in: {', '.join(c for c in candidates if c) or '<none>'}); "
-                "run through scripts/run_tests.sh or set EDENET_BUILD_DIR")
-
-
 @pytest.fixture(scope="module")
 def install(tmp_path_factory):
     """The staged install space (prefix), a working folder, and run(script): bash in the clean
     environment with the install space's setup.bash sourced, in the working folder."""
-    build = build_dir()
+    build = pathlib.Path(build_dir())
     devel_tool("build_map")  # the build exists
     stage = tmp_path_factory.mktemp("install")
     cache = (build / "CMakeCache.txt").read_text()
@@ -121,7 +105,7 @@ def test_the_environment_is_the_install_space_alone(install):
     launch_files = lines[3:-1]
     assert launch_files and all(f.startswith(str(share / "launch")) for f in launch_files), launch_files
     paths = lines[-1].replace(str(prefix), "<install>")
-    for other in (str(ROOT), os.path.realpath(build_dir()), os.path.realpath(build_dir() / "devel")):
+    for other in (str(ROOT), os.path.realpath(build_dir()), os.path.realpath(os.path.join(build_dir(), "devel"))):
         assert other not in paths, f"{other} is on a path: {paths}"
 
 

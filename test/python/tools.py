@@ -17,15 +17,20 @@ def devel_tool(name):
 
 
 def build_dir():
-    """The catkin build folder of the devel space the tests run in (<build>/devel, or
-    <build>-devel beside <build>), for the tools that take --build: the sanitizer build's
-    tests must run its own instrumented binaries."""
+    """The catkin build folder of the devel space the tests run in, for the tools that take
+    --build and the install test: $EDENET_BUILD_DIR (run_tests.sh sets it), else the one of
+    the devel space that holds the package's tools (make build's <build>/devel link or
+    <build>-devel, catkin_make's <workspace>/devel beside <workspace>/build). Never another
+    build's: the sanitizer build's tests must run its own instrumented binaries."""
     devel = os.path.dirname(os.path.dirname(os.path.dirname(devel_tool("edenet_forward"))))
-    if os.path.basename(devel) == "devel":
-        return os.path.dirname(devel)
-    if devel.endswith("-devel"):
-        return devel[:-len("-devel")]
-    pytest.fail(f"{devel}: not a catkin devel space (<build>/devel or <build>-devel)")
+    candidates = [os.environ.get("EDENET_BUILD_DIR", ""), os.path.dirname(devel),
+                  devel[:-len("-devel")] if devel.endswith("-devel") else "",
+                  os.path.join(os.path.dirname(devel), "build")]
+    for c in candidates:
+        if c and os.path.isfile(os.path.join(c, "CMakeCache.txt")):
+            return c
+    pytest.fail(f"no build folder found (looked in: {', '.join(c for c in candidates if c)}); "
+                "run through scripts/run_tests.sh or set EDENET_BUILD_DIR")
 
 
 def load_script(path):

@@ -69,6 +69,7 @@ target_link_libraries(edenet_util PRIVATE OpenSSL::Crypto)
 add_library(edenet_core
   src/core/sweep.cpp
   src/core/preprocess.cpp
+  src/core/channel_shift.cpp
   src/core/depth_shift.cpp
   src/core/rolling_window.cpp
   src/core/scan_pipeline.cpp
@@ -202,6 +203,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_scan_core
     test/core/test_sweep.cpp
     test/core/test_preprocess.cpp
+    test/core/test_channel_shift.cpp
     test/core/test_depth_shift.cpp
     test/core/test_rolling_window.cpp
     test/core/test_scan_pipeline.cpp

@@ -9,9 +9,10 @@
 // Then the fused descriptor (descriptor_dec_weight: EDENet and DEC, 456 floats per entry
 // instead of 256) against its own map of the same run, padded alike, beside the same
 // run's EDENet-alone replay (a cost comparison: the fused replay keeps EDENet's filter
-// scales, so its localization figures say nothing about the fusion).
+// scales, so its localization figures say nothing about the fusion). And the channel shift
+// search (search_channel_shifts, off by default) beside the same replay: its cost.
 // Usage: bench_localizer [--map MAP.h5] [--bag QUERY.bag] [--entries N]
-//                        [--fused-map MAP.h5 --dec-weight W]
+//                        [--fused-map MAP.h5 --dec-weight W] [--channel-shifts "1 -1"]
 //   (defaults: the rostest data in <build>/test_data, made by the tests target; its fused
 //   map has weight 0.8)
 #include <algorithm>
@@ -98,6 +99,7 @@ int main(int argc, char** argv) {
   std::string map_path = data + "/map.h5", bag_path = data + "/query_rainy.bag", fused_path = data + "/map_fused.h5";
   size_t entries = 1000000;
   double dec_weight = 0.8;
+  std::string channel_shifts = "1 -1";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--map") map_path = argv[i + 1];
@@ -105,6 +107,7 @@ int main(int argc, char** argv) {
     else if (a == "--entries") entries = std::stoul(argv[i + 1]);
     else if (a == "--fused-map") fused_path = argv[i + 1];
     else if (a == "--dec-weight") dec_weight = std::stod(argv[i + 1]);
+    else if (a == "--channel-shifts") channel_shifts = argv[i + 1];
   }
   try {
     const edenet::FlatYaml yaml = edenet::FlatYaml::load(std::string(EDENET_SOURCE_DIR) + "/config/localizer.yaml");
@@ -126,6 +129,17 @@ int main(int argc, char** argv) {
                 std::chrono::duration<double>(Clock::now() - t0).count());
     const Result large = replay(config, model.weights, big, bag);
     print("with 1M distractors", big_size, large);
+    if (!channel_shifts.empty() && config.search.channel_shifts.empty()) {
+      edenet::LocalizerConfig shifted = config;
+      shifted.search.channel_shifts = edenet::parseChannelShifts(channel_shifts, model.weights.arch.channels - 1);
+      const Result c = replay(shifted, model.weights, big, bag);
+      print("1M, channel shifts too", big_size, c);
+      std::printf("channel shifts '%s' beside the depth shifts (1M map): p50 %.2fx, p99 wall %.2fx, CPU %.2fx; "
+                  "target p99 <= 2 ms: wall %s, CPU %s\n",
+                  channel_shifts.c_str(), pct(c.ms, 50) / pct(large.ms, 50), pct(c.ms, 99) / pct(large.ms, 99),
+                  pct(c.cpu_ms, 99) / pct(large.cpu_ms, 99), pct(c.ms, 99) <= 2.0 ? "met" : "MISSED",
+                  pct(c.cpu_ms, 99) <= 2.0 ? "met" : "MISSED");
+    }
     if (config.search.depth_shifts_ns.size() > 1) {
       // The baseline of the depth shift search: one engine, the window as it is.
       edenet::LocalizerConfig single = config;

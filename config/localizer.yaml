@@ -51,6 +51,9 @@ search_depth_shifts_ns: "0 -1 0.5"  # the window is also described with its echo
                              #   these (ns, + = later: rain delays a revisit's echoes, frost
                              #   advances them); a map entry counts at the closest descriptor;
                              #   one incremental engine per shift; "0" = the window as it is
+search_channel_shifts: ""     # and with its channels moved by these (whole channels, + = to
+                             #   higher channel numbers: a revisit beside the map's lane);
+                             #   one more engine each; "" = none
 
 # --- Place filter (src/localize/place_filter.cpp): particles on the map's runs ---------
 # The three descriptor-distance scales belong to the weights: the default weights' right

@@ -46,8 +46,8 @@ from edenet_localization.edenet.augment import augment
 from edenet_localization.edenet.config import EdenetConfig
 from edenet_localization.edenet.model import EDENet
 from edenet_localization.edenet.training import KS, collapse_warning, embed, recall, triplet_loss, with_chance
-from edenet_localization.edenet.training_data import (WindowSet, cross_run_neighbours, preprocess_for_weights,
-                                                     world_of, world_of_bag)
+from edenet_localization.edenet.training_data import (NearPlaces, WindowSet, cross_run_neighbours,
+                                                     preprocess_for_weights, world_of, world_of_bag)
 from edenet_localization.edenet.weights_io import load_model, write_weights
 from edenet_localization.evaluation import data as eval_data
 from edenet_localization.atomic import atomic_path
@@ -87,6 +87,10 @@ def parse(argv=None):
     p.add_argument("--lr", type=float, default=1e-3)
     p.add_argument("--pos-radius", type=float, default=1.0, help="m: positives are this close")
     p.add_argument("--neg-radius", type=float, default=3.0, help="m: negatives are farther")
+    p.add_argument("--near-negatives", type=int, default=0, metavar="K",
+                   help="per anchor, K more negatives drawn from other runs' windows between "
+                        "--neg-radius and --near-radius of it (places a few metres along the road) [0]")
+    p.add_argument("--near-radius", type=float, default=10.0, help="m: outer radius of the near negatives [10]")
     p.add_argument("--stride", type=float, default=0.5, help="m between training windows")
     p.add_argument("--refresh-steps", type=int, default=100, help="re-draw the mining pool every N steps")
     p.add_argument("--pool", type=int, default=3000, help="windows in the hard-negative pool")
@@ -112,6 +116,9 @@ def parse(argv=None):
         per_world.setdefault(world, []).append(kv)
     a.world_sets = per_world
     a.select = a.select or f"r@1_{a.val_radii[0]:g}m"
+    if a.near_negatives < 0 or (a.near_negatives and a.near_radius <= a.neg_radius):
+        p.error(f"--near-negatives {a.near_negatives} --near-radius {a.near_radius:g}: need K >= 0 and "
+                f"a near radius beyond --neg-radius {a.neg_radius:g}")
     if a.select not in {f"r@{k}_{r:g}m" for r in a.val_radii for k in KS}:
         p.error(f"--select {a.select}: one of r@1|5|10_<R>m with R in --val-radii")
     return a
@@ -211,6 +218,7 @@ def main(argv=None):
     query_idx = query_idx[:: max(1, len(query_idx) // 2000)]  # a fixed, bounded query set
     positives = cross_run_neighbours(train, a.pos_radius)
     anchors = np.array([i for i, p in enumerate(positives) if len(p)])
+    near = NearPlaces(train, a.neg_radius, a.near_radius) if a.near_negatives else None
     if len(anchors) < a.batch:
         raise SystemExit(f"only {len(anchors)} training windows have a window of another run of their world within "
                          f"--pos-radius {a.pos_radius} m (need at least --batch {a.batch})")
@@ -252,7 +260,7 @@ def main(argv=None):
                 table = embed(model, train, pool)
             pick = rng.choice(anchors, a.batch, replace=False)
             anchor_f = embed(model, train, pick)
-            batch, n_neg = [], a.negatives + 1
+            batch, n_neg = [], a.negatives + 1 + a.near_negatives
             for i, fa in zip(pick, anchor_f):
                 cand = positives[i]
                 p = cand[np.argmin(np.hypot(*(train.xy[cand] - train.xy[i]).T))]
@@ -261,6 +269,9 @@ def main(argv=None):
                 far_idx, far_f = pool[far], table[far]
                 hard = far_idx[np.argpartition(((far_f - fa) ** 2).sum(1), a.negatives)[:a.negatives]]
                 batch += [i, p] + list(hard) + [rng.choice(far_idx)]
+                if near:  # a ring of a few metres is empty only at a run's ends: far ones stand in
+                    ring = near.of(i)
+                    batch += list(rng.choice(ring if len(ring) else far_idx, a.near_negatives))
             x = torch.from_numpy(np.stack([augment(train.window(j), rng, strength=a.augment_strength, flip_polarity=a.flip_polarity) for j in batch]))
             loss = triplet_loss(model(x).view(a.batch, 2 + n_neg, -1), a.margin)
             opt.zero_grad()

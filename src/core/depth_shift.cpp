@@ -23,12 +23,8 @@ void shiftDepth(const float* column, int channels, int depth_bins, double shift_
 }
 
 std::vector<double> parseDepthShifts(const std::string& text, double max_abs_ns) {
-  std::string spaced = text;
-  std::replace(spaced.begin(), spaced.end(), ',', ' ');
-  std::istringstream in(spaced);
   std::vector<double> shifts;
-  std::string token;
-  while (in >> token) {
+  for (const std::string& token : listItems(text)) {
     double v = NAN;
     if (!parseWholeNumber(token, &v)) throw std::invalid_argument("'" + token + "' is not a number");
     if (!std::isfinite(v)) throw std::invalid_argument("'" + token + "' is not finite");

@@ -64,7 +64,8 @@ Localizer::Localizer(const LocalizerConfig& config, const WeightsFile& weights, 
       index_(makeIndex(map_, config.search)),
       track_(map_),
       filter_(track_, config.filter),
-      describer_(weights, engineRequest(config, weights), config.descriptor, shiftBins(config)),
+      describer_(weights, engineRequest(config, weights), config.descriptor, shiftBins(config),
+                 config.search.channel_shifts),
       pipeline_(config.preprocess, config.window) {
   if (map_.dim != describer_.dim()) {
     throw std::invalid_argument("map descriptors have dimension " + std::to_string(map_.dim) + ", the engine produces " +

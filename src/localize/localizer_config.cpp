@@ -5,6 +5,10 @@
 namespace edenet {
 namespace {
 
+// The widest channel shift a list may hold; the weights' channel count bounds it further
+// when the localizer is built (PlaceDescriber).
+constexpr int kMaxChannelShift = 8;
+
 // crop_ns: the preprocessing's depth range; a shift is at most a quarter of it.
 SearchConfig readSearchConfig(ParamReader& p, double crop_ns) {
   SearchConfig c;
@@ -21,6 +25,12 @@ SearchConfig readSearchConfig(ParamReader& p, double crop_ns) {
     c.depth_shifts_ns = parseDepthShifts(shifts, 0.25 * crop_ns);
   } catch (const std::invalid_argument& e) {
     throw ConfigError("parameter " + p.name("search_depth_shifts_ns") + " = '" + shifts + "': " + e.what());
+  }
+  const std::string channels = p.getNumberList("search_channel_shifts", kDefaultChannelShifts);
+  try {
+    c.channel_shifts = parseChannelShifts(channels, kMaxChannelShift);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError("parameter " + p.name("search_channel_shifts") + " = '" + channels + "': " + e.what());
   }
   return c;
 }

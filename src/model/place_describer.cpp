@@ -1,14 +1,19 @@
 #include "edenet_localization/model/place_describer.hpp"
 
+#include <cstdlib>
 #include <stdexcept>
+#include <string>
 
+#include "edenet_localization/core/channel_shift.hpp"
 #include "edenet_localization/core/depth_shift.hpp"
 
 namespace edenet {
 
 PlaceDescriber::PlaceDescriber(const WeightsFile& weights, const EngineRequest& request,
-                               const DescriptorConfig& descriptor, const std::vector<double>& shift_bins)
+                               const DescriptorConfig& descriptor, const std::vector<double>& shift_bins,
+                               const std::vector<int>& channel_shifts)
     : shift_bins_(shift_bins),
+      channel_shifts_(shift_bins.size(), 0),
       descriptor_(descriptor),
       // The engine refuses a request whose preprocessing differs from the weights': the
       // weights' normalisation is the window's.
@@ -18,7 +23,16 @@ PlaceDescriber::PlaceDescriber(const WeightsFile& weights, const EngineRequest& 
   if (shift_bins.empty()) throw std::invalid_argument("a place describer needs at least one view (depth shift)");
   const std::string bad = descriptor.validate();
   if (!bad.empty()) throw std::invalid_argument(bad);
-  for (size_t s = 0; s < shift_bins.size(); ++s) engines_.emplace_back(weights, request);
+  for (const int c : channel_shifts) {
+    if (c == 0 || std::abs(c) >= weights.arch.channels) {
+      throw std::invalid_argument("search_channel_shifts: a shift of " + std::to_string(c) + " for weights of " +
+                                  std::to_string(weights.arch.channels) +
+                                  " channel(s): must be non-zero and smaller than the channel count");
+    }
+    shift_bins_.push_back(0.0);
+    channel_shifts_.push_back(c);
+  }
+  for (size_t s = 0; s < shift_bins_.size(); ++s) engines_.emplace_back(weights, request);
   edenet_dim_ = engines_.front().descriptorDim();
   dim_ = dimFor(weights, request, descriptor);
   shifted_.resize(static_cast<size_t>(channels()) * depth_bins_);
@@ -39,7 +53,10 @@ bool PlaceDescriber::pushColumn(const float* column, float* out) {
   bool produced = false;
   for (size_t s = 0; s < engines_.size(); ++s) {
     const float* in = column;
-    if (shift_bins_[s] != 0.0) {
+    if (channel_shifts_[s] != 0) {
+      shiftChannels(column, channels(), depth_bins_, channel_shifts_[s], shifted_.data());
+      in = shifted_.data();
+    } else if (shift_bins_[s] != 0.0) {
       shiftDepth(column, channels(), depth_bins_, shift_bins_[s], shifted_.data());
       in = shifted_.data();
     }

@@ -161,6 +161,14 @@ TEST(ParamReader, ADepthShiftBeyondAQuarterOfTheCropIsNamed) {
   ParamReader p(one);
   EXPECT_EQ(edenet::readLocalizerConfig(p).search.depth_shifts_ns, std::vector<double>{-1.0});
   EXPECT_NE(error("search_depth_shifts_ns: true\n").find("must be a string of numbers"), std::string::npos);
+  // Channel shifts: none by default; a list, or one plain number; the fault named with the key.
+  EXPECT_TRUE(edenet::LocalizerConfig().search.channel_shifts.empty());
+  const FlatYaml two = FlatYaml::parse("search_channel_shifts: '1 -1'\n", "test.yaml");
+  ParamReader q(two);
+  EXPECT_EQ(edenet::readLocalizerConfig(q).search.channel_shifts, (std::vector<int>{1, -1}));
+  const std::string zero = error("search_channel_shifts: '0 1'\n");
+  EXPECT_NE(zero.find("test.yaml/search_channel_shifts = '0 1': 0 is the window as it is"), std::string::npos) << zero;
+  EXPECT_NE(error("search_channel_shifts: 2.5\n").find("'2.5' is not a whole number"), std::string::npos);
 }
 
 // What rosparam (PyYAML, YAML 1.1) reads as a string though it looks like a number is

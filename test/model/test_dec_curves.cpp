@@ -5,8 +5,11 @@
 
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
+#include "edenet_localization/core/channel_shift.hpp"
 #include "edenet_localization/model/dec_curves.hpp"
 #include "edenet_localization/model/place_describer.hpp"
 #include "edenet_localization/model/random_weights.hpp"
@@ -115,6 +118,47 @@ TEST(PlaceDescriber, FusedViewsShareTheCurvesOfTheColumnsAsRecorded) {
   double differ = 0.0;
   for (int i = 0; i < 64; ++i) differ = std::max(differ, std::fabs(static_cast<double>(p[i]) - p[plain.dim() + i]));
   EXPECT_GT(differ, 1e-4);
+}
+
+TEST(PlaceDescriber, AChannelShiftedViewIsThePlainViewOfTheShiftedColumns) {
+  const edenet::EdenetArch a = edenet::random_weights::smallArch();  // 11 x 64 x 100
+  const auto w = edenet::parseWeightsFile("fixture", edenet::random_weights::randomWeightsBytes(a, 5));
+  edenet::EngineRequest r;
+  r.channels = a.channels;
+  r.depth_bins = a.depth_bins;
+  r.length = a.length;
+  const edenet::DescriptorConfig alone;
+  // Views: depth 0, depth 1.5 bins, then channels +2 and -1.
+  edenet::PlaceDescriber views(w, r, alone, {0.0, 1.5}, {2, -1}), plain(w, r, alone, {0.0});
+  edenet::PlaceDescriber right(w, r, alone, {0.0}), left(w, r, alone, {0.0});
+  ASSERT_EQ(views.views(), 4);
+  const int d = views.dim();
+  std::vector<float> col(11 * 64), moved(col.size()), out(4 * d), p(d), pr(d), pl(d);
+  bool produced = false;
+  for (int t = 0; t < 103; ++t) {
+    for (size_t k = 0; k < col.size(); ++k) col[k] = std::sin(0.07f * k + 0.3f * t) + 0.01f * (k / 64);
+    produced = views.pushColumn(col.data(), out.data());
+    ASSERT_EQ(produced, plain.pushColumn(col.data(), p.data()));
+    edenet::shiftChannels(col.data(), 11, 64, 2, moved.data());
+    right.pushColumn(moved.data(), pr.data());
+    edenet::shiftChannels(col.data(), 11, 64, -1, moved.data());
+    left.pushColumn(moved.data(), pl.data());
+  }
+  ASSERT_TRUE(produced);
+  for (int i = 0; i < d; ++i) {
+    EXPECT_EQ(out[i], p[i]) << i;
+    EXPECT_EQ(out[2 * d + i], pr[i]) << i;
+    EXPECT_EQ(out[3 * d + i], pl[i]) << i;
+  }
+  // A shift the array cannot take is refused with the key a user sets.
+  for (const int bad : {0, 11, -11}) {
+    try {
+      edenet::PlaceDescriber x(w, r, alone, {0.0}, {bad});
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("search_channel_shifts"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

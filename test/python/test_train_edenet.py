@@ -144,6 +144,23 @@ def test_a_retrieval_in_another_world_is_wrong_wherever_its_coordinates_lie():
     assert scores["chance_r@1_0.5m"] == pytest.approx(1 / 90)  # 1 of 90 windows of other runs
 
 
+def test_near_places_are_the_other_runs_windows_in_the_ring():
+    # Two lines 0.2 m apart, windows every 0.5 m; window 10 of line 0 sits at x = 5. Its ring
+    # (3, 10] m holds line 1's windows whose distance sqrt(dx^2 + 0.04) lies in it: dx = 3
+    # (3.007 > 3) to dx = 9.5 on each side, clipped at the line's ends x = 0 and 14.5 ->
+    # x in {0, .., 2} and {8, .., 14.5}: 5 + 14 windows; none of its own line.
+    from edenet_localization.edenet.training_data import NearPlaces
+    layout = _Layout()
+    ring = NearPlaces(layout, 3.0, 10.0).of(10)
+    assert set(layout.run[ring]) == {1}
+    assert sorted(layout.xy[ring, 0]) == [0.0, 0.5, 1.0, 1.5, 2.0] + list(np.arange(8.0, 14.6, 0.5))
+    other_world = _Layout()
+    other_world.world = np.repeat([0, 1], 30)  # the other line is another site: nothing near
+    assert len(NearPlaces(other_world, 3.0, 10.0).of(10)) == 0
+    with pytest.raises(ValueError, match="r_min < r_max"):
+        NearPlaces(layout, 3.0, 3.0)
+
+
 def test_init_reproduces_the_loaded_weights_descriptors_at_step_0(tmp_path):
     from edenet_localization.edenet.config import EdenetConfig
     from fixtures import randomize_weights

@@ -90,7 +90,8 @@ class Localizer {
   const ScanPipeline& pipeline() const { return pipeline_; }
   const LocalizerConfig& config() const { return config_; }
   uint64_t globalSearches() const { return global_searches_; }
-  /// The last update's query descriptor at depth shift `shift` (search.depth_shifts_ns order).
+  /// The last update's query descriptor of view `shift`: search.depth_shifts_ns in order,
+  /// then search.channel_shifts.
   const float* descriptor(size_t shift) const { return &descriptors_[shift * static_cast<size_t>(map_.dim)]; }
 
  private:
@@ -115,8 +116,8 @@ class Localizer {
   std::shared_ptr<const DescriptorIndex> index_;
   MapTrack track_;
   PlaceFilter filter_;
-  // One view per depth shift (search.depth_shifts_ns); descriptors_ holds their
-  // descriptors, shifts x dim.
+  // One view per depth shift (search.depth_shifts_ns), then per channel shift
+  // (search.channel_shifts); descriptors_ holds their descriptors, views x dim.
   PlaceDescriber describer_;
   ScanPipeline pipeline_;
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "edenet_localization/core/channel_shift.hpp"
 #include "edenet_localization/core/depth_shift.hpp"
 #include "edenet_localization/core/params.hpp"
 #include "edenet_localization/localize/place_filter.hpp"
@@ -18,6 +19,9 @@ namespace edenet {
 /// earlier (a rained-on revisit of a dry map) and 0.5 ns later (frozen ground), chosen on
 /// validation worlds 301-304 (docs/localizer.md, "Depth shift search").
 constexpr char kDefaultDepthShifts[] = "0 -1 0.5";
+/// search_channel_shifts: none (measured on the validation worlds, docs/localizer.md,
+/// "Channel shift search").
+constexpr char kDefaultChannelShifts[] = "";
 
 /// How the map is searched for each new window.
 struct SearchConfig {
@@ -30,6 +34,9 @@ struct SearchConfig {
   /// Depth shifts (ns, + = later) each window is also described at, one incremental
   /// engine each; every map entry is matched by the closest of them (core/depth_shift.hpp).
   std::vector<double> depth_shifts_ns = parseDepthShifts(kDefaultDepthShifts, 1e9);
+  /// Channel shifts each window is also described at (at depth shift 0), one engine each,
+  /// matched as the depth shifts are: a revisit beside the map's lane (core/channel_shift.hpp).
+  std::vector<int> channel_shifts = parseChannelShifts(kDefaultChannelShifts, 1000);
 };
 
 /// A GPS fix as a weak prior (sensor_msgs/NavSatFix on `gps/fix`).

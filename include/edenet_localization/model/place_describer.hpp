@@ -1,6 +1,6 @@
 // What a window of raw columns is described by, for the map builder and the localizer
-// alike (ROS-free): one incremental EDENet engine per depth-shifted view of the columns
-// (the localizer's depth shift search; the map builder's one view is the columns as they
+// alike (ROS-free): one incremental EDENet engine per depth- or channel-shifted view of the
+// columns (the localizer's shift search; the map builder's one view is the columns as they
 // are) and, with descriptor_dec_weight > 0, DEC's energy curves of the columns as recorded
 // fused into each view's descriptor (model/dec_curves.hpp). DEC's depth bands already
 // absorb the shift the search is for; the best of several views would otherwise also take
@@ -17,9 +17,12 @@ namespace edenet {
 class PlaceDescriber {
  public:
   /// `shift_bins`: one view per entry, the columns moved by that many depth bins (0: as
-  /// they are); at least one. Throws WeightsFileError as EdenetEngine does.
+  /// they are); at least one. `channel_shifts`: one more view per entry after those, the
+  /// columns as they are moved across that many channels (core/channel_shift.hpp); each
+  /// must be smaller than the weights' channel count. Throws WeightsFileError as
+  /// EdenetEngine does, std::invalid_argument on a shift the array cannot take.
   PlaceDescriber(const WeightsFile& weights, const EngineRequest& request, const DescriptorConfig& descriptor,
-                 const std::vector<double>& shift_bins);
+                 const std::vector<double>& shift_bins, const std::vector<int>& channel_shifts = {});
 
   /// Floats of one view's descriptor: EDENet's, plus DEC's when fused.
   int dim() const { return dim_; }
@@ -38,6 +41,7 @@ class PlaceDescriber {
  private:
   std::vector<EdenetEngine> engines_;
   std::vector<double> shift_bins_;
+  std::vector<int> channel_shifts_;  // per view: 0 for the depth views
   DescriptorConfig descriptor_;
   DecCurves dec_;
   int depth_bins_, edenet_dim_ = 0, dim_ = 0;

@@ -1,9 +1,12 @@
 // Small text helpers shared by the config parser and the vendor-format readers.
 #pragma once
 
+#include <algorithm>
 #include <cctype>
 #include <exception>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace edenet {
 
@@ -25,6 +28,17 @@ inline bool parseWholeNumber(const std::string& s, double* out) {
     return false;
   }
   return used == s.size();
+}
+
+/// The items of a list written with spaces or commas between them ("0 -1, 0.5"); none
+/// for an empty or blank text.
+inline std::vector<std::string> listItems(const std::string& text) {
+  std::string spaced = text;
+  std::replace(spaced.begin(), spaced.end(), ',', ' ');
+  std::istringstream in(spaced);
+  std::vector<std::string> items;
+  for (std::string item; in >> item;) items.push_back(item);
+  return items;
 }
 
 }  // namespace edenet

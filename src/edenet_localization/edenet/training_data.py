@@ -117,6 +117,31 @@ def cross_run_neighbours(ws, radius_m):
     return out
 
 
+class NearPlaces:
+    """Windows of other runs of the same world in a ring around a window: farther than
+    r_min (not the same place) and within r_max (a place a few metres along the road).
+    These are what a retrieval confuses most (on validation worlds a quarter of the
+    queries' best match lies 3-10 m from the truth), and a pool drawn at random over a
+    world rarely holds them. A grid hash with r_max cells, built once."""
+
+    def __init__(self, ws, r_min, r_max):
+        if not 0 <= r_min < r_max:
+            raise ValueError(f"near places: need 0 <= r_min < r_max, got {r_min:g}, {r_max:g}")
+        self.ws, self.r_min, self.r_max = ws, r_min, r_max
+        self.grid = np.floor(ws.xy / r_max).astype(np.int64)
+        self.cells = {}
+        for i, (gx, gy) in enumerate(self.grid):
+            self.cells.setdefault((ws.world[i], gx, gy), []).append(i)
+
+    def of(self, i):
+        """Index array of the windows in window i's ring."""
+        ws, (gx, gy) = self.ws, self.grid[i]
+        cand = np.array([j for dx in (-1, 0, 1) for dy in (-1, 0, 1)
+                         for j in self.cells.get((ws.world[i], gx + dx, gy + dy), [])], dtype=np.int64)
+        d = np.hypot(*(ws.xy[cand] - ws.xy[i]).T)
+        return cand[(d > self.r_min) & (d <= self.r_max) & (ws.run[cand] != ws.run[i])]
+
+
 def preprocess_for_weights(ws):
     """The export's preprocessing (PreprocessConfig::canonical) typed for the weights file."""
     return {k: typed_preprocess_value(k, v) for k, v in ws.preprocessing().items()}

@@ -95,38 +95,17 @@ class WindowSet:
         return np.flatnonzero(np.isin(self.run, keep))
 
 
-def cross_run_neighbours(ws, radius_m):
-    """For each window, the windows of other runs in the same world within radius_m
-    (a list of index arrays), by a grid hash on the positions."""
-    cell = radius_m
-    keys = {}
-    grid = np.floor(ws.xy / cell).astype(np.int64)
-    for i, (gx, gy) in enumerate(grid):
-        keys.setdefault((ws.world[i], gx, gy), []).append(i)
-    out = []
-    for i, (gx, gy) in enumerate(grid):
-        cand = []
-        for dx in (-1, 0, 1):
-            for dy in (-1, 0, 1):
-                cand += keys.get((ws.world[i], gx + dx, gy + dy), [])
-        cand = np.array(cand, dtype=np.int64)
-        if len(cand):
-            d = np.hypot(*(ws.xy[cand] - ws.xy[i]).T)
-            cand = cand[(d <= radius_m) & (ws.run[cand] != ws.run[i])]
-        out.append(cand)
-    return out
-
-
 class NearPlaces:
     """Windows of other runs of the same world in a ring around a window: farther than
-    r_min (not the same place) and within r_max (a place a few metres along the road).
-    These are what a retrieval confuses most (on validation worlds a quarter of the
-    queries' best match lies 3-10 m from the truth), and a pool drawn at random over a
-    world rarely holds them. A grid hash with r_max cells, built once."""
+    r_min and within r_max. With r_min < 0 the whole disc (a window's positives: the same
+    place on other runs); with r_min = --neg-radius places a few metres along the road,
+    which a retrieval confuses most (on validation worlds a quarter of the queries' best
+    match lies 3-10 m from the truth) and a pool drawn at random over a world rarely holds.
+    A grid hash with r_max cells, built once."""
 
     def __init__(self, ws, r_min, r_max):
-        if not 0 <= r_min < r_max:
-            raise ValueError(f"near places: need 0 <= r_min < r_max, got {r_min:g}, {r_max:g}")
+        if not r_min < r_max or r_max <= 0:
+            raise ValueError(f"near places: need r_min < r_max and r_max > 0, got {r_min:g}, {r_max:g}")
         self.ws, self.r_min, self.r_max = ws, r_min, r_max
         self.grid = np.floor(ws.xy / r_max).astype(np.int64)
         self.cells = {}
@@ -140,6 +119,13 @@ class NearPlaces:
                          for j in self.cells.get((ws.world[i], gx + dx, gy + dy), [])], dtype=np.int64)
         d = np.hypot(*(ws.xy[cand] - ws.xy[i]).T)
         return cand[(d > self.r_min) & (d <= self.r_max) & (ws.run[cand] != ws.run[i])]
+
+
+def cross_run_neighbours(ws, radius_m):
+    """For each window, the windows of other runs in the same world within radius_m
+    (a list of index arrays)."""
+    disc = NearPlaces(ws, -1.0, radius_m)
+    return [disc.of(i) for i in range(len(ws))]
 
 
 def preprocess_for_weights(ws):

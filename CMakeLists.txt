@@ -111,6 +111,7 @@ add_library(edenet_localize
   src/localize/localizer_config.cpp
   src/localize/map_track.cpp
   src/localize/place_filter.cpp
+  src/localize/disc_mass.cpp
   src/localize/confidence_model.cpp
   src/localize/localizer.cpp
   src/localize/localizer_input.cpp

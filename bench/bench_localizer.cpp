@@ -45,6 +45,7 @@ double cpuMs() {
 
 struct Result {
   std::vector<double> ms, cpu_ms;
+  std::vector<double> global_ms, local_ms;  // the sweeps with an output, by the search they ran
   size_t outputs = 0, tracking = 0, within2 = 0;
   uint64_t global = 0;
 };
@@ -70,6 +71,7 @@ Result replay(const edenet::LocalizerConfig& config, const edenet::WeightsFile& 
     r.ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     if (produced) {
       ++r.outputs;
+      (out.global_search ? r.global_ms : r.local_ms).push_back(r.ms.back());
       edenet::PlanarPose truth;
       if (out.estimate.status == edenet::FilterStatus::kTracking) ++r.tracking;
       if (bag.poseAt(out.stamp, &truth) &&
@@ -90,6 +92,8 @@ void print(const char* label, size_t entries, const Result& r) {
               pct(r.cpu_ms, 100), r.outputs,
               100.0 * r.tracking / std::max<size_t>(1, r.outputs), 100.0 * r.within2 / std::max<size_t>(1, r.outputs),
               100.0 * r.global / std::max<size_t>(1, r.ms.size()));
+  std::printf("%-20s   sweeps searching near the hypotheses: wall p50 %.3f p99 %.3f ms; the whole map: p50 %.3f"
+              " p99 %.3f ms\n", "", pct(r.local_ms, 50), pct(r.local_ms, 99), pct(r.global_ms, 50), pct(r.global_ms, 99));
 }
 
 }  // namespace

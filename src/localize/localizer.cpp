@@ -154,11 +154,12 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
       break;
   }
   const RollingWindow& w = pipeline_.window();
-  have_descriptor_ = false;
-  for (int k = result.columns_added; k > 0; --k) {
-    if (describer_.pushColumn(w.column(w.size() - k), descriptors_.data())) have_descriptor_ = true;
-  }
+  // Only the newest window is searched: a sweep that adds several columns (a fast vehicle)
+  // describes one window, not one per column.
+  for (int k = result.columns_added; k > 0; --k) describer_.push(w.column(w.size() - k));
+  have_descriptor_ = result.columns_added > 0 && describer_.ready();
   if (!have_descriptor_ || !pipeline_.ready()) return result;
+  describer_.describe(descriptors_.data());
 
   // Motion since the last update: the travelled distance in distance mode; without
   // odometry the filter only diffuses.
@@ -281,20 +282,18 @@ void Localizer::search(LocalizerOutput* out) {
   // (exact search over those entries: cheaper and never misses the true neighbour there).
   const bool tracking = filter_.initialized() && last_status_ != FilterStatus::kLost;
   const bool global = !tracking || ++since_global_ >= static_cast<uint64_t>(config_.search.global_interval);
-  if (global) {
-    since_global_ = 0;
-    ++global_searches_;
-  } else {
-    filter_.entriesNear(config_.search.prior_radius_m, &near_);
-  }
+  out->global_search = global;
   neighbors_.clear();
+  if (!global) {
+    filter_.entriesNear(config_.search.prior_radius_m, &near_);
+    index_->knnAmong(descriptor(0), config_.search.k, near_, &neighbors_, describer_.views());
+    return;
+  }
+  since_global_ = 0;
+  ++global_searches_;
   for (size_t s = 0; s < static_cast<size_t>(describer_.views()); ++s) {
     std::vector<Neighbor>* found = s == 0 ? &neighbors_ : &shift_neighbors_;
-    if (global) {
-      index_->knn(descriptor(s), config_.search.k, found);
-    } else {
-      index_->knnAmong(descriptor(s), config_.search.k, near_, found);
-    }
+    index_->knn(descriptor(s), config_.search.k, found);
     if (s == 0) continue;
     // Merge: an entry found at several shifts keeps its closest distance.
     for (const Neighbor& n : shift_neighbors_) {
@@ -312,7 +311,6 @@ void Localizer::search(LocalizerOutput* out) {
     });
     if (neighbors_.size() > static_cast<size_t>(config_.search.k)) neighbors_.resize(config_.search.k);
   }
-  out->global_search = global;
 }
 
 }  // namespace edenet

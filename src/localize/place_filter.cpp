@@ -8,6 +8,9 @@
 #include <stdexcept>
 
 namespace edenet {
+namespace {
+constexpr double kMassTieTolerance = 1e-12;  // of a posterior mass <= 1
+}  // namespace
 
 std::string FilterConfig::validate() const {
   std::ostringstream s;
@@ -128,10 +131,9 @@ void PlaceFilter::predict(double distance_m) {
   }
 }
 
-double PlaceFilter::likelihood(const float* queries, int count, const Particle& p, double evidence) const {
+double PlaceFilter::likelihood(const float* queries, int count, uint32_t entry, double evidence) const {
   const DescriptorMap& map = track_.map();
-  const float* d = map.descriptor(track_.entryAt(p.run, p.arc));
-  const double sq = closestSquaredDistance(queries, count, d, map.dim);
+  const double sq = closestSquaredDistance(queries, count, map.descriptor(entry), map.dim);
   // The floor (in matchLikelihood): beyond outlier_distance a match carries no information.
   return matchLikelihood(sq, evidence);
 }
@@ -227,7 +229,13 @@ void PlaceFilter::update(const float* queries, int count, const std::vector<Neig
     for (Particle& p : particles_) p.weight *= scale;
     null_weight_ = moved * matchLikelihood(nullSquaredDistance(retrieved), evidence);
   }
-  for (Particle& p : particles_) p.weight *= likelihood(queries, count, p, evidence);
+  // Particles crowd onto a few map entries: each entry's likelihood is computed once.
+  entry_likelihood_.clear();
+  for (Particle& p : particles_) {
+    const auto [it, fresh] = entry_likelihood_.try_emplace(track_.entryAt(p.run, p.arc), 0.0);
+    if (fresh) it->second = likelihood(queries, count, it->first, evidence);
+    p.weight *= it->second;
+  }
   normalize();
   resampleIfDegenerate();
 }
@@ -310,19 +318,15 @@ FilterEstimate PlaceFilter::estimate() const {
   for (size_t i = 0; i < n; ++i) track_.positionAt(particles_[i].run, particles_[i].arc, &x_[i], &y_[i]);
   // The densest place: the particle with the most posterior mass within cluster_radius_m.
   const double r2 = config_.cluster_radius_m * config_.cluster_radius_m;
-  size_t best = 0;
-  double best_mass = -1.0;
-  for (size_t i = 0; i < n; ++i) {
-    double mass = 0.0;
-    for (size_t j = 0; j < n; ++j) {
-      const double dx = x_[i] - x_[j], dy = y_[i] - y_[j];
-      if (dx * dx + dy * dy <= r2) mass += particles_[j].weight;
-    }
-    if (mass > best_mass) {
-      best_mass = mass;
-      best = i;
-    }
-  }
+  weights_.resize(n);
+  for (size_t i = 0; i < n; ++i) weights_[i] = particles_[i].weight;
+  const std::vector<double>& mass = disc_mass_.compute(x_, y_, weights_, config_.cluster_radius_m);
+  // The first of the densest: particles with the same neighbours have the same mass up to
+  // the order of its sums.
+  const double densest = *std::max_element(mass.begin(), mass.end());
+  const size_t best = static_cast<size_t>(
+      std::find_if(mass.begin(), mass.end(), [densest](double m) { return m >= densest - kMassTieTolerance; }) -
+      mass.begin());
   double mx = 0.0, my = 0.0, mw = 0.0;
   for (size_t j = 0; j < n; ++j) {
     const double dx = x_[best] - x_[j], dy = y_[best] - y_[j];

@@ -190,10 +190,13 @@ void DescriptorIndex::knn(const float* query, int k, std::vector<Neighbor>* out)
 }
 
 void DescriptorIndex::knnAmong(const float* query, int k, const std::vector<uint32_t>& candidates,
-                               std::vector<Neighbor>* out) const {
+                               std::vector<Neighbor>* out, int queries) const {
   out->clear();
   for (uint32_t i : candidates) {
-    if (i < n_) out->push_back({i, squaredDistance(query, i)});
+    if (i >= n_) continue;
+    float best = squaredDistance(query, i);
+    for (int q = 1; q < queries; ++q) best = std::min(best, squaredDistance(query + static_cast<size_t>(q) * dim_, i));
+    out->push_back({i, best});
   }
   keepBest(std::max(1, k), out);
 }

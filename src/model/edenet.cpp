@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "edenet_localization/model/gabor.hpp"
 
@@ -197,6 +198,13 @@ void EdenetEngine::reset() {
 }
 
 bool EdenetEngine::pushColumn(const float* column, float* descriptor) {
+  push(column);
+  if (!ready()) return false;
+  describe(descriptor);
+  return true;
+}
+
+void EdenetEngine::push(const float* column) {
   const EdenetArch& a = arch_;
   const int csize = a.channels * a.depth_bins, col = a.pooledDepth() * a.directions;
   double s = 0.0, ss = 0.0;
@@ -224,7 +232,18 @@ bool EdenetEngine::pushColumn(const float* column, float* descriptor) {
       ++bk.resp_count[phase];
     }
   }
-  if (pushed_ < a.length) return false;
+}
+
+void EdenetEngine::describe(float* descriptor) {
+  embed();
+  aggregate(descriptor);
+}
+
+void EdenetEngine::embed() {
+  const EdenetArch& a = arch_;
+  if (!ready()) throw std::logic_error("EdenetEngine: a window described before it was full");
+  const int csize = a.channels * a.depth_bins, col = a.pooledDepth() * a.directions;
+  const int phase = static_cast<int>((pushed_ - 1) % a.pool_time);  // the newest column's
   // The window's z-score, exactly as RollingWindow::copyTo computes it.
   offset_ = 0.0f;
   scale_ = 1.0f;
@@ -250,8 +269,6 @@ bool EdenetEngine::pushColumn(const float* column, float* descriptor) {
     }
     head(bk, static_cast<int>(b));
   }
-  aggregate(descriptor);
-  return true;
 }
 
 }  // namespace edenet

@@ -129,10 +129,32 @@ void EdenetEngine::head(detail::Bank& bk, int b) {
 
 void EdenetEngine::aggregate(float* descriptor) {
   out_.noalias() = agg_ * eta_;
-  out_ += agg_bias_;
-  out_ = (1.0f / (1.0f + (-out_.array()).exp())).matrix();
-  const float norm = std::max(out_.norm(), 1e-12f);  // as torch.nn.functional.normalize
-  for (int i = 0; i < out_.size(); ++i) descriptor[i] = out_[i] / norm;
+  finish(out_, descriptor);
+}
+
+void EdenetEngine::aggregateMany(const Eigen::MatrixXf& embeddings, float* descriptors, size_t stride) {
+  // A block of rows at a time, every embedding while the block is in cache (a general
+  // product would first copy the whole matrix into its panels, which costs more than it
+  // saves for a few columns): the matrix crosses the memory bus once, not once per view.
+  outs_.resize(agg_.rows(), embeddings.cols());
+  constexpr Eigen::Index kRows = 16;  // 16 x E floats: ~120 KB for the default weights, inside L2
+  for (Eigen::Index r = 0; r < agg_.rows(); r += kRows) {
+    const Eigen::Index rows = std::min(kRows, agg_.rows() - r);
+    for (Eigen::Index c = 0; c < embeddings.cols(); ++c) {
+      outs_.col(c).segment(r, rows).noalias() = agg_.middleRows(r, rows) * embeddings.col(c);
+    }
+  }
+  for (Eigen::Index c = 0; c < outs_.cols(); ++c) {
+    out_ = outs_.col(c);
+    finish(out_, descriptors + static_cast<size_t>(c) * stride);
+  }
+}
+
+void EdenetEngine::finish(Eigen::VectorXf& out, float* descriptor) const {
+  out += agg_bias_;
+  out = (1.0f / (1.0f + (-out.array()).exp())).matrix();
+  const float norm = std::max(out.norm(), 1e-12f);  // as torch.nn.functional.normalize
+  for (int i = 0; i < out.size(); ++i) descriptor[i] = out[i] / norm;
 }
 
 }  // namespace edenet

@@ -50,7 +50,13 @@ void PlaceDescriber::reset() {
 }
 
 bool PlaceDescriber::pushColumn(const float* column, float* out) {
-  bool produced = false;
+  push(column);
+  if (!ready()) return false;
+  describe(out);
+  return true;
+}
+
+void PlaceDescriber::push(const float* column) {
   for (size_t s = 0; s < engines_.size(); ++s) {
     const float* in = column;
     if (channel_shifts_[s] != 0) {
@@ -60,18 +66,29 @@ bool PlaceDescriber::pushColumn(const float* column, float* out) {
       shiftDepth(column, channels(), depth_bins_, shift_bins_[s], shifted_.data());
       in = shifted_.data();
     }
-    // Every engine sees the same columns, so they produce their descriptors together.
-    if (engines_[s].pushColumn(in, out + s * static_cast<size_t>(dim_))) produced = true;
+    engines_[s].push(in);  // every engine sees the same columns, so they are ready together
   }
-  if (!descriptor_.fused()) return produced;
-  dec_.pushColumn(column);
-  if (!produced) return false;
+  if (descriptor_.fused()) dec_.pushColumn(column);
+}
+
+void PlaceDescriber::describe(float* out) {
+  if (engines_.size() == 1) {
+    engines_.front().describe(out);
+  } else {
+    // One aggregation for every view: its matrix is shared and the views' largest cost.
+    embeddings_.resize(engines_.front().embedding().size(), static_cast<Eigen::Index>(engines_.size()));
+    for (size_t s = 0; s < engines_.size(); ++s) {
+      engines_[s].embed();
+      embeddings_.col(static_cast<Eigen::Index>(s)) = engines_[s].embedding();
+    }
+    engines_.front().aggregateMany(embeddings_, out, static_cast<size_t>(dim_));
+  }
+  if (!descriptor_.fused()) return;
   dec_.describe(curves_.data());
   for (size_t s = 0; s < engines_.size(); ++s) {
     float* view = out + s * static_cast<size_t>(dim_);
     fuseDescriptor(view, edenet_dim_, curves_.data(), dec_.dim(), descriptor_.dec_weight, view);
   }
-  return true;
 }
 
 }  // namespace edenet

@@ -116,13 +116,15 @@ struct Builder {
       const edenet::RollingWindow& w = pipeline.window();
       for (int k = res.columns_added; k > 0; --k) {
         const int i = w.size() - k;
-        if (!describer.pushColumn(w.column(i), descriptor.data())) continue;
+        describer.push(w.column(i));
+        if (!describer.ready()) continue;
         edenet::PlanarPose pose;
         if (!bag.sensorPoseAt(direction.recorded(w.stamp(i)), mount, &pose)) {
           ++unposed;
           continue;
         }
         if (have_last && std::hypot(pose.x - last.x, pose.y - last.y) < args.stride_m - 1e-6) continue;
+        describer.describe(descriptor.data());  // only the windows that become entries
         // The pass's own stamp: a run's entries are ordered by stamp (MapTrack), and a
         // reversed run's order is its drive's, newest recorded first.
         map->add(descriptor.data(), pose.x, pose.y, static_cast<float>(direction.heading(pose.yaw)), run_id,

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "edenet_localization/localize/disc_mass.hpp"
 #include "edenet_localization/localize/place_filter.hpp"
 
 using namespace edenet;
@@ -578,4 +579,61 @@ TEST(PlaceFilter, SeveralDescriptorsOfOneWindowCountAtTheClosest) {
     EXPECT_EQ(f->estimate().raw_confidence, e.raw_confidence);
   }
   EXPECT_EQ(far_only.estimate().status, FilterStatus::kLost);
+}
+
+namespace {
+// The pairwise definition DiscMass must reproduce.
+std::vector<double> pairwiseMass(const std::vector<double>& x, const std::vector<double>& y,
+                                 const std::vector<double>& w, double r) {
+  std::vector<double> m(x.size(), 0.0);
+  for (size_t i = 0; i < x.size(); ++i)
+    for (size_t j = 0; j < x.size(); ++j) {
+      const double dx = x[i] - x[j], dy = y[i] - y[j];
+      if (dx * dx + dy * dy <= r * r) m[i] += w[j];
+    }
+  return m;
+}
+}  // namespace
+
+TEST(DiscMass, KnownMassesOnAGridWithPointsExactlyOnTheCircle) {
+  // A 5 x 5 grid 1 m apart, radius 1: a corner has itself and 2 neighbours, an edge point
+  // 4, an inner point 5 (the diagonals are sqrt(2) away); the neighbours lie exactly on
+  // the circle and count.
+  std::vector<double> x, y, w;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) {
+      x.push_back(500000.0 + i);  // UTM-sized coordinates
+      y.push_back(4000000.0 + j);
+      w.push_back(1.0);
+    }
+  DiscMass disc;
+  const std::vector<double>& m = disc.compute(x, y, w, 1.0);
+  EXPECT_EQ(m[0], 3.0);       // corner (0, 0)
+  EXPECT_EQ(m[2], 4.0);       // edge (0, 2)
+  EXPECT_EQ(m[12], 5.0);      // centre
+  EXPECT_EQ(disc.compute(x, y, w, 1.5)[12], 9.0);  // the diagonals join
+  EXPECT_TRUE(disc.compute({}, {}, {}, 1.0).empty());
+}
+
+TEST(DiscMass, EqualsThePairwiseSumsOnClusteredAndSpreadParticles) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const double spread : {0.5, 3.0, 40.0, 2000.0}) {  // one tight cluster ... scattered over a map
+    std::vector<double> x, y, w;
+    for (int i = 0; i < 400; ++i) {
+      const double c = i % 3 == 0 ? 100.0 : 0.0;  // two places 100 m apart
+      x.push_back(324000.0 + c + spread * g(rng));
+      y.push_back(4678000.0 + 0.3 * spread * g(rng));
+      w.push_back(u(rng) / 400.0);
+    }
+    x.push_back(x[5]);  // a duplicate place
+    y.push_back(y[5]);
+    w.push_back(0.001);
+    const std::vector<double> expected = pairwiseMass(x, y, w, 3.0);
+    DiscMass disc;
+    const std::vector<double>& m = disc.compute(x, y, w, 3.0);
+    ASSERT_EQ(m.size(), expected.size());
+    for (size_t i = 0; i < m.size(); ++i) EXPECT_NEAR(m[i], expected[i], 1e-12) << "spread " << spread << " point " << i;
+  }
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -63,6 +64,47 @@ TEST(DescriptorIndex, KnnAmongSearchesOnlyTheCandidates) {
   EXPECT_EQ(nn[0].index, 9u);
   EXPECT_NEAR(nn[0].distance, 2.8f, 1e-5);
   EXPECT_EQ(nn[1].index, 2u);
+}
+
+// Several views of one window (the localizer's depth shifts): one pass over the candidates,
+// each at its closest view, gives the same k as searching every view and merging them.
+TEST(DescriptorIndex, KnnAmongSeveralQueriesEqualsEachQueryMerged) {
+  std::vector<float> pts;
+  for (int i = 0; i < 10; ++i) pts.insert(pts.end(), {static_cast<float>(i), 0.0f});
+  DescriptorIndex index(pts.data(), 10, 2, config("linear"));
+  const float views[4] = {6.2f, 0.0f, 0.9f, 0.0f};  // near 6 and near 1
+  std::vector<Neighbor> nn;
+  index.knnAmong(views, 3, {0, 1, 2, 5, 6, 7, 9}, &nn, 2);
+  ASSERT_EQ(nn.size(), 3u);
+  EXPECT_EQ(nn[0].index, 1u);  // 0.1 from the second view
+  EXPECT_NEAR(nn[0].distance, 0.1f, 1e-6);
+  EXPECT_EQ(nn[1].index, 6u);  // 0.2 from the first
+  EXPECT_EQ(nn[2].index, 7u);  // 0.8 from the first (0 is 0.9 from the second)
+  EXPECT_NEAR(nn[2].distance, 0.8f, 1e-6);
+
+  // On random descriptors, against the per-view searches merged at each entry's closest.
+  const int dim = 32, count = 3, k = 10;
+  const std::vector<float> map = randomDescriptors(2000, dim, 5), queries = randomDescriptors(count, dim, 6);
+  DescriptorIndex exact(map.data(), 2000, dim, config("linear"));
+  std::vector<uint32_t> candidates;
+  for (uint32_t i = 0; i < 2000; i += 3) candidates.push_back(i);
+  std::vector<Neighbor> merged, one;
+  for (int q = 0; q < count; ++q) {
+    exact.knnAmong(queries.data() + q * dim, k, candidates, &one);
+    for (const Neighbor& n : one) {
+      auto same = std::find_if(merged.begin(), merged.end(), [&](const Neighbor& m) { return m.index == n.index; });
+      if (same == merged.end()) merged.push_back(n);
+      else same->distance = std::min(same->distance, n.distance);
+    }
+  }
+  std::sort(merged.begin(), merged.end(), [](const Neighbor& a, const Neighbor& b) { return a.distance < b.distance; });
+  merged.resize(k);
+  exact.knnAmong(queries.data(), k, candidates, &nn, count);
+  ASSERT_EQ(nn.size(), static_cast<size_t>(k));
+  for (int i = 0; i < k; ++i) {
+    EXPECT_EQ(nn[i].index, merged[i].index) << "rank " << i;
+    EXPECT_EQ(nn[i].distance, merged[i].distance) << "rank " << i;
+  }
 }
 
 // FLANN is approximate: on noisy re-observations of 20 000 unit descriptors it must find

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "edenet_localization/core/rolling_window.hpp"
 #include "edenet_localization/model/edenet.hpp"
@@ -106,6 +107,54 @@ TEST(EdenetEngine, ResetStartsOver) {
   for (int t = 0; t < a.length - 1; ++t) EXPECT_FALSE(e.pushColumn(cols[t].data(), again.data()));
   EXPECT_TRUE(e.pushColumn(cols[a.length - 1].data(), again.data()));
   EXPECT_EQ(once, again);
+}
+
+// Columns pushed without a descriptor (a sweep that adds several) leave the engine where
+// describing each would: the next descriptor is the same; describing before a full window
+// is refused.
+TEST(EdenetEngine, PushWithoutDescribingGivesTheSameNextDescriptor) {
+  const auto a = edenet::random_weights::smallArch();
+  const auto w = edenet::parseWeightsFile("fixture", edenet::random_weights::randomWeightsBytes(a, 14));
+  edenet::EdenetEngine each(w, requestFor(a)), some(w, requestFor(a));
+  std::mt19937 rng(4);
+  std::vector<float> d_each(a.descriptor_dim), d_some(a.descriptor_dim);
+  EXPECT_THROW(some.describe(d_some.data()), std::logic_error);
+  for (int t = 0; t < 2 * a.length + 3; ++t) {
+    const auto col = rawColumn(rng, a, t);
+    each.pushColumn(col.data(), d_each.data());
+    some.push(col.data());
+    EXPECT_EQ(some.ready(), t + 1 >= a.length);
+    if (t % 5 == 4 && some.ready()) {
+      some.describe(d_some.data());
+      EXPECT_EQ(d_each, d_some) << "column " << t;
+    }
+  }
+}
+
+// Several views aggregated together (the localizer's depth shifts) give each view's own
+// descriptor.
+TEST(EdenetEngine, AggregatingSeveralEmbeddingsGivesEachDescriptor) {
+  const auto a = edenet::random_weights::smallArch();
+  const auto w = edenet::parseWeightsFile("fixture", edenet::random_weights::randomWeightsBytes(a, 15));
+  std::vector<edenet::EdenetEngine> views(3, edenet::EdenetEngine(w, requestFor(a)));
+  std::mt19937 rng(5);
+  std::vector<float> alone(3 * a.descriptor_dim), together(3 * a.descriptor_dim);
+  for (int t = 0; t < a.length; ++t) {
+    for (size_t v = 0; v < views.size(); ++v) {
+      const auto col = rawColumn(rng, a, t);
+      views[v].pushColumn(col.data(), alone.data() + v * a.descriptor_dim);
+    }
+  }
+  Eigen::MatrixXf embeddings(views[0].embedding().size(), 3);
+  for (int v = 0; v < 3; ++v) {
+    views[v].embed();
+    embeddings.col(v) = views[v].embedding();
+  }
+  views[0].aggregateMany(embeddings, together.data(), a.descriptor_dim);
+  EXPECT_LT(maxAbsDiff(alone, together), 1e-6);
+  EXPECT_GT(maxAbsDiff(std::vector<float>(alone.begin(), alone.begin() + a.descriptor_dim),
+                       std::vector<float>(alone.begin() + a.descriptor_dim, alone.begin() + 2 * a.descriptor_dim)),
+            1e-3);  // the views differ: the test would see a mix-up
 }
 
 TEST(EdenetEngine, ZScoreMakesDescriptorInvariantToOffsetAndGain) {

@@ -20,10 +20,12 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "edenet_localization/localize/confidence_model.hpp"
+#include "edenet_localization/localize/disc_mass.hpp"
 #include "edenet_localization/localize/map_track.hpp"
 #include "edenet_localization/map/descriptor_index.hpp"
 
@@ -186,7 +188,7 @@ class PlaceFilter {
     double arc;
     double weight;
   };
-  double likelihood(const float* queries, int count, const Particle& p, double evidence) const;
+  double likelihood(const float* queries, int count, uint32_t entry, double evidence) const;
   double matchLikelihood(double squared_distance, double evidence) const;
   /// The off-map hypothesis' squared match distance for this update (FilterConfig).
   double nullSquaredDistance(const std::vector<Neighbor>& retrieved) const;
@@ -198,7 +200,9 @@ class PlaceFilter {
   FilterConfig config_;
   std::vector<Particle> particles_, resampled_;  // resampled_: scratch, no per-update allocation
   mutable std::vector<std::pair<int, double>> places_;  // scratch for entriesNear()
-  mutable std::vector<double> x_, y_;  // scratch for estimate()
+  mutable std::vector<double> x_, y_, weights_;  // scratch for estimate()
+  mutable DiscMass disc_mass_;
+  std::unordered_map<uint32_t, double> entry_likelihood_;  // scratch for update()
   std::mt19937 rng_;
   double null_weight_ = 0.5;  // off-map hypothesis; particles hold the rest of the mass
 };

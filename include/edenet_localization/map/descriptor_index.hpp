@@ -50,8 +50,11 @@ class DescriptorIndex {
   /// The k nearest entries to `query` (dim floats), closest first.
   void knn(const float* query, int k, std::vector<Neighbor>* out) const;
   /// Exact k nearest among `candidates` only (a prior-bounded search while tracking).
-  void knnAmong(const float* query, int k, const std::vector<uint32_t>& candidates,
-                std::vector<Neighbor>* out) const;
+  /// With `queries` > 1, `query` holds that many vectors dim floats apart (views of one
+  /// window) and each candidate counts at its distance to the closest of them: the same k
+  /// as searching each view and merging, in one pass over the candidates.
+  void knnAmong(const float* query, int k, const std::vector<uint32_t>& candidates, std::vector<Neighbor>* out,
+                int queries = 1) const;
 
   /// FLANN's own bytes for this index (empty for the linear index).
   std::vector<uint8_t> serialize() const;

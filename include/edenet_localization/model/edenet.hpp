@@ -3,12 +3,12 @@
 // Two ways in, one arithmetic:
 //  - forward(window): the model input [C][D'][L] (L fastest, normalised as the weights'
 //    preprocessing says: RollingWindow::copyTo output) -> L2-normalised descriptor.
-//  - pushColumn(column): one raw (not normalised) C x D' column as RollingWindow::push
-//    takes it. Everything up to the LGF responses is linear and 'valid' in time, so each
-//    push computes only the new pooled column's LGF responses into per-phase ring buffers
-//    (one per time-pooling phase) and rescales them for the window's z-score by linearity:
-//    LGF((x - mu) s) = s (LGF(x) - mu LGF(1)). The cheap global part (DAA, shift-invariant
-//    unit, aggregation) is then recomputed over the cached responses.
+//  - pushColumn(column) (= push, then describe): one raw (not normalised) C x D' column as
+//    RollingWindow::push takes it. Everything up to the LGF responses is linear and 'valid'
+//    in time, so each push computes only the new pooled column's LGF responses into
+//    per-phase ring buffers (one per time-pooling phase); describe rescales them for the
+//    window's z-score by linearity, LGF((x - mu) s) = s (LGF(x) - mu LGF(1)), and
+//    recomputes the global part (DAA, shift-invariant unit, aggregation) over them.
 // Not thread-safe (scratch buffers): one engine per thread; copies are independent.
 // Single-threaded.
 #pragma once
@@ -71,7 +71,24 @@ class EdenetEngine {
 
   /// Incremental forward: appends one raw column (C * D', channel-major). Returns true and
   /// writes the descriptor of the newest L columns once L columns have been pushed.
+  /// The same as push(column) and, once ready(), describe(descriptor).
   bool pushColumn(const float* column, float* descriptor);
+  /// Appends one raw column without describing the window: the LGF responses of the new
+  /// column only. A caller that adds several columns at once (a fast vehicle, a map
+  /// entry every few columns) describes only the windows it uses.
+  void push(const float* column);
+  /// Whether L columns have been pushed since the last reset.
+  bool ready() const { return pushed_ >= arch_.length; }
+  /// The descriptor of the newest L pushed columns (the global part: DAA, shift-invariant
+  /// unit, aggregation). Throws std::logic_error before ready().
+  void describe(float* descriptor);
+  /// describe in two steps, for several views through the same weights: embed() computes
+  /// the newest window's embedding (the input of the aggregation); aggregateMany turns the
+  /// columns of `embeddings` into descriptors `stride` floats apart, reading the
+  /// aggregation matrix (the model's largest) once for all of them.
+  void embed();
+  const Eigen::VectorXf& embedding() const { return eta_; }
+  void aggregateMany(const Eigen::MatrixXf& embeddings, float* descriptors, size_t stride);
   /// Forgets every pushed column (e.g. after a gap in the input).
   void reset();
 
@@ -86,12 +103,14 @@ class EdenetEngine {
   void lgfColumn(const detail::Bank& bank, const float* const* cols, float* out) const;
   void head(detail::Bank& bank, int b);
   void aggregate(float* descriptor);
+  void finish(Eigen::VectorXf& out, float* descriptor) const;  // bias, sigmoid, L2 norm
 
   EdenetArch arch_;
   bool zscore_ = true;
   Eigen::MatrixXf compress_;           // C' x C
   detail::RowMatrixXf agg_;            // d x E, columns in this engine's eta order
   Eigen::VectorXf agg_bias_, eta_, out_;
+  Eigen::MatrixXf outs_;               // aggregateMany's d x views
   std::vector<detail::Bank> banks_;
   Eigen::MatrixXf xp_, z_;             // pooled column C x D'p, compressed C' x D'p
   std::vector<const float*> ptrs_;

@@ -32,6 +32,11 @@ class PlaceDescriber {
   /// Appends one raw column (C x D', as RollingWindow::push takes it). Once a full window
   /// has been pushed: writes views() x dim() floats (view-major) to `out` and returns true.
   bool pushColumn(const float* column, float* out);
+  /// pushColumn in two steps (EdenetEngine's): append a column; describe the newest window
+  /// (throws std::logic_error before ready()).
+  void push(const float* column);
+  bool ready() const { return engines_.front().ready(); }
+  void describe(float* out);
   /// Forgets every pushed column (the window emptied).
   void reset();
 
@@ -46,6 +51,7 @@ class PlaceDescriber {
   DecCurves dec_;
   int depth_bins_, edenet_dim_ = 0, dim_ = 0;
   std::vector<float> shifted_, curves_;
+  Eigen::MatrixXf embeddings_;  // E x views: the views' aggregation input
 };
 
 }  // namespace edenet

@@ -189,14 +189,44 @@ void DescriptorIndex::knn(const float* query, int k, std::vector<Neighbor>* out)
   }
 }
 
+namespace {
+// The smallest of Q squared distances from `row`, each summed in squaredDistance's order
+// (the same floats); the Q sums interleaved, so they run in parallel instead of each
+// waiting on its own previous addition.
+template <int Q>
+float closestOf(const float* queries, const float* row, int dim) {
+  float acc[Q] = {};
+  for (int j = 0; j < dim; ++j) {
+    for (int q = 0; q < Q; ++q) {
+      const float diff = row[j] - queries[static_cast<size_t>(q) * dim + j];
+      acc[q] += diff * diff;
+    }
+  }
+  float best = acc[0];
+  for (int q = 1; q < Q; ++q) best = std::min(best, acc[q]);
+  return best;
+}
+}  // namespace
+
+float DescriptorIndex::closestSquaredDistance(const float* queries, int count, uint32_t i) const {
+  const float* row = data_ + static_cast<size_t>(i) * dim_;
+  switch (count) {
+    case 1: return closestOf<1>(queries, row, dim_);
+    case 2: return closestOf<2>(queries, row, dim_);
+    case 3: return closestOf<3>(queries, row, dim_);
+    case 4: return closestOf<4>(queries, row, dim_);
+    default: break;
+  }
+  float best = closestOf<4>(queries, row, dim_);
+  for (int q = 4; q < count; ++q) best = std::min(best, squaredDistance(queries + static_cast<size_t>(q) * dim_, i));
+  return best;
+}
+
 void DescriptorIndex::knnAmong(const float* query, int k, const std::vector<uint32_t>& candidates,
                                std::vector<Neighbor>* out, int queries) const {
   out->clear();
   for (uint32_t i : candidates) {
-    if (i >= n_) continue;
-    float best = squaredDistance(query, i);
-    for (int q = 1; q < queries; ++q) best = std::min(best, squaredDistance(query + static_cast<size_t>(q) * dim_, i));
-    out->push_back({i, best});
+    if (i < n_) out->push_back({i, closestSquaredDistance(query, std::max(1, queries), i)});
   }
   keepBest(std::max(1, k), out);
 }

@@ -66,6 +66,7 @@ class DescriptorIndex {
  private:
   void checkArguments() const;
   float squaredDistance(const float* query, uint32_t i) const;
+  float closestSquaredDistance(const float* queries, int count, uint32_t i) const;
   void linearKnn(const float* query, int k, std::vector<Neighbor>* out) const;
 
   const float* data_;

@@ -157,8 +157,7 @@ PushResult Localizer::push(const Sweep& sweep, double distance_m, LocalizerOutpu
   // Only the newest window is searched: a sweep that adds several columns (a fast vehicle)
   // describes one window, not one per column.
   for (int k = result.columns_added; k > 0; --k) describer_.push(w.column(w.size() - k));
-  have_descriptor_ = result.columns_added > 0 && describer_.ready();
-  if (!have_descriptor_ || !pipeline_.ready()) return result;
+  if (result.columns_added == 0 || !describer_.ready() || !pipeline_.ready()) return result;
   describer_.describe(descriptors_.data());
 
   // Motion since the last update: the travelled distance in distance mode; without

@@ -229,12 +229,19 @@ void PlaceFilter::update(const float* queries, int count, const std::vector<Neig
     for (Particle& p : particles_) p.weight *= scale;
     null_weight_ = moved * matchLikelihood(nullSquaredDistance(retrieved), evidence);
   }
-  // Particles crowd onto a few map entries: each entry's likelihood is computed once.
-  entry_likelihood_.clear();
-  for (Particle& p : particles_) {
-    const auto [it, fresh] = entry_likelihood_.try_emplace(track_.entryAt(p.run, p.arc), 0.0);
-    if (fresh) it->second = likelihood(queries, count, it->first, evidence);
-    p.weight *= it->second;
+  // Particles crowd onto a few map entries: each entry's likelihood is computed once
+  // (sorted scratch vectors, which keep their capacity: nothing allocated per update).
+  particle_entries_.resize(particles_.size());
+  for (size_t i = 0; i < particles_.size(); ++i) particle_entries_[i] = track_.entryAt(particles_[i].run, particles_[i].arc);
+  entries_.assign(particle_entries_.begin(), particle_entries_.end());
+  std::sort(entries_.begin(), entries_.end());
+  entries_.erase(std::unique(entries_.begin(), entries_.end()), entries_.end());
+  entry_likelihoods_.resize(entries_.size());
+  for (size_t k = 0; k < entries_.size(); ++k) entry_likelihoods_[k] = likelihood(queries, count, entries_[k], evidence);
+  for (size_t i = 0; i < particles_.size(); ++i) {
+    const size_t k = static_cast<size_t>(
+        std::lower_bound(entries_.begin(), entries_.end(), particle_entries_[i]) - entries_.begin());
+    particles_[i].weight *= entry_likelihoods_[k];
   }
   normalize();
   resampleIfDegenerate();

@@ -125,7 +125,6 @@ class Localizer {
   std::vector<Neighbor> neighbors_, shift_neighbors_;
   std::vector<uint32_t> near_;
   std::vector<uint32_t> gap_sample_;  // filter.gap_sample_entries entries spread over the map
-  bool have_descriptor_ = false;
   double distance_at_update_ = 0.0;  // travelled distance of the last filter update
   bool have_update_distance_ = false;
   bool have_fix_ = false;

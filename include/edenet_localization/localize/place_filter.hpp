@@ -20,7 +20,6 @@
 #include <cstdint>
 #include <random>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -202,7 +201,8 @@ class PlaceFilter {
   mutable std::vector<std::pair<int, double>> places_;  // scratch for entriesNear()
   mutable std::vector<double> x_, y_, weights_;  // scratch for estimate()
   mutable DiscMass disc_mass_;
-  std::unordered_map<uint32_t, double> entry_likelihood_;  // scratch for update()
+  std::vector<uint32_t> particle_entries_, entries_;  // scratch for update(): each particle's, the distinct ones
+  std::vector<double> entry_likelihoods_;            // per entries_
   std::mt19937 rng_;
   double null_weight_ = 0.5;  // off-map hypothesis; particles hold the rest of the mass
 };
